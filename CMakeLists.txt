@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(bumpsim VERSION 0.1.0 LANGUAGES CXX)
+
+# Debian's libsystemc.so is built for C++17; every target that may include
+# SystemC (verilated code too) must use the same standard.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BM_BUILD_TESTS "Build the unit tests" ON)
+option(BM_BUILD_BENCHMARKS "Build the Google Benchmarks" ON)
+option(BM_BUILD_TOOLCHAIN_SMOKE "Build the Verilator+SystemC smoke test" ON)
+
+# Our own code: strict warnings. Applied per target so that verilated and
+# third-party code keeps its own flags.
+add_library(bm_warnings INTERFACE)
+target_compile_options(bm_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+
+find_package(PkgConfig REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+
+add_subdirectory(golden)
+add_subdirectory(cli)
+
+if(BM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(BM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

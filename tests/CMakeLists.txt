@@ -1,0 +1,24 @@
+# One executable per layer; one file per unit inside it. Labels per layer so
+# that `ctest -L golden` (or cli, toolchain, ...) selects a layer.
+function(bm_layer_tests layer)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  set(target bm_${layer}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main bm_warnings)
+  target_compile_definitions(${target} PRIVATE BM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${target} PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+bm_layer_tests(golden bm_golden)
+bm_layer_tests(cli bm_cli_lib)
+
+# End-to-end tests of the bumpsim executable: exit codes, one-line errors, no
+# partial output files.
+add_test(NAME cli.end_to_end
+         COMMAND ${CMAKE_COMMAND} -E env BUMPSIM=$<TARGET_FILE:bumpsim>
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
+set_tests_properties(cli.end_to_end PROPERTIES LABELS cli)
+
+if(BM_BUILD_TOOLCHAIN_SMOKE)
+  add_subdirectory(toolchain)
+endif()
