@@ -2,6 +2,9 @@
 # that `ctest -L golden` (or cli, toolchain, ...) selects a layer.
 function(bm_layer_tests layer)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
   set(target bm_${layer}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main bm_warnings)

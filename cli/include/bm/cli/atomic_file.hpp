@@ -1,0 +1,15 @@
+#pragma once
+// Output files appear whole or not at all: the content is written to a
+// temporary name in the same directory and renamed over the target only when
+// every byte is written. A failed or interrupted write leaves no file behind.
+#include <functional>
+#include <string>
+
+namespace bm::cli {
+
+// Calls write(temp_path) and renames temp_path to path on success. If write
+// throws, or the rename fails, the temporary is removed and the error
+// propagates (a std::runtime_error naming the file).
+void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+
+}  // namespace bm::cli

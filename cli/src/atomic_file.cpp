@@ -1,0 +1,30 @@
+#include "bm/cli/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace bm::cli {
+
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write) {
+  // The suffix matches .gitignore's *.tmp.* and stays in the target directory,
+  // so rename() is atomic and never crosses a file system.
+  const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  try {
+    write(temp);
+  } catch (...) {
+    std::remove(temp.c_str());
+    throw;
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(temp.c_str());
+    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
+  }
+}
+
+}  // namespace bm::cli
