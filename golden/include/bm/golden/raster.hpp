@@ -1,0 +1,61 @@
+#pragma once
+// Triangle scan conversion as fixed-function hardware does it: snapped
+// integer vertex positions, exact integer edge functions, top-left fill rule.
+// The reference for coverage, perspective-correct interpolation and depth.
+#include <array>
+#include <functional>
+
+#include "bm/golden/camera.hpp"
+#include "bm/golden/grid.hpp"
+
+namespace bm::golden {
+
+// Screen positions are snapped to 1 / 2^kSubpixelBits of a pixel.
+inline constexpr int kSubpixelBits = 8;
+
+struct Fragment {
+  int x = 0;  // pixel column, 0 at the left
+  int y = 0;  // pixel row, 0 at the top
+  double depth = 0.0;  // z_ndc, interpolated linearly in screen space
+  // Perspective-correct barycentrics of the triangle's vertices, in input
+  // order; they sum to 1.
+  std::array<double, 3> weights{};
+};
+
+// Front = counter-clockwise on screen with y up (NDC), i.e. as seen in the image.
+enum class CullMode { kNone, kBack, kFront };
+
+struct RasterStats {
+  long long triangles_in = 0;
+  long long culled = 0;
+  long long degenerate = 0;  // zero area after snapping
+  long long fragments = 0;   // fragments emitted
+};
+
+// Viewport: pixel x = (x_ndc + 1) / 2 * width, pixel row y = (1 - y_ndc) / 2 *
+// height; the centre of pixel (x, y) is at (x + 0.5, y + 0.5). Calls emit for
+// every pixel whose centre is covered under the top-left rule and whose depth
+// lies in [-1, 1]. No near/far clipping: throws InputError if any vertex has
+// w <= 0 or is not finite, or lies outside the guard band (about 2 million
+// pixels from the viewport), or if width / height are not in [1, 2^20].
+void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
+                        RasterStats& stats, const std::function<void(const Fragment&)>& emit);
+
+// A z buffer cleared to +infinity, so that every depth in [-1, 1] passes.
+class DepthBuffer {
+ public:
+  DepthBuffer(int width, int height);
+
+  // Less-than test: stores depth and returns true only if it is nearer than
+  // the stored one. Throws std::out_of_range outside the buffer.
+  bool test_and_set(int x, int y, double depth);
+  double depth(int x, int y) const;
+  int width() const { return depth_.width; }
+  int height() const { return depth_.height; }
+
+ private:
+  void check(int x, int y) const;
+  Grid<double> depth_;
+};
+
+}  // namespace bm::golden

@@ -1,0 +1,69 @@
+#pragma once
+// The golden renderer: rasterize a scene and shade every visible fragment with
+// one of the three methods.
+//
+// - blinn: the reference. At each fragment the surface is evaluated exactly at
+//   the interpolated (u, v); n' from Blinn's eq. 1 with the displacement
+//   s * h * l_texel (l_texel the nominal texel size, sqrt(area / texels)), the
+//   light and eye vectors exact at the surface point, all in world space.
+// - peercy: per vertex, l and h rotated into the vertex's tangent frame (rows
+//   of M); across the triangle, perspective-correct interpolation; per pixel,
+//   n' = normalize(-F_u, -F_v, 1) dotted with l' and h'. The light-vector
+//   treatment picks the exact per-pixel frame, the interpolated vectors, or
+//   the interpolated vectors renormalized.
+// - angular: as peercy, but n', l' and h' are held as angles and the cosines
+//   come from the angular formula; no vector is normalized.
+#include <optional>
+#include <string>
+
+#include "bm/golden/angular.hpp"
+#include "bm/golden/gradient.hpp"
+#include "bm/golden/light.hpp"
+#include "bm/golden/normal_map.hpp"
+#include "bm/golden/raster.hpp"
+#include "bm/golden/scene.hpp"
+
+namespace bm::golden {
+
+enum class Method { kBlinn, kPeercy, kAngular };
+enum class LightVector { kExact, kInterpolated, kRenormalized };
+
+// A bump map in every form the methods consume, derived once.
+struct BumpTexture {
+  GradientMap gradients;    // per texel, as in gradient.hpp
+  NormalMap normals;        // eq. 2 of each texel
+  Grid<Angles> angles;      // the angular form of each normal
+  Edge edge = Edge::kWrap;  // texture addressing outside [0, 1)
+};
+BumpTexture make_bump_texture(GradientMap gradients, Edge edge);
+
+struct RenderSettings {
+  Method method = Method::kBlinn;
+  LightVector light_vector = LightVector::kRenormalized;
+  Light light;
+  Material material;
+  int width = 512;
+  int height = 512;
+};
+
+struct RenderResult {
+  Image image;           // intensities, unclamped; 0 where nothing is drawn
+  Grid<bool> covered;    // true where a fragment was drawn
+  RasterStats raster;
+  long long shaded = 0;  // fragments shaded (depth-test survivors at their time)
+  // |l'| after interpolation, over shaded fragments (1 for exact/renormalized).
+  double min_light_length = 1.0;
+};
+
+RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSettings& settings);
+
+// The texel a texture coordinate falls in: i = floor(u W), j = floor((1 - v) H),
+// resolved by the edge mode.
+void texel_of(Vec2 uv, int width, int height, Edge edge, int& i, int& j);
+
+std::string to_string(Method m);
+std::string to_string(LightVector lv);
+std::optional<Method> parse_method(const std::string& name);
+std::optional<LightVector> parse_light_vector(const std::string& name);
+
+}  // namespace bm::golden

@@ -1,0 +1,218 @@
+#include "bm/golden/raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "bm/golden/error.hpp"
+
+namespace bm::golden {
+
+namespace {
+
+using Fixed = std::int64_t;
+
+constexpr Fixed kOne = Fixed{1} << kSubpixelBits;  // one pixel in sub-pixel units
+constexpr Fixed kHalf = kOne / 2;
+constexpr int kMaxViewport = 1 << 20;
+// Snapped coordinates stay within +-2^29 so that every edge function (a
+// difference of two products of coordinate differences up to 2^30) stays
+// below 2^61 and cannot overflow int64.
+constexpr double kGuardBand = static_cast<double>(Fixed{1} << 29);
+
+struct ScreenVertex {
+  Fixed x;  // sub-pixel units, y down
+  Fixed y;
+  double z_ndc;
+  double inv_w;
+};
+
+void validate_inputs(const std::array<ClipVertex, 3>& v, int width, int height) {
+  if (width < 1 || height < 1 || width > kMaxViewport || height > kMaxViewport) {
+    throw InputError("viewport size must be between 1 and 2^20 pixels");
+  }
+  for (const ClipVertex& c : v) {
+    if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w))) {
+      throw InputError("triangle vertex must be finite");
+    }
+  }
+  for (const ClipVertex& c : v) {
+    if (!(c.w > 0.0)) throw InputError("triangle crosses the eye plane");
+  }
+}
+
+Fixed snap(double subpixels) {
+  if (!(std::abs(subpixels) <= kGuardBand)) {
+    throw InputError("triangle vertex lies outside the rasterizer guard band");
+  }
+  return std::llround(subpixels);
+}
+
+// Every triangle sharing a clip vertex goes through this same arithmetic, so
+// a shared vertex snaps to the same integer point in all of them.
+ScreenVertex to_screen(const ClipVertex& c, int width, int height) {
+  const double x_ndc = c.x / c.w, y_ndc = c.y / c.w;
+  const double sx = (x_ndc + 1.0) * 0.5 * width * static_cast<double>(kOne);
+  const double sy = (1.0 - y_ndc) * 0.5 * height * static_cast<double>(kOne);
+  return {snap(sx), snap(sy), c.z / c.w, 1.0 / c.w};
+}
+
+// cross(p - a, b - a) in y-down screen coordinates: positive when p lies on
+// the interior side of a -> b for a triangle that is counter-clockwise as
+// seen in the image (y up).
+Fixed edge(const ScreenVertex& a, const ScreenVertex& b, Fixed px, Fixed py) {
+  return (px - a.x) * (b.y - a.y) - (py - a.y) * (b.x - a.x);
+}
+
+// Top-left rule, for edge a -> b of a triangle counter-clockwise in the image
+// (interior on the left of a -> b with y up). A sample exactly on an edge is
+// inside only if the edge is
+//   a top edge:  horizontal with the interior below it (it runs right to
+//                left: dy == 0, dx < 0 in y-down units), or
+//   a left edge: not horizontal with the interior to its right (it runs
+//                down the image: dy > 0 in y-down units).
+// This equals sampling at (x + e, y + e^2) for an infinitesimal e > 0, so the
+// two triangles sharing an edge, which run it in opposite directions, never
+// both take and never both miss a sample on it, vertices included.
+bool top_left(const ScreenVertex& a, const ScreenVertex& b) {
+  const Fixed dx = b.x - a.x, dy = b.y - a.y;
+  return dy > 0 || (dy == 0 && dx < 0);
+}
+
+bool covers(Fixed e, bool is_top_left) { return e > 0 || (e == 0 && is_top_left); }
+
+// Smallest pixel index whose centre k * kOne + kHalf is >= s, and largest
+// whose centre is <= s; floor division that is correct for negative s too.
+Fixed floor_div(Fixed a, Fixed b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+int first_centre_at_or_after(Fixed s, int size) {
+  const Fixed k = -floor_div(-(s - kHalf), kOne);
+  return static_cast<int>(std::clamp<Fixed>(k, 0, size));
+}
+int last_centre_at_or_before(Fixed s, int size) {
+  const Fixed k = floor_div(s - kHalf, kOne);
+  return static_cast<int>(std::clamp<Fixed>(k, -1, size - 1));
+}
+
+// The triangle after snapping, turned counter-clockwise; order maps its
+// vertices back to the caller's.
+struct Setup {
+  std::array<ScreenVertex, 3> s;
+  std::array<int, 3> order;
+  Fixed area;  // twice the area in sub-pixel units squared, > 0
+  std::array<bool, 3> top_left;  // of the edge opposite each vertex
+};
+
+// Barycentrics are exact integer ratios in screen space; depth is affine in
+// screen space, while attributes are affine in 1 / w.
+Fragment shade(const Setup& t, int x, int y, const std::array<Fixed, 3>& e) {
+  Fragment f;
+  f.x = x;
+  f.y = y;
+  std::array<double, 3> q{};
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double b = static_cast<double>(e[i]) / static_cast<double>(t.area);
+    f.depth += b * t.s[i].z_ndc;
+    q[i] = b * t.s[i].inv_w;
+    sum += q[i];
+  }
+  for (int i = 0; i < 3; ++i) f.weights[t.order[i]] = q[i] / sum;
+  return f;
+}
+
+bool inside(const Setup& t, Fixed px, Fixed py, std::array<Fixed, 3>& e) {
+  for (int i = 0; i < 3; ++i) {
+    e[i] = edge(t.s[(i + 1) % 3], t.s[(i + 2) % 3], px, py);
+    if (!covers(e[i], t.top_left[i])) return false;
+  }
+  return true;
+}
+
+// Visits the pixel centres of the bounding box clipped to the viewport.
+void scan(const Setup& t, int width, int height, RasterStats& stats,
+          const std::function<void(const Fragment&)>& emit) {
+  const auto [min_x, max_x] = std::minmax({t.s[0].x, t.s[1].x, t.s[2].x});
+  const auto [min_y, max_y] = std::minmax({t.s[0].y, t.s[1].y, t.s[2].y});
+  const int x0 = first_centre_at_or_after(min_x, width);
+  const int x1 = last_centre_at_or_before(max_x, width);
+  const int y0 = first_centre_at_or_after(min_y, height);
+  const int y1 = last_centre_at_or_before(max_y, height);
+  std::array<Fixed, 3> e{};
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      if (!inside(t, Fixed{x} * kOne + kHalf, Fixed{y} * kOne + kHalf, e)) continue;
+      const Fragment f = shade(t, x, y, e);
+      // A negated range test, so that a NaN depth is skipped as well.
+      if (!(f.depth >= -1.0 && f.depth <= 1.0)) continue;
+      ++stats.fragments;
+      emit(f);
+    }
+  }
+}
+
+bool culled(CullMode cull, bool front) {
+  return (cull == CullMode::kBack && !front) || (cull == CullMode::kFront && front);
+}
+
+// False, with the reason counted, for a triangle that cannot cover anything.
+bool set_up(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
+            RasterStats& stats, Setup& t) {
+  t.order = {0, 1, 2};
+  for (int i = 0; i < 3; ++i) t.s[i] = to_screen(v[i], width, height);
+  const Fixed signed_area = edge(t.s[1], t.s[2], t.s[0].x, t.s[0].y);
+  if (signed_area == 0) {
+    ++stats.degenerate;
+    return false;
+  }
+  const bool front = signed_area > 0;
+  if (culled(cull, front)) {
+    ++stats.culled;
+    return false;
+  }
+  if (!front) {
+    std::swap(t.s[1], t.s[2]);
+    std::swap(t.order[1], t.order[2]);
+  }
+  t.area = front ? signed_area : -signed_area;
+  for (int i = 0; i < 3; ++i) t.top_left[i] = top_left(t.s[(i + 1) % 3], t.s[(i + 2) % 3]);
+  return true;
+}
+
+}  // namespace
+
+void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
+                        RasterStats& stats, const std::function<void(const Fragment&)>& emit) {
+  validate_inputs(v, width, height);
+  ++stats.triangles_in;
+  Setup t;
+  if (set_up(v, width, height, cull, stats, t)) scan(t, width, height, stats, emit);
+}
+
+DepthBuffer::DepthBuffer(int width, int height) {
+  if (width < 1 || height < 1) throw InputError("depth buffer size must be positive");
+  depth_ = Grid<double>(width, height, std::numeric_limits<double>::infinity());
+}
+
+void DepthBuffer::check(int x, int y) const {
+  if (x < 0 || y < 0 || x >= depth_.width || y >= depth_.height) {
+    throw std::out_of_range("depth buffer access outside the buffer");
+  }
+}
+
+bool DepthBuffer::test_and_set(int x, int y, double depth) {
+  check(x, y);
+  double& stored = depth_.at(x, y);
+  if (!(depth < stored)) return false;
+  stored = depth;
+  return true;
+}
+
+double DepthBuffer::depth(int x, int y) const {
+  check(x, y);
+  return depth_.at(x, y);
+}
+
+}  // namespace bm::golden
