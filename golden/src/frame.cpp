@@ -81,7 +81,15 @@ std::vector<Frame> vertex_frames(const Mesh& mesh) {
   }
   std::vector<Frame> frames(mesh.vertices.size());
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    frames[k] = orthonormal_frame(mesh.vertices[k].n, tangent[k], bitangent[k]);
+    const Vec3 n = mesh.vertices[k].n;
+    if (length(tangent[k]) == 0.0) {
+      // A vertex no triangle uses (a pole copy at u = 1) never reaches the
+      // light unit; any frame around its normal will do.
+      const Vec3 axis = std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+      frames[k] = orthonormal_frame(n, axis, cross(n, axis));
+      continue;
+    }
+    frames[k] = orthonormal_frame(n, tangent[k], bitangent[k]);
   }
   return frames;
 }

@@ -13,6 +13,7 @@
 //   the interpolated vectors renormalized.
 // - angular: as peercy, but n', l' and h' are held as angles and the cosines
 //   come from the angular formula; no vector is normalized.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -48,10 +49,11 @@ struct RenderSettings {
 
 struct RenderResult {
   Image image;           // intensities, unclamped; 0 where nothing is drawn
-  Grid<bool> covered;    // true where a fragment was drawn
+  Grid<std::uint8_t> covered;  // 1 where a fragment was drawn
   RasterStats raster;
   long long shaded = 0;  // fragments shaded (depth-test survivors at their time)
-  // |l'| after interpolation, over shaded fragments (1 for exact/renormalized).
+  // Smallest |l'| after interpolation and before any renormalization, over
+  // the shaded fragments (Kilgard's shortening); 1 for the exact treatment.
   double min_light_length = 1.0;
 };
 

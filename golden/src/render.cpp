@@ -1,0 +1,215 @@
+#include "bm/golden/render.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "bm/golden/error.hpp"
+#include "bm/golden/frame.hpp"
+#include "bm/golden/perturb.hpp"
+#include "bm/golden/surface.hpp"
+#include "bm/golden/tolerance.hpp"
+
+namespace bm::golden {
+
+namespace {
+
+// What the host hands the light unit for one vertex.
+struct VertexSetup {
+  ClipVertex clip;
+  Vec3 l_tangent;  // l rotated into the vertex frame (rows of M)
+  Vec3 h_tangent;  // h likewise
+};
+
+class FragmentShader {
+ public:
+  FragmentShader(const Scene& scene, const BumpTexture& bump, const RenderSettings& s)
+      : scene_(scene), bump_(bump), s_(s) {
+    const double texels = static_cast<double>(bump.gradients.width) * bump.gradients.height;
+    texel_size_ = std::sqrt(surface_area(scene.mesh.surface) / texels);
+  }
+
+  // Returns the intensity and the length of the interpolated light vector.
+  double shade_fragment(const std::array<const MeshVertex*, 3>& v,
+                        const std::array<const VertexSetup*, 3>& setup, const Fragment& f,
+                        double& light_length) const {
+    const auto& w = f.weights;
+    const Vec2 uv = w[0] * v[0]->uv + w[1] * v[1]->uv + w[2] * v[2]->uv;
+    int i = 0, j = 0;
+    texel_of(uv, bump_.gradients.width, bump_.gradients.height, bump_.edge, i, j);
+    light_length = 1.0;
+    if (s_.method == Method::kBlinn) return shade_blinn(v, w, uv, bump_.gradients.at(i, j));
+
+    Vec3 l, h;
+    tangent_light(setup, w, uv, l, h, light_length);
+    if (s_.method == Method::kPeercy) {
+      const Vec3 n = bump_.normals.at(i, j);
+      return shade(dot(n, l), dot(n, h), s_.material);
+    }
+    const Angles& n = bump_.angles.at(i, j);
+    return shade(angular_cosine(n, to_angles(l)), angular_cosine(n, to_angles(h)), s_.material);
+  }
+
+ private:
+  Vec3 interpolated_normal(const std::array<const MeshVertex*, 3>& v,
+                           const std::array<double, 3>& w) const {
+    return normalize(w[0] * v[0]->n + w[1] * v[1]->n + w[2] * v[2]->n);
+  }
+
+  double shade_blinn(const std::array<const MeshVertex*, 3>& v, const std::array<double, 3>& w,
+                     Vec2 uv, Gradient per_texel) const {
+    const SurfacePoint sp = evaluate(scene_.mesh.surface, uv.x, uv.y);
+    const Gradient g = parameter_gradient(per_texel, bump_.gradients.width,
+                                          bump_.gradients.height, texel_size_);
+    Vec3 n;
+    // At a sphere pole P_u vanishes and eq. 1 is undefined; the pole is a
+    // single point, where the geometric normal stands in.
+    if (length(sp.n) < tol::kZeroLength) {
+      n = interpolated_normal(v, w);
+    } else {
+      n = normalize(blinn_normal(sp.pu, sp.pv, g.fu, g.fv));
+    }
+    const Vec3 l = light_direction(s_.light, sp.p);
+    const Vec3 h = half_vector(l, direction_to_eye(scene_.camera, sp.p));
+    return shade(dot(n, l), dot(n, h), s_.material);
+  }
+
+  void tangent_light(const std::array<const VertexSetup*, 3>& setup,
+                     const std::array<double, 3>& w, Vec2 uv, Vec3& l, Vec3& h,
+                     double& light_length) const {
+    if (s_.light_vector == LightVector::kExact) {
+      const SurfacePoint sp = evaluate(scene_.mesh.surface, uv.x, uv.y);
+      if (length(sp.n) >= tol::kZeroLength && length(sp.pu) >= tol::kZeroLength) {
+        const Frame frame = surface_frame(sp.pu, sp.pv);
+        const Vec3 lw = light_direction(s_.light, sp.p);
+        l = to_frame(frame, lw);
+        h = to_frame(frame, half_vector(lw, direction_to_eye(scene_.camera, sp.p)));
+        return;
+      }
+      // At a pole the exact frame is undefined: fall through to the
+      // renormalized interpolation, the nearest well-defined treatment.
+    }
+    l = w[0] * setup[0]->l_tangent + w[1] * setup[1]->l_tangent + w[2] * setup[2]->l_tangent;
+    h = w[0] * setup[0]->h_tangent + w[1] * setup[1]->h_tangent + w[2] * setup[2]->h_tangent;
+    light_length = length(l);
+    if (s_.light_vector != LightVector::kInterpolated) {
+      if (light_length > tol::kZeroLength) l = l / light_length;
+      const double hl = length(h);
+      if (hl > tol::kZeroLength) h = h / hl;
+    }
+  }
+
+  const Scene& scene_;
+  const BumpTexture& bump_;
+  const RenderSettings& s_;
+  double texel_size_ = 1.0;
+};
+
+std::vector<VertexSetup> setup_vertices(const Scene& scene, const RenderSettings& s) {
+  const std::vector<Frame> frames = vertex_frames(scene.mesh);
+  const double aspect = static_cast<double>(s.width) / s.height;
+  std::vector<VertexSetup> out(scene.mesh.vertices.size());
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const Vec3 p = scene.mesh.vertices[k].p;
+    const Vec3 l = light_direction(s.light, p);
+    const Vec3 h = half_vector(l, direction_to_eye(scene.camera, p));
+    out[k] = {project(scene.camera, aspect, p), to_frame(frames[k], l), to_frame(frames[k], h)};
+  }
+  return out;
+}
+
+}  // namespace
+
+BumpTexture make_bump_texture(GradientMap gradients, Edge edge) {
+  if (gradients.empty()) throw InputError("bump map is empty");
+  BumpTexture t;
+  t.normals = normal_map_from_gradients(gradients);
+  t.angles = Grid<Angles>(gradients.width, gradients.height);
+  for (std::size_t k = 0; k < t.normals.data.size(); ++k) t.angles.data[k] = to_angles(t.normals.data[k]);
+  t.gradients = std::move(gradients);
+  t.edge = edge;
+  return t;
+}
+
+void texel_of(Vec2 uv, int width, int height, Edge edge, int& i, int& j) {
+  const double x = std::floor(uv.x * width);
+  const double y = std::floor((1.0 - uv.y) * height);
+  auto resolve = [edge](double k, int n) {
+    if (edge == Edge::kWrap) {
+      const double m = std::fmod(k, static_cast<double>(n));
+      return static_cast<int>(m < 0 ? m + n : m);
+    }
+    return static_cast<int>(k < 0 ? 0 : (k >= n ? n - 1 : k));
+  };
+  i = resolve(x, width);
+  j = resolve(y, height);
+}
+
+RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSettings& s) {
+  if (s.width < 1 || s.height < 1) throw InputError("image size must be at least 1x1");
+  validate(s.material);
+  validate(scene.camera);
+  const std::vector<VertexSetup> setup = setup_vertices(scene, s);
+  const FragmentShader shader(scene, bump, s);
+
+  RenderResult r;
+  r.image = Image(s.width, s.height, 0.0);
+  r.covered = Grid<std::uint8_t>(s.width, s.height, 0);
+  DepthBuffer depth(s.width, s.height);
+  for (const auto& tri : scene.mesh.triangles) {
+    const std::array<const MeshVertex*, 3> v{&scene.mesh.vertices[tri[0]],
+                                             &scene.mesh.vertices[tri[1]],
+                                             &scene.mesh.vertices[tri[2]]};
+    const std::array<const VertexSetup*, 3> vs{&setup[tri[0]], &setup[tri[1]], &setup[tri[2]]};
+    rasterize_triangle({vs[0]->clip, vs[1]->clip, vs[2]->clip}, s.width, s.height,
+                       CullMode::kBack, r.raster, [&](const Fragment& f) {
+                         if (!depth.test_and_set(f.x, f.y, f.depth)) return;
+                         double light_length = 1.0;
+                         r.image.at(f.x, f.y) = shader.shade_fragment(v, vs, f, light_length);
+                         r.covered.at(f.x, f.y) = 1;
+                         r.min_light_length = std::fmin(r.min_light_length, light_length);
+                         ++r.shaded;
+                       });
+  }
+  return r;
+}
+
+std::string to_string(Method m) {
+  switch (m) {
+    case Method::kBlinn:
+      return "blinn";
+    case Method::kPeercy:
+      return "peercy";
+    case Method::kAngular:
+      return "angular";
+  }
+  return "?";
+}
+
+std::string to_string(LightVector lv) {
+  switch (lv) {
+    case LightVector::kExact:
+      return "exact";
+    case LightVector::kInterpolated:
+      return "interpolated";
+    case LightVector::kRenormalized:
+      return "renormalized";
+  }
+  return "?";
+}
+
+std::optional<Method> parse_method(const std::string& name) {
+  for (Method m : {Method::kBlinn, Method::kPeercy, Method::kAngular}) {
+    if (to_string(m) == name) return m;
+  }
+  return std::nullopt;
+}
+
+std::optional<LightVector> parse_light_vector(const std::string& name) {
+  for (LightVector lv :
+       {LightVector::kExact, LightVector::kInterpolated, LightVector::kRenormalized}) {
+    if (to_string(lv) == name) return lv;
+  }
+  return std::nullopt;
+}
+
+}  // namespace bm::golden

@@ -1,0 +1,68 @@
+#include "bm/golden/scene.hpp"
+
+#include "bm/golden/error.hpp"
+
+namespace bm::golden {
+
+Scene make_scene(SceneKind kind, int image_width, int image_height) {
+  if (image_width < 1 || image_height < 1) throw InputError("image size must be at least 1x1");
+  Scene s;
+  s.kind = kind;
+  Camera& c = s.camera;
+  c.eye = {0.0, -6.0, 3.0};
+  c.target = {0.0, 0.0, 0.0};
+  c.up = {0.0, 0.0, 1.0};
+  c.fov_y_degrees = 35.0;
+  c.near_plane = 0.5;
+  c.far_plane = 50.0;
+  s.default_light = {-1.0, -1.0, 1.0};
+  switch (kind) {
+    case SceneKind::kFlat:
+      s.mesh = tessellate(plane_surface(image_width, image_height), 1, 1);
+      c.orthographic = true;
+      c.eye = {0.0, 0.0, 10.0};
+      c.up = {0.0, 1.0, 0.0};
+      c.half_height = 0.5 * image_height;
+      c.near_plane = 1.0;
+      c.far_plane = 20.0;
+      s.default_light = {-1.0, 1.0, 1.0};
+      break;
+    case SceneKind::kPlane:
+      s.mesh = tessellate(plane_surface(4.0, 4.0), 16, 16);
+      c.eye = {0.0, -5.0, 4.0};
+      c.fov_y_degrees = 45.0;
+      break;
+    case SceneKind::kSphere:
+      s.mesh = tessellate(sphere_surface(1.5), 96, 48);
+      break;
+    case SceneKind::kTorus:
+      s.mesh = tessellate(torus_surface(1.6, 0.7), 128, 64);
+      c.eye = {0.0, -5.5, 4.5};
+      c.fov_y_degrees = 40.0;
+      break;
+  }
+  return s;
+}
+
+std::string to_string(SceneKind kind) {
+  switch (kind) {
+    case SceneKind::kFlat:
+      return "flat";
+    case SceneKind::kPlane:
+      return "plane";
+    case SceneKind::kSphere:
+      return "sphere";
+    case SceneKind::kTorus:
+      return "torus";
+  }
+  return "?";
+}
+
+std::optional<SceneKind> parse_scene(const std::string& name) {
+  for (SceneKind k : {SceneKind::kFlat, SceneKind::kPlane, SceneKind::kSphere, SceneKind::kTorus}) {
+    if (to_string(k) == name) return k;
+  }
+  return std::nullopt;
+}
+
+}  // namespace bm::golden
