@@ -1,0 +1,23 @@
+#pragma once
+// Writing a rendered intensity image in the format its file name asks for.
+// PNG is 8-bit: intensities are mapped to round(255 I) and values outside
+// [0, 1] cannot be stored, so they are clipped and counted, and the caller
+// reports the count. PFM keeps the exact float values.
+#include <string>
+
+#include "bm/golden/grid.hpp"
+
+namespace bm::cli {
+
+enum class ImageFormat { kPng, kPfm };
+
+// By extension (.png or .pfm, case-insensitive); UsageError otherwise.
+ImageFormat image_format_of(const std::string& option, const std::string& path);
+
+// Returns the number of pixels clipped to fit the format (0 for PFM).
+long long write_intensity_image(const std::string& path, const golden::Image& image);
+
+// "dir/name.png" -> "dir/name-<tag>.png"
+std::string tagged_path(const std::string& path, const std::string& tag);
+
+}  // namespace bm::cli

@@ -1,0 +1,65 @@
+#include "bm/cli/app.hpp"
+
+#include <CLI/CLI.hpp>
+#include <ostream>
+#include <string>
+
+#include "bm/cli/image_io.hpp"
+#include "bm/cli/normal_map_command.hpp"
+#include "bm/cli/render_command.hpp"
+#include "bm/golden/error.hpp"
+
+namespace bm::cli {
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+// CLI11 messages may span lines; an error is one line.
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"bumpsim: a cycle-accurate model of a bump-mapping pixel pipeline"};
+  app.name("bumpsim");
+  app.require_subcommand(1);
+  RenderOptions render;
+  NormalMapOptions normal_map;
+  CLI::App* render_cmd = add_render_command(app, render);
+  CLI::App* normal_map_cmd = add_normal_map_command(app, normal_map);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    err << "bumpsim: error: " << one_line(e.what()) << " (see bumpsim --help)\n";
+    return kExitUsage;
+  }
+
+  try {
+    if (*render_cmd) run_render(render, out);
+    if (*normal_map_cmd) run_normal_map(normal_map, out);
+  } catch (const UsageError& e) {
+    err << "bumpsim: error: " << one_line(e.what()) << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    err << "bumpsim: error: " << one_line(e.what()) << "\n";
+    return kExitFailure;
+  }
+  return 0;
+}
+
+}  // namespace bm::cli

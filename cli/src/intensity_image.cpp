@@ -1,0 +1,56 @@
+#include "bm/cli/intensity_image.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "bm/cli/image_io.hpp"
+#include "bm/cli/option_values.hpp"
+
+namespace bm::cli {
+
+namespace {
+std::string lower_extension(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+}  // namespace
+
+ImageFormat image_format_of(const std::string& option, const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".png") return ImageFormat::kPng;
+  if (ext == ".pfm") return ImageFormat::kPfm;
+  throw UsageError(option + ": '" + path + "' must end in .png or .pfm");
+}
+
+long long write_intensity_image(const std::string& path, const golden::Image& image) {
+  if (image_format_of("--out", path) == ImageFormat::kPfm) {
+    write_pfm(path, image);
+    return 0;
+  }
+  Gray8Image gray(image.width, image.height);
+  long long clipped = 0;
+  for (std::size_t k = 0; k < image.data.size(); ++k) {
+    const double x = image.data[k];
+    if (x < 0.0 || x > 1.0) ++clipped;
+    gray.data[k] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(x, 0.0, 1.0)));
+  }
+  write_png(path, gray);
+  return clipped;
+}
+
+std::string tagged_path(const std::string& path, const std::string& tag) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) {
+    return path + "-" + tag;
+  }
+  return path.substr(0, dot) + "-" + tag + path.substr(dot);
+}
+
+}  // namespace bm::cli

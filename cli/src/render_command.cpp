@@ -1,0 +1,210 @@
+#include "bm/cli/render_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <ostream>
+#include <vector>
+
+#include "bm/cli/image_io.hpp"
+#include "bm/cli/intensity_image.hpp"
+#include "bm/golden/render.hpp"
+
+namespace bm::cli {
+
+namespace {
+
+constexpr golden::Method kAllMethods[] = {golden::Method::kBlinn, golden::Method::kPeercy,
+                                          golden::Method::kAngular};
+
+struct MethodRun {
+  golden::Method method;
+  std::string path;
+  golden::RenderResult result;
+  double milliseconds = 0.0;
+  long long clipped = 0;
+};
+
+golden::Light resolve_light(const RenderOptions& o, const golden::Scene& scene) {
+  if (!o.point_light.empty()) {
+    return golden::point_light(parse_vec3("--point-light", o.point_light));
+  }
+  const golden::Vec3 d = o.light.empty() ? scene.default_light : parse_vec3("--light", o.light);
+  if (golden::length(d) == 0.0) throw UsageError("--light: the direction has zero length");
+  return golden::directional_light(d);
+}
+
+Size resolve_image_size(const RenderOptions& o, golden::SceneKind kind, Size map_size) {
+  if (kind != golden::SceneKind::kFlat) {
+    return o.size.empty() ? Size{512, 512} : parse_size("--size", o.size, kMaxImageDimension);
+  }
+  // flat draws one pixel per texel.
+  if (!o.size.empty()) {
+    const Size s = parse_size("--size", o.size, kMaxImageDimension);
+    if (s.width != map_size.width || s.height != map_size.height) {
+      throw UsageError("--size " + o.size + " differs from the " + std::to_string(map_size.width) +
+                       "x" + std::to_string(map_size.height) +
+                       " bump map; the flat scene draws one pixel per texel");
+    }
+  }
+  return map_size;
+}
+
+// On `flat` a built-in map is generated at the image size (--size) unless
+// --map-size says otherwise.
+Size default_map_size(const RenderOptions& o, golden::SceneKind kind) {
+  if (kind == golden::SceneKind::kFlat && !o.size.empty() && o.bump.map_size.empty()) {
+    return parse_size("--size", o.size, kMaxImageDimension);
+  }
+  return {256, 256};
+}
+
+struct Difference {
+  double max = 0.0;
+  double mean = 0.0;
+};
+
+Difference difference(const golden::Image& a, const golden::Image& b) {
+  Difference d;
+  for (std::size_t k = 0; k < a.data.size(); ++k) {
+    const double e = std::fabs(a.data[k] - b.data[k]);
+    d.max = std::fmax(d.max, e);
+    d.mean += e;
+  }
+  d.mean /= static_cast<double>(a.data.size());
+  return d;
+}
+
+double mean_over_covered(const golden::RenderResult& r) {
+  double sum = 0.0;
+  long long n = 0;
+  for (std::size_t k = 0; k < r.image.data.size(); ++k) {
+    if (r.covered.data[k]) {
+      sum += r.image.data[k];
+      ++n;
+    }
+  }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+void print_summary(std::ostream& out, const std::vector<MethodRun>& runs,
+                   const golden::Image* blinn) {
+  out << std::left << std::setw(9) << "method" << std::setw(34) << "file" << std::right
+      << std::setw(10) << "fragments" << std::setw(10) << "mean I" << std::setw(14)
+      << "max|dI| blinn" << std::setw(15) << "mean|dI| blinn" << std::setw(10) << "ms" << "\n";
+  for (const MethodRun& r : runs) {
+    out << std::left << std::setw(9) << golden::to_string(r.method) << std::setw(34) << r.path
+        << std::right << std::setw(10) << r.result.shaded << std::fixed << std::setprecision(4)
+        << std::setw(10) << mean_over_covered(r.result);
+    if (blinn != nullptr) {
+      const Difference d = difference(r.result.image, *blinn);
+      out << std::scientific << std::setprecision(2) << std::setw(14) << d.max << std::setw(15)
+          << d.mean;
+    } else {
+      out << std::setw(14) << "-" << std::setw(15) << "-";
+    }
+    out << std::fixed << std::setprecision(1) << std::setw(10) << r.milliseconds << "\n";
+    out.unsetf(std::ios::floatfield);
+  }
+  for (const MethodRun& r : runs) {
+    if (r.clipped > 0) {
+      out << "note: " << r.path << ": " << r.clipped
+          << " pixels outside [0, 1] clipped to fit 8-bit PNG; write .pfm for exact values\n";
+    }
+  }
+}
+
+}  // namespace
+
+CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Render a scene with the golden float reference. --method all (the default) renders "
+      "every method and compares each with Blinn's.");
+  add_bump_source_options(*cmd, o.bump);
+  cmd->add_option("--scene", o.scene,
+                  "flat (one pixel per texel, frame = identity), plane, sphere or torus")
+      ->check(CLI::IsMember({"flat", "plane", "sphere", "torus"}))
+      ->capture_default_str();
+  cmd->add_option("--method", o.method, "blinn, peercy, angular or all")
+      ->check(CLI::IsMember({"blinn", "peercy", "angular", "all"}))
+      ->capture_default_str();
+  cmd->add_option("--light-vector", o.light_vector,
+                  "Peercy/angular light vector: exact (per-pixel frame), interpolated, "
+                  "renormalized")
+      ->check(CLI::IsMember({"exact", "interpolated", "renormalized"}))
+      ->capture_default_str();
+  auto* light = cmd->add_option("--light", o.light,
+                                "Direction towards a directional light, x,y,z (world; on flat "
+                                "+x right, +y up, +z to the viewer; default upper left)");
+  auto* point = cmd->add_option("--point-light", o.point_light, "Position of a point light, x,y,z");
+  light->excludes(point);
+  cmd->add_option("--ambient", o.ambient, "Ambient term in [0, 1]")->capture_default_str();
+  cmd->add_option("--specular", o.specular, "Specular weight in [0, 1]")->capture_default_str();
+  cmd->add_option("--shininess", o.shininess, "Specular exponent in [1, 1024]")
+      ->capture_default_str();
+  cmd->add_option("--size", o.size,
+                  "Image size WxH, at most 8192x8192 (default 512x512; on flat the map's size)");
+  cmd->add_option("--out", o.out,
+                  "Output .png (8-bit) or .pfm (float); with --method all, -<method> is added "
+                  "to the name")
+      ->capture_default_str();
+  return cmd;
+}
+
+void run_render(const RenderOptions& o, std::ostream& out) {
+  // Everything that can be checked before the work starts is checked first.
+  const golden::SceneKind kind = *golden::parse_scene(o.scene);
+  image_format_of("--out", o.out);
+  golden::RenderSettings s;
+  s.light_vector = *golden::parse_light_vector(o.light_vector);
+  s.material.ambient = require_range("--ambient", parse_number("--ambient", o.ambient), 0, 1);
+  s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
+  s.material.shininess =
+      require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
+  if (!o.size.empty()) parse_size("--size", o.size, kMaxImageDimension);
+
+  const BumpSource bump = load_bump_source(o.bump, default_map_size(o, kind));
+  const Size image = resolve_image_size(o, kind, {bump.gradients.width, bump.gradients.height});
+  s.width = image.width;
+  s.height = image.height;
+  const golden::Scene scene = golden::make_scene(kind, image.width, image.height);
+  s.light = resolve_light(o, scene);
+  const golden::BumpTexture texture = golden::make_bump_texture(bump.gradients, bump.edge);
+
+  std::vector<MethodRun> runs;
+  for (golden::Method m : kAllMethods) {
+    if (o.method != "all" && o.method != golden::to_string(m)) continue;
+    MethodRun run{m, o.method == "all" ? tagged_path(o.out, golden::to_string(m)) : o.out, {}};
+    s.method = m;
+    const auto start = std::chrono::steady_clock::now();
+    run.result = golden::render(scene, texture, s);
+    run.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    runs.push_back(std::move(run));
+  }
+  // All images or none: a failure on a later file removes the earlier ones.
+  std::vector<std::string> written;
+  try {
+    for (MethodRun& r : runs) {
+      r.clipped = write_intensity_image(r.path, r.result.image);
+      written.push_back(r.path);
+    }
+  } catch (...) {
+    for (const std::string& path : written) std::remove(path.c_str());
+    throw;
+  }
+
+  const golden::Light& l = s.light;
+  out << "bumpsim render: scene " << o.scene << " " << image.width << "x" << image.height
+      << ", bump " << bump.description << ", "
+      << (l.kind == golden::LightKind::kPoint ? "point light at (" : "light towards (") << l.v.x
+      << ", " << l.v.y << ", " << l.v.z << "), light vector " << o.light_vector << "\n";
+  const golden::Image* blinn =
+      runs.front().method == golden::Method::kBlinn ? &runs.front().result.image : nullptr;
+  print_summary(out, runs, blinn);
+}
+
+}  // namespace bm::cli

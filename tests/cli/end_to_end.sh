@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# End-to-end checks of the bumpsim executable: every bad input gets a one-line
+# error naming the problem, a non-zero exit status, and leaves no output file.
+# Usage: BUMPSIM=path/to/bumpsim bash end_to_end.sh
+set -uo pipefail
+: "${BUMPSIM:?set BUMPSIM to the bumpsim executable}"
+
+data=$(cd "$(dirname "$0")/../data" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+in="$work/in"
+out="$work/out"
+mkdir -p "$in" "$out"
+failures=0
+checks=0
+
+fail() {
+  echo "FAIL: $*" >&2
+  failures=$((failures + 1))
+}
+
+# expect_error <name> <expected exit> <text the message must contain> -- args...
+expect_error() {
+  local name=$1 want_status=$2 want_text=$3
+  shift 4
+  checks=$((checks + 1))
+  rm -rf "$out" && mkdir -p "$out"
+  local status=0
+  "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" || status=$?
+  local lines
+  lines=$(wc -l <"$work/stderr")
+  if [[ $status -ne $want_status ]]; then
+    fail "$name: exit status $status, expected $want_status ($(cat "$work/stderr"))"
+  elif [[ $lines -ne 1 ]]; then
+    fail "$name: expected a one-line error, got $lines lines: $(cat "$work/stderr")"
+  elif ! grep -q '^bumpsim: error: ' "$work/stderr"; then
+    fail "$name: message lacks the 'bumpsim: error:' prefix: $(cat "$work/stderr")"
+  elif ! grep -qF -- "$want_text" "$work/stderr"; then
+    fail "$name: message does not mention '$want_text': $(cat "$work/stderr")"
+  elif [[ -n $(ls -A "$out") ]]; then
+    fail "$name: left output behind: $(ls -A "$out")"
+  fi
+}
+
+expect_ok() {
+  local name=$1
+  shift
+  checks=$((checks + 1))
+  if ! "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr"; then
+    fail "$name: failed: $(cat "$work/stderr")"
+    return 1
+  fi
+}
+
+# --- fixtures, made with bumpsim itself and printf ---------------------------
+expect_ok "gray png" render --scene flat --bump ripples --size 32x32 --method blinn \
+  --out "$in/gray.png"
+expect_ok "normal map" normal-map --bump bricks --map-size 32x32 --out "$in/normal.png"
+printf 'P2\n4 2\n10\n0 1 2 3\n4 5 6 10\n' >"$in/ok.pgm"
+head -c 60 "$in/gray.png" >"$in/truncated.png"
+{ head -c 33 "$in/gray.png"; head -c 400 /dev/urandom; } >"$in/corrupt.png"
+printf 'GIF89a not an image' >"$in/text.gif"
+: >"$in/empty.png"
+printf 'P5\n10000 10\n255\n' >"$in/huge.pgm"
+printf 'P5\n4 4\n255\nabc' >"$in/short.pgm"
+printf 'P2\n2 1\n255\n0 300\n' >"$in/over.pgm"
+printf 'P2\nfour 2\n255\n' >"$in/badheader.pgm"
+printf 'P2\n0 4\n255\n' >"$in/zero.pgm"
+
+r=(render --scene flat --method all --out "$out/r.png")
+
+# --- usage ------------------------------------------------------------------
+expect_error "no subcommand" 2 "subcommand" --
+expect_error "unknown option" 2 "--frobnicate" -- render --frobnicate
+expect_error "unknown scene" 2 "cube" -- render --scene cube --out "$out/r.png"
+expect_error "unknown method" 2 "phong" -- render --method phong --out "$out/r.png"
+expect_error "unknown filter" 2 "laplace" -- render --filter laplace --out "$out/r.png"
+expect_error "two bump sources" 2 "excludes" -- render --bump noise --height-map "$in/ok.pgm" --out "$out/r.png"
+
+# --- numbers ----------------------------------------------------------------
+expect_error "non-numeric scale" 2 "'abc' is not a number" -- "${r[@]}" --bump-scale abc
+expect_error "scale out of range" 2 "--bump-scale" -- "${r[@]}" --bump-scale 1e6
+expect_error "nan shininess" 2 "'nan' is not a finite number" -- "${r[@]}" --shininess nan
+expect_error "inf ambient" 2 "--ambient" -- "${r[@]}" --ambient inf
+expect_error "ambient out of range" 2 "--ambient: 2 is outside [0, 1]" -- "${r[@]}" --ambient 2
+expect_error "negative specular" 2 "--specular" -- "${r[@]}" --specular -0.5
+expect_error "shininess below 1" 2 "--shininess" -- "${r[@]}" --shininess 0.5
+expect_error "two-component light" 2 "expected three numbers" -- "${r[@]}" --light 1,2
+expect_error "zero light" 2 "zero length" -- "${r[@]}" --light 0,0,0
+expect_error "nan light" 2 "--light" -- "${r[@]}" --light nan,0,1
+expect_error "inf point light" 2 "--point-light" -- "${r[@]}" --point-light 1,inf,1
+expect_error "light and point light" 2 "excludes" -- "${r[@]}" --light 0,0,1 --point-light 0,0,5
+expect_error "size syntax" 2 "expected a size WxH" -- render --size 512 --out "$out/r.png"
+expect_error "zero size" 2 "outside 1x1" -- render --size 0x10 --out "$out/r.png"
+expect_error "size beyond limit" 2 "8192x8192" -- render --size 9000x100 --out "$out/r.png"
+expect_error "flat size mismatch" 2 "one pixel per texel" -- render --scene flat --height-map "$in/ok.pgm" --size 8x8 --out "$out/r.png"
+expect_error "map size with file" 2 "--map-size" -- render --height-map "$in/ok.pgm" --map-size 8x8 --out "$out/r.png"
+expect_error "output format" 2 "must end in .png or .pfm" -- render --out "$out/r.jpg"
+
+# --- files ------------------------------------------------------------------
+expect_error "missing file" 1 "'$in/nope.png': cannot open" -- "${r[@]}" --height-map "$in/nope.png"
+expect_error "empty file" 1 "'$in/empty.png'" -- "${r[@]}" --height-map "$in/empty.png"
+expect_error "unsupported format" 1 "not a PNG" -- "${r[@]}" --height-map "$in/text.gif"
+expect_error "truncated png" 1 "'$in/truncated.png'" -- "${r[@]}" --height-map "$in/truncated.png"
+expect_error "corrupt png" 1 "'$in/corrupt.png'" -- "${r[@]}" --height-map "$in/corrupt.png"
+expect_error "rgb as height map" 1 "grayscale" -- "${r[@]}" --height-map "$in/normal.png"
+expect_error "gray as normal map" 1 "'$in/gray.png'" -- "${r[@]}" --normal-map "$in/gray.png"
+expect_error "huge pgm" 1 "8192x8192" -- "${r[@]}" --height-map "$in/huge.pgm"
+expect_error "short pgm" 1 "truncated" -- "${r[@]}" --height-map "$in/short.pgm"
+expect_error "pgm sample over maxval" 1 "maxval" -- "${r[@]}" --height-map "$in/over.pgm"
+expect_error "pgm bad header" 1 "'$in/badheader.pgm'" -- "${r[@]}" --height-map "$in/badheader.pgm"
+expect_error "pgm zero width" 1 "'$in/zero.pgm'" -- "${r[@]}" --height-map "$in/zero.pgm"
+expect_error "back-facing normal" 1 "points into the surface" -- "${r[@]}" --normal-map "$data/backfacing_normal_map.png"
+expect_error "missing output dir" 1 "cannot write" -- render --scene flat --bump noise --size 16x16 --out "$out/no/such/dir/r.png"
+
+# --- successful runs write whole files --------------------------------------
+rm -rf "$out" && mkdir -p "$out"
+if expect_ok "pgm on flat" render --scene flat --height-map "$in/ok.pgm" --method all --out "$out/r.pfm"; then
+  for m in blinn peercy angular; do
+    [[ -f $out/r-$m.pfm ]] || fail "pgm on flat: missing r-$m.pfm"
+  done
+  header=$(head -c 12 "$out/r-blinn.pfm" | tr '\n' ' ')
+  [[ $header == "Pf 4 2 -1.0 " ]] || fail "pfm header is '$header'"
+  size=$(stat -c %s "$out/r-blinn.pfm")
+  [[ $size -eq $((12 + 4 * 2 * 4)) ]] || fail "pfm size $size"
+  grep -q "peercy" "$work/stdout" || fail "summary lacks the peercy row"
+  [[ -z $(find "$out" -name '*.tmp.*') ]] || fail "temporary files left behind"
+fi
+expect_ok "normal map on sphere" render --scene sphere --normal-map "$in/normal.png" --size 64x64 \
+  --method angular --out "$out/n.png"
+[[ -f $out/n.png ]] || fail "normal map render wrote no file"
+expect_ok "help" render --help
+grep -q -- "--light-vector" "$work/stdout" || fail "render --help does not list --light-vector"
+
+echo "end_to_end: $checks checks, $failures failures"
+[[ $failures -eq 0 ]]
