@@ -74,9 +74,11 @@ Fixed edge(const ScreenVertex& a, const ScreenVertex& b, Fixed px, Fixed py) {
 //                left: dy == 0, dx < 0 in y-down units), or
 //   a left edge: not horizontal with the interior to its right (it runs
 //                down the image: dy > 0 in y-down units).
-// This equals sampling at (x + e, y + e^2) for an infinitesimal e > 0, so the
-// two triangles sharing an edge, which run it in opposite directions, never
-// both take and never both miss a sample on it, vertices included.
+// This equals sampling a hair right of and a hair below the centre, at
+// (x + e, y + e^2) in y-down units for an infinitesimal e > 0. Such a point
+// lies on no edge, so the two triangles sharing an edge, which run it in
+// opposite directions, never both take and never both miss a sample on it,
+// and the triangles meeting at a vertex on a sample take it exactly once.
 bool top_left(const ScreenVertex& a, const ScreenVertex& b) {
   const Fixed dx = b.x - a.x, dy = b.y - a.y;
   return dy > 0 || (dy == 0 && dx < 0);
@@ -84,9 +86,12 @@ bool top_left(const ScreenVertex& a, const ScreenVertex& b) {
 
 bool covers(Fixed e, bool is_top_left) { return e > 0 || (e == 0 && is_top_left); }
 
-// Smallest pixel index whose centre k * kOne + kHalf is >= s, and largest
-// whose centre is <= s; floor division that is correct for negative s too.
+// Integer division truncates towards zero; the bounding box of a triangle
+// left of or above the viewport needs the floor.
 Fixed floor_div(Fixed a, Fixed b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// Pixel indices of the first centre (k * kOne + kHalf) at or after s and of
+// the last at or before s, clamped to the viewport (an empty range if none).
 int first_centre_at_or_after(Fixed s, int size) {
   const Fixed k = -floor_div(-(s - kHalf), kOne);
   return static_cast<int>(std::clamp<Fixed>(k, 0, size));
@@ -101,7 +106,7 @@ int last_centre_at_or_before(Fixed s, int size) {
 struct Setup {
   std::array<ScreenVertex, 3> s;
   std::array<int, 3> order;
-  Fixed area;  // twice the area in sub-pixel units squared, > 0
+  Fixed area;                    // twice the area in sub-pixel units squared, > 0
   std::array<bool, 3> top_left;  // of the edge opposite each vertex
 };
 
@@ -158,10 +163,7 @@ bool culled(CullMode cull, bool front) {
 }
 
 // False, with the reason counted, for a triangle that cannot cover anything.
-bool set_up(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
-            RasterStats& stats, Setup& t) {
-  t.order = {0, 1, 2};
-  for (int i = 0; i < 3; ++i) t.s[i] = to_screen(v[i], width, height);
+bool set_up(CullMode cull, RasterStats& stats, Setup& t) {
   const Fixed signed_area = edge(t.s[1], t.s[2], t.s[0].x, t.s[0].y);
   if (signed_area == 0) {
     ++stats.degenerate;
@@ -186,9 +188,11 @@ bool set_up(const std::array<ClipVertex, 3>& v, int width, int height, CullMode 
 void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
                         RasterStats& stats, const std::function<void(const Fragment&)>& emit) {
   validate_inputs(v, width, height);
-  ++stats.triangles_in;
   Setup t;
-  if (set_up(v, width, height, cull, stats, t)) scan(t, width, height, stats, emit);
+  t.order = {0, 1, 2};
+  for (int i = 0; i < 3; ++i) t.s[i] = to_screen(v[i], width, height);
+  ++stats.triangles_in;  // only now: a rejected triangle leaves the stats alone
+  if (set_up(cull, stats, t)) scan(t, width, height, stats, emit);
 }
 
 DepthBuffer::DepthBuffer(int width, int height) {

@@ -14,8 +14,8 @@ namespace bm::golden {
 inline constexpr int kSubpixelBits = 8;
 
 struct Fragment {
-  int x = 0;  // pixel column, 0 at the left
-  int y = 0;  // pixel row, 0 at the top
+  int x = 0;           // pixel column, 0 at the left
+  int y = 0;           // pixel row, 0 at the top
   double depth = 0.0;  // z_ndc, interpolated linearly in screen space
   // Perspective-correct barycentrics of the triangle's vertices, in input
   // order; they sum to 1.
