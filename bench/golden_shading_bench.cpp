@@ -13,9 +13,8 @@ using namespace bm::golden;
 void run(benchmark::State& state, SceneKind kind, Method method, LightVector lv) {
   const int size = 256;
   const Scene scene = make_scene(kind, size, size);
-  const BumpTexture bump =
-      make_bump_texture(gradients(bricks(size, size), Filter::kCentral, Edge::kWrap, 4.0),
-                        Edge::kWrap);
+  const BumpTexture bump = make_bump_texture(
+      gradients(bricks(size, size), Filter::kCentral, Edge::kWrap, 4.0), Edge::kWrap);
   RenderSettings s;
   s.method = method;
   s.light_vector = lv;
@@ -40,8 +39,9 @@ void register_all() {
         if (m == Method::kBlinn && lv != LightVector::kExact) continue;  // Blinn is always exact
         const std::string name = "GoldenShading/" + to_string(kind) + "/" + to_string(m) +
                                  (m == Method::kBlinn ? "" : "/" + to_string(lv));
-        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) { run(st, kind, m, lv); })
-            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+          run(st, kind, m, lv);
+        })->Unit(benchmark::kMillisecond);
       }
     }
   }

@@ -93,7 +93,8 @@ void print_summary(std::ostream& out, const std::vector<MethodRun>& runs,
                    const golden::Image* blinn) {
   out << std::left << std::setw(9) << "method" << std::setw(34) << "file" << std::right
       << std::setw(10) << "fragments" << std::setw(10) << "mean I" << std::setw(14)
-      << "max|dI| blinn" << std::setw(15) << "mean|dI| blinn" << std::setw(10) << "ms" << "\n";
+      << "max|dI| blinn" << std::setw(15) << "mean|dI| blinn" << std::setw(10) << "ms"
+      << "\n";
   for (const MethodRun& r : runs) {
     out << std::left << std::setw(9) << golden::to_string(r.method) << std::setw(34) << r.path
         << std::right << std::setw(10) << r.result.shaded << std::fixed << std::setprecision(4)

@@ -4,9 +4,7 @@
 
 namespace bm::golden {
 
-Angles to_angles(Vec3 v) {
-  return {std::atan2(std::hypot(v.x, v.y), v.z), std::atan2(v.y, v.x)};
-}
+Angles to_angles(Vec3 v) { return {std::atan2(std::hypot(v.x, v.y), v.z), std::atan2(v.y, v.x)}; }
 
 Vec3 from_angles(Angles a) {
   const double s = std::sin(a.theta);

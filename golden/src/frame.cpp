@@ -27,9 +27,13 @@ Vec3 multiply(const Mat3& m, Vec3 v) {
           m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
 }
 
-Vec3 to_frame(const Frame& f, Vec3 world) { return {dot(f.t, world), dot(f.b, world), dot(f.n, world)}; }
+Vec3 to_frame(const Frame& f, Vec3 world) {
+  return {dot(f.t, world), dot(f.b, world), dot(f.n, world)};
+}
 
-Vec3 from_frame(const Frame& f, Vec3 local) { return local.x * f.t + local.y * f.b + local.z * f.n; }
+Vec3 from_frame(const Frame& f, Vec3 local) {
+  return local.x * f.t + local.y * f.b + local.z * f.n;
+}
 
 TriangleTangents triangle_tangents(const std::array<Vec3, 3>& p, const std::array<Vec2, 3>& uv) {
   const Vec3 e1 = p[1] - p[0];

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 
 namespace bm::golden {
@@ -73,34 +74,17 @@ GradientMap gradients(const HeightMap& h, Filter filter, Edge edge, double bump_
   return g;
 }
 
-std::string to_string(Filter f) {
-  switch (f) {
-    case Filter::kForward:
-      return "forward";
-    case Filter::kCentral:
-      return "central";
-    case Filter::kPrewitt:
-      return "prewitt";
-    case Filter::kSobel:
-      return "sobel";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<Filter, 4> kFilterNames{{{Filter::kForward, "forward"},
+                                             {Filter::kCentral, "central"},
+                                             {Filter::kPrewitt, "prewitt"},
+                                             {Filter::kSobel, "sobel"}}};
+constexpr NameTable<Edge, 2> kEdgeNames{{{Edge::kClamp, "clamp"}, {Edge::kWrap, "wrap"}}};
+}  // namespace
 
-std::string to_string(Edge e) { return e == Edge::kClamp ? "clamp" : "wrap"; }
-
-std::optional<Filter> parse_filter(const std::string& name) {
-  for (Filter f : {Filter::kForward, Filter::kCentral, Filter::kPrewitt, Filter::kSobel}) {
-    if (to_string(f) == name) return f;
-  }
-  return std::nullopt;
-}
-
-std::optional<Edge> parse_edge(const std::string& name) {
-  for (Edge e : {Edge::kClamp, Edge::kWrap}) {
-    if (to_string(e) == name) return e;
-  }
-  return std::nullopt;
-}
+std::string to_string(Filter f) { return name_of(kFilterNames, f); }
+std::string to_string(Edge e) { return name_of(kEdgeNames, e); }
+std::optional<Filter> parse_filter(const std::string& name) { return value_of(kFilterNames, name); }
+std::optional<Edge> parse_edge(const std::string& name) { return value_of(kEdgeNames, name); }
 
 }  // namespace bm::golden

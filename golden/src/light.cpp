@@ -47,8 +47,8 @@ Vec3 half_vector(Vec3 l, Vec3 e) {
 
 double shade(double n_dot_l, double n_dot_h, const Material& m) {
   const double diffuse = std::fmax(0.0, n_dot_l);
-  const double spec = m.specular > 0.0 ? m.specular * std::pow(std::fmax(0.0, n_dot_h), m.shininess)
-                                       : 0.0;
+  const double spec =
+      m.specular > 0.0 ? m.specular * std::pow(std::fmax(0.0, n_dot_h), m.shininess) : 0.0;
   return m.ambient + diffuse + spec;
 }
 

@@ -36,8 +36,7 @@ std::uint32_t hash(std::uint32_t x, std::uint32_t y, std::uint32_t seed) {
 double lattice(int x, int y, int period, std::uint32_t seed) {
   const int xm = ((x % period) + period) % period;
   const int ym = ((y % period) + period) % period;
-  return hash(static_cast<std::uint32_t>(xm), static_cast<std::uint32_t>(ym), seed) /
-         4294967295.0;
+  return hash(static_cast<std::uint32_t>(xm), static_cast<std::uint32_t>(ym), seed) / 4294967295.0;
 }
 
 double smooth(double t) { return t * t * (3.0 - 2.0 * t); }

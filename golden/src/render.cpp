@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/golden/frame.hpp"
 #include "bm/golden/perturb.hpp"
@@ -58,8 +59,8 @@ class FragmentShader {
   double shade_blinn(const std::array<const MeshVertex*, 3>& v, const std::array<double, 3>& w,
                      Vec2 uv, Gradient per_texel) const {
     const SurfacePoint sp = evaluate(scene_.mesh.surface, uv.x, uv.y);
-    const Gradient g = parameter_gradient(per_texel, bump_.gradients.width,
-                                          bump_.gradients.height, texel_size_);
+    const Gradient g =
+        parameter_gradient(per_texel, bump_.gradients.width, bump_.gradients.height, texel_size_);
     Vec3 n;
     // At a sphere pole P_u vanishes and eq. 1 is undefined; the pole is a
     // single point, where the geometric normal stands in.
@@ -73,9 +74,8 @@ class FragmentShader {
     return shade(dot(n, l), dot(n, h), s_.material);
   }
 
-  void tangent_light(const std::array<const VertexSetup*, 3>& setup,
-                     const std::array<double, 3>& w, Vec2 uv, Vec3& l, Vec3& h,
-                     double& light_length) const {
+  void tangent_light(const std::array<const VertexSetup*, 3>& setup, const std::array<double, 3>& w,
+                     Vec2 uv, Vec3& l, Vec3& h, double& light_length) const {
     if (s_.light_vector == LightVector::kExact) {
       const SurfacePoint sp = evaluate(scene_.mesh.surface, uv.x, uv.y);
       if (length(sp.n) >= tol::kZeroLength && length(sp.pu) >= tol::kZeroLength) {
@@ -124,7 +124,8 @@ BumpTexture make_bump_texture(GradientMap gradients, Edge edge) {
   BumpTexture t;
   t.normals = normal_map_from_gradients(gradients);
   t.angles = Grid<Angles>(gradients.width, gradients.height);
-  for (std::size_t k = 0; k < t.normals.data.size(); ++k) t.angles.data[k] = to_angles(t.normals.data[k]);
+  for (std::size_t k = 0; k < t.normals.data.size(); ++k)
+    t.angles.data[k] = to_angles(t.normals.data[k]);
   t.gradients = std::move(gradients);
   t.edge = edge;
   return t;
@@ -156,12 +157,11 @@ RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSet
   r.covered = Grid<std::uint8_t>(s.width, s.height, 0);
   DepthBuffer depth(s.width, s.height);
   for (const auto& tri : scene.mesh.triangles) {
-    const std::array<const MeshVertex*, 3> v{&scene.mesh.vertices[tri[0]],
-                                             &scene.mesh.vertices[tri[1]],
-                                             &scene.mesh.vertices[tri[2]]};
+    const std::array<const MeshVertex*, 3> v{
+        &scene.mesh.vertices[tri[0]], &scene.mesh.vertices[tri[1]], &scene.mesh.vertices[tri[2]]};
     const std::array<const VertexSetup*, 3> vs{&setup[tri[0]], &setup[tri[1]], &setup[tri[2]]};
-    rasterize_triangle({vs[0]->clip, vs[1]->clip, vs[2]->clip}, s.width, s.height,
-                       CullMode::kBack, r.raster, [&](const Fragment& f) {
+    rasterize_triangle({vs[0]->clip, vs[1]->clip, vs[2]->clip}, s.width, s.height, CullMode::kBack,
+                       r.raster, [&](const Fragment& f) {
                          if (!depth.test_and_set(f.x, f.y, f.depth)) return;
                          double light_length = 1.0;
                          r.image.at(f.x, f.y) = shader.shade_fragment(v, vs, f, light_length);
@@ -173,43 +173,20 @@ RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSet
   return r;
 }
 
-std::string to_string(Method m) {
-  switch (m) {
-    case Method::kBlinn:
-      return "blinn";
-    case Method::kPeercy:
-      return "peercy";
-    case Method::kAngular:
-      return "angular";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<Method, 3> kMethodNames{
+    {{Method::kBlinn, "blinn"}, {Method::kPeercy, "peercy"}, {Method::kAngular, "angular"}}};
+constexpr NameTable<LightVector, 3> kLightVectorNames{
+    {{LightVector::kExact, "exact"},
+     {LightVector::kInterpolated, "interpolated"},
+     {LightVector::kRenormalized, "renormalized"}}};
+}  // namespace
 
-std::string to_string(LightVector lv) {
-  switch (lv) {
-    case LightVector::kExact:
-      return "exact";
-    case LightVector::kInterpolated:
-      return "interpolated";
-    case LightVector::kRenormalized:
-      return "renormalized";
-  }
-  return "?";
-}
-
-std::optional<Method> parse_method(const std::string& name) {
-  for (Method m : {Method::kBlinn, Method::kPeercy, Method::kAngular}) {
-    if (to_string(m) == name) return m;
-  }
-  return std::nullopt;
-}
-
+std::string to_string(Method m) { return name_of(kMethodNames, m); }
+std::string to_string(LightVector lv) { return name_of(kLightVectorNames, lv); }
+std::optional<Method> parse_method(const std::string& name) { return value_of(kMethodNames, name); }
 std::optional<LightVector> parse_light_vector(const std::string& name) {
-  for (LightVector lv :
-       {LightVector::kExact, LightVector::kInterpolated, LightVector::kRenormalized}) {
-    if (to_string(lv) == name) return lv;
-  }
-  return std::nullopt;
+  return value_of(kLightVectorNames, name);
 }
 
 }  // namespace bm::golden

@@ -1,5 +1,6 @@
 #include "bm/golden/scene.hpp"
 
+#include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 
 namespace bm::golden {
@@ -44,25 +45,16 @@ Scene make_scene(SceneKind kind, int image_width, int image_height) {
   return s;
 }
 
-std::string to_string(SceneKind kind) {
-  switch (kind) {
-    case SceneKind::kFlat:
-      return "flat";
-    case SceneKind::kPlane:
-      return "plane";
-    case SceneKind::kSphere:
-      return "sphere";
-    case SceneKind::kTorus:
-      return "torus";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<SceneKind, 4> kSceneNames{{{SceneKind::kFlat, "flat"},
+                                               {SceneKind::kPlane, "plane"},
+                                               {SceneKind::kSphere, "sphere"},
+                                               {SceneKind::kTorus, "torus"}}};
+}  // namespace
 
+std::string to_string(SceneKind kind) { return name_of(kSceneNames, kind); }
 std::optional<SceneKind> parse_scene(const std::string& name) {
-  for (SceneKind k : {SceneKind::kFlat, SceneKind::kPlane, SceneKind::kSphere, SceneKind::kTorus}) {
-    if (to_string(k) == name) return k;
-  }
-  return std::nullopt;
+  return value_of(kSceneNames, name);
 }
 
 }  // namespace bm::golden

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 
 namespace bm::golden {
@@ -45,8 +46,8 @@ SurfacePoint evaluate(const Surface& s, double u, double v) {
       r.pv = {0.0, s.b, 0.0};
       break;
     case SurfaceKind::kSphere: {
-      const double phi = 2.0 * kPi * u;          // longitude
-      const double theta = kPi * (v - 0.5);      // latitude
+      const double phi = 2.0 * kPi * u;      // longitude
+      const double theta = kPi * (v - 0.5);  // latitude
       const double cp = std::cos(phi), sp = std::sin(phi);
       const double ct = std::cos(theta), st = std::sin(theta);
       r.p = s.a * Vec3{ct * cp, ct * sp, st};
@@ -85,16 +86,12 @@ double surface_area(const Surface& s) {
 bool wraps_u(const Surface& s) { return s.kind != SurfaceKind::kPlane; }
 bool wraps_v(const Surface& s) { return s.kind == SurfaceKind::kTorus; }
 
-std::string to_string(SurfaceKind kind) {
-  switch (kind) {
-    case SurfaceKind::kPlane:
-      return "plane";
-    case SurfaceKind::kSphere:
-      return "sphere";
-    case SurfaceKind::kTorus:
-      return "torus";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<SurfaceKind, 3> kSurfaceNames{{{SurfaceKind::kPlane, "plane"},
+                                                   {SurfaceKind::kSphere, "sphere"},
+                                                   {SurfaceKind::kTorus, "torus"}}};
+}  // namespace
+
+std::string to_string(SurfaceKind kind) { return name_of(kSurfaceNames, kind); }
 
 }  // namespace bm::golden

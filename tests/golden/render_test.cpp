@@ -27,8 +27,8 @@ RenderSettings flat_settings(int w, int h, Method m) {
 
 RenderResult render_flat(const HeightMap& h, double scale, const RenderSettings& s) {
   const Scene scene = make_scene(SceneKind::kFlat, h.width, h.height);
-  const BumpTexture bump = make_bump_texture(gradients(h, Filter::kCentral, Edge::kWrap, scale),
-                                             Edge::kWrap);
+  const BumpTexture bump =
+      make_bump_texture(gradients(h, Filter::kCentral, Edge::kWrap, scale), Edge::kWrap);
   return render(scene, bump, s);
 }
 
@@ -80,9 +80,8 @@ TEST(Render, ConstantHeightGivesLambertOnFlat) {
 TEST(Render, ConstantHeightGivesLambertOnTheSphere) {
   const int w = 96, h = 96;
   const Scene scene = make_scene(SceneKind::kSphere, w, h);
-  const BumpTexture bump =
-      make_bump_texture(gradients(HeightMap(64, 32, 0.2), Filter::kSobel, Edge::kWrap, 4.0),
-                        Edge::kWrap);
+  const BumpTexture bump = make_bump_texture(
+      gradients(HeightMap(64, 32, 0.2), Filter::kSobel, Edge::kWrap, 4.0), Edge::kWrap);
   const Vec3 l = normalize(Vec3{-1, -1, 1});
   const ViewBasis vb = view_basis(scene.camera);
   const double half = std::tan(0.5 * scene.camera.fov_y_degrees * kPi / 180.0);

@@ -2,6 +2,7 @@
 // SystemC elaborates once per process, so the whole check is one test and
 // sc_main hands control to GoogleTest.
 #include <gtest/gtest.h>
+
 #include <systemc>
 
 #include "Vbm_smoke_counter.h"

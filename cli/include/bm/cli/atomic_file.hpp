@@ -10,6 +10,7 @@ namespace bm::cli {
 // Calls write(temp_path) and renames temp_path to path on success. If write
 // throws, or the rename fails, the temporary is removed and the error
 // propagates (a std::runtime_error naming the file).
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write);
 
 }  // namespace bm::cli

@@ -15,7 +15,9 @@ struct Grid {
 
   Grid() = default;
   Grid(int w, int h, T fill = T{})
-      : width(w), height(h), data(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
+      : width(w),
+        height(h),
+        data(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
 
   T& at(int i, int j) { return data[index(i, j)]; }
   const T& at(int i, int j) const { return data[index(i, j)]; }

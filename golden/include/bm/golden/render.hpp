@@ -48,7 +48,7 @@ struct RenderSettings {
 };
 
 struct RenderResult {
-  Image image;           // intensities, unclamped; 0 where nothing is drawn
+  Image image;                 // intensities, unclamped; 0 where nothing is drawn
   Grid<std::uint8_t> covered;  // 1 where a fragment was drawn
   RasterStats raster;
   long long shaded = 0;  // fragments shaded (depth-test survivors at their time)
