@@ -5,6 +5,7 @@
 
 #include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
+#include "bm/golden/fragment_stream.hpp"
 #include "bm/golden/frame.hpp"
 #include "bm/golden/perturb.hpp"
 #include "bm/golden/surface.hpp"
@@ -14,11 +15,11 @@ namespace bm::golden {
 
 namespace {
 
-// What the host hands the light unit for one vertex.
+// The light unit's per-vertex result: l and h rotated into the vertex's
+// frame (rows of M).
 struct VertexSetup {
-  ClipVertex clip;
-  Vec3 l_tangent;  // l rotated into the vertex frame (rows of M)
-  Vec3 h_tangent;  // h likewise
+  Vec3 l_tangent;
+  Vec3 h_tangent;
 };
 
 class FragmentShader {
@@ -104,15 +105,10 @@ class FragmentShader {
   double texel_size_ = 1.0;
 };
 
-std::vector<VertexSetup> setup_vertices(const Scene& scene, const RenderSettings& s) {
-  const std::vector<Frame> frames = vertex_frames(scene.mesh);
-  const double aspect = static_cast<double>(s.width) / s.height;
-  std::vector<VertexSetup> out(scene.mesh.vertices.size());
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    const Vec3 p = scene.mesh.vertices[k].p;
-    const Vec3 l = light_direction(s.light, p);
-    const Vec3 h = half_vector(l, direction_to_eye(scene.camera, p));
-    out[k] = {project(scene.camera, aspect, p), to_frame(frames[k], l), to_frame(frames[k], h)};
+std::vector<VertexSetup> rotate_into_frames(const std::vector<VertexInput>& in) {
+  std::vector<VertexSetup> out(in.size());
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    out[k] = {to_frame(in[k].frame, in[k].l), to_frame(in[k].frame, in[k].h)};
   }
   return out;
 }
@@ -148,28 +144,27 @@ void texel_of(Vec2 uv, int width, int height, Edge edge, int& i, int& j) {
 RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSettings& s) {
   if (s.width < 1 || s.height < 1) throw InputError("image size must be at least 1x1");
   validate(s.material);
-  validate(scene.camera);
-  const std::vector<VertexSetup> setup = setup_vertices(scene, s);
+  const std::vector<VertexInput> inputs = vertex_inputs(scene, s.light, s.width, s.height);
+  const std::vector<VertexSetup> setup = rotate_into_frames(inputs);
   const FragmentShader shader(scene, bump, s);
 
   RenderResult r;
   r.image = Image(s.width, s.height, 0.0);
   r.covered = Grid<std::uint8_t>(s.width, s.height, 0);
-  DepthBuffer depth(s.width, s.height);
-  for (const auto& tri : scene.mesh.triangles) {
-    const std::array<const MeshVertex*, 3> v{
-        &scene.mesh.vertices[tri[0]], &scene.mesh.vertices[tri[1]], &scene.mesh.vertices[tri[2]]};
-    const std::array<const VertexSetup*, 3> vs{&setup[tri[0]], &setup[tri[1]], &setup[tri[2]]};
-    rasterize_triangle({vs[0]->clip, vs[1]->clip, vs[2]->clip}, s.width, s.height, CullMode::kBack,
-                       r.raster, [&](const Fragment& f) {
-                         if (!depth.test_and_set(f.x, f.y, f.depth)) return;
-                         double light_length = 1.0;
-                         r.image.at(f.x, f.y) = shader.shade_fragment(v, vs, f, light_length);
-                         r.covered.at(f.x, f.y) = 1;
-                         r.min_light_length = std::fmin(r.min_light_length, light_length);
-                         ++r.shaded;
-                       });
-  }
+  const auto& triangles = scene.mesh.triangles;
+  for_each_visible_fragment(
+      scene, inputs, s.width, s.height, r.raster, [&](int t, const Fragment& f) {
+        const auto& tri = triangles[static_cast<std::size_t>(t)];
+        const std::array<const MeshVertex*, 3> v{&scene.mesh.vertices[tri[0]],
+                                                 &scene.mesh.vertices[tri[1]],
+                                                 &scene.mesh.vertices[tri[2]]};
+        const std::array<const VertexSetup*, 3> vs{&setup[tri[0]], &setup[tri[1]], &setup[tri[2]]};
+        double light_length = 1.0;
+        r.image.at(f.x, f.y) = shader.shade_fragment(v, vs, f, light_length);
+        r.covered.at(f.x, f.y) = 1;
+        r.min_light_length = std::fmin(r.min_light_length, light_length);
+        ++r.shaded;
+      });
   return r;
 }
 
