@@ -24,8 +24,11 @@ find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+# Debian ships SystemC with pkg-config files only, no CMake config.
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 
 add_subdirectory(golden)
+add_subdirectory(model)
 add_subdirectory(cli)
 
 if(BM_BUILD_TESTS)

@@ -2,5 +2,5 @@ file(GLOB BM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench
 foreach(src ${BM_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE bm_golden benchmark::benchmark bm_warnings)
+  target_link_libraries(${name} PRIVATE bm_model benchmark::benchmark bm_warnings)
 endforeach()

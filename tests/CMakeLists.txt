@@ -1,6 +1,7 @@
 # One executable per layer; one file per unit inside it. Labels per layer so
 # that `ctest -L golden` (or cli, toolchain, ...) selects a layer.
-function(bm_layer_tests layer)
+# bm_layer_tests(<folder> <label> <libraries>...)
+function(bm_layer_tests layer label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   if(NOT sources)
     return()
@@ -9,11 +10,14 @@ function(bm_layer_tests layer)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main bm_warnings)
   target_compile_definitions(${target} PRIVATE BM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${target} PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-bm_layer_tests(golden bm_golden)
-bm_layer_tests(cli bm_cli_lib)
+bm_layer_tests(golden golden bm_golden)
+bm_layer_tests(model model bm_model)
+# Checks of the datapath against SystemC's own types (sc_fixed as an oracle).
+bm_layer_tests(model_oracle model bm_model PkgConfig::SYSTEMC)
+bm_layer_tests(cli cli bm_cli_lib)
 
 # End-to-end tests of the bumpsim executable: exit codes, one-line errors, no
 # partial output files.

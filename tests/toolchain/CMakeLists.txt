@@ -1,7 +1,6 @@
 # Proves that Verilator, SystemC (pkg-config; Debian ships no CMake config)
 # and GoogleTest build and link together, so later layers do not have to.
 find_package(verilator REQUIRED)
-pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 # verilator_link_systemc() looks for these.
 set(SYSTEMC_INCLUDE ${SYSTEMC_INCLUDEDIR})
 set(SYSTEMC_LIBDIR ${SYSTEMC_LIBDIR})
