@@ -1,0 +1,48 @@
+#pragma once
+// The hardware boundary. The host and rasterizer (C++, float) hand the
+// modelled hardware, per vertex, the tangent frame and the world light and
+// half vectors; per fragment, two barycentric weights and the texel address;
+// per texel of the bump texture, the perturbed normal as angles; per draw,
+// the material weights. These functions are the host's quantization to the
+// boundary formats: round to nearest (convergent), saturating.
+#include <array>
+#include <cstdint>
+
+#include "bm/golden/fragment_stream.hpp"
+#include "bm/golden/light.hpp"
+#include "bm/golden/normal_map.hpp"
+#include "bm/model/angular_unit.hpp"
+#include "bm/model/fx_vec.hpp"
+#include "bm/model/params.hpp"
+
+namespace bm::model {
+
+struct VertexWord {
+  FxFrame frame;  // s2.(frame_bits - 2)
+  FxVec3 l;       // s2.(vector_bits - 2)
+  FxVec3 h;
+};
+
+struct FragmentWord {
+  std::int64_t w1 = 0;  // u1.(bary_frac_bits)
+  std::int64_t w2 = 0;
+  int texel_i = 0;  // texture address: column and row
+  int texel_j = 0;
+};
+
+using AngularTexture = golden::Grid<Texel>;
+
+VertexWord quantize_vertex(const golden::VertexInput& v, const Params& p);
+FragmentWord quantize_fragment(const std::array<double, 3>& weights, int texel_i, int texel_j,
+                               const Params& p);
+// theta code = round(theta / (pi/2) 2^T) saturated to 2^T - 1; phi code =
+// round(phi / (2 pi) 2^P) wrapped; from the unit tangent-space normal.
+Texel quantize_texel(golden::Vec3 normal, const Params& p);
+AngularTexture quantize_texture(const golden::NormalMap& normals, const Params& p);
+ShadeCoefficients quantize_material(const golden::Material& m, const Params& p);
+
+// The value a code stands for, for error metrics.
+double texel_theta_radians(const Texel& t, const Params& p);
+double texel_phi_radians(const Texel& t, const Params& p);
+
+}  // namespace bm::model

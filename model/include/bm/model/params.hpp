@@ -1,0 +1,96 @@
+#pragma once
+// The one parameter set of the hardware: every width, table size and rounding
+// mode of the datapath. Defaults are the reference configuration; a JSON file
+// overrides any subset. Every key is checked, and an impossible combination
+// is an error naming the key.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bm/model/fixed.hpp"
+
+namespace bm::model {
+
+enum class Renormalize { kOff, kNewton, kTable };
+enum class Domain { kVector, kAngle };
+
+// What the host (rasterizer) hands in. Frame, light and half-vector
+// components are signed with 2 integer bits (s2.F, range [-2, 2)), so +1 is
+// exact; barycentrics are unsigned u1.F; texel angles are codes of their own
+// width; material weights are unsigned u1.F.
+struct HostParams {
+  int frame_bits = 16;
+  int vector_bits = 16;
+  int bary_frac_bits = 16;
+  int texel_theta_bits = 10;  // theta_n over [0, pi/2)
+  int texel_phi_bits = 10;    // phi_n over the full circle
+  int coef_frac_bits = 10;    // ambient and specular weights
+};
+
+// L1 rotate, L2 interpolate, optional renormalization.
+struct LightUnitParams {
+  int vertex_bits = 16;  // l', h' per vertex, s2.(vertex_bits - 2)
+  Rounding vertex_rounding = Rounding::kConvergent;
+  int interp_bits = 18;  // interpolated l', h', s2.(interp_bits - 2)
+  Rounding interp_rounding = Rounding::kConvergent;
+  Renormalize renormalize = Renormalize::kOff;
+  int renorm_addr_bits = 8;    // table address (the seed table for newton)
+  int renorm_entry_bits = 16;  // 1/sqrt entries, u2.(entry_bits - 2)
+  Rounding renorm_rounding = Rounding::kConvergent;
+  Domain domain = Domain::kVector;  // interpolate vectors, or angles (Ikedo)
+};
+
+// A1 to angles (CORDIC), A2 texel, A3 shade (cosine and specular tables).
+struct AngularUnitParams {
+  int angle_bits = 12;  // binary angles: the full circle is 2^angle_bits
+  int cordic_iterations = 12;
+  int cordic_frac_bits = 16;  // fraction bits of the CORDIC x, y datapath
+  int cordic_guard_bits = 4;  // extra fraction bits of the angle accumulator
+  Rounding cordic_rounding = Rounding::kRoundHalfUp;
+  int cos_addr_bits = 10;  // quarter-wave cosine table
+  int cos_entry_bits = 12;
+  int shade_frac_bits = 12;
+  Rounding shade_rounding = Rounding::kRoundHalfUp;
+  int spec_addr_bits = 8;  // power table of 2^a + 1 entries, linearly interpolated
+  int spec_entry_bits = 12;
+  int output_bits = 8;
+  Rounding output_rounding = Rounding::kRoundHalfUp;
+};
+
+struct Params {
+  HostParams host;
+  LightUnitParams light_unit;
+  AngularUnitParams angular_unit;
+};
+
+// Throws ParamError naming the first offending key.
+void validate(const Params& p);
+
+class ParamError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One physical table of the datapath.
+struct TableSize {
+  std::string name;
+  int instances = 1;  // parallel copies needed for one fragment per clock
+  std::int64_t entries = 0;
+  int entry_bits = 0;
+  double bytes() const { return instances * static_cast<double>(entries) * entry_bits / 8.0; }
+};
+std::vector<TableSize> table_sizes(const Params& p);
+double total_table_bytes(const Params& p);
+
+// Limits: each table at most 2^16 entries, in all at most 1 MiB.
+inline constexpr int kMaxTableAddrBits = 16;
+inline constexpr double kMaxTotalTableBytes = 1024.0 * 1024.0;
+
+std::string to_string(Renormalize r);
+std::string to_string(Domain d);
+std::optional<Renormalize> parse_renormalize(const std::string& name);
+std::optional<Domain> parse_domain(const std::string& name);
+
+}  // namespace bm::model

@@ -1,0 +1,54 @@
+#pragma once
+// The datapath stages composed in pipeline order, per triangle and per
+// fragment. Every implementation with timing (the TLM model) calls these, so
+// the arithmetic exists once.
+//   vector domain: L1 (per vertex) -> L2 -> renormalize -> A1 -> A3
+//   angle domain:  L1 -> A1 (per vertex) -> L2 on angles -> A3
+#include <array>
+#include <cstdint>
+
+#include "bm/model/angular_unit.hpp"
+#include "bm/model/host_interface.hpp"
+#include "bm/model/params.hpp"
+#include "bm/model/tables.hpp"
+
+namespace bm::model {
+
+// Saturation and clipping events by stage: the datapath saturates as
+// specified and never wraps, and these counts make every event visible.
+struct DatapathCounters {
+  std::int64_t triangles = 0;
+  std::int64_t fragments = 0;
+  std::int64_t l1_saturated = 0;
+  std::int64_t l2_saturated = 0;
+  std::int64_t renorm_saturated = 0;
+  std::int64_t a3_saturated = 0;
+  std::int64_t output_clipped = 0;
+};
+
+// What L1 leaves for a triangle: l' and h' per vertex (vector domain), or
+// their angles (angle domain).
+struct TriangleState {
+  std::array<FxVec3, 3> l{};
+  std::array<FxVec3, 3> h{};
+  std::array<FxAngles, 3> l_angles{};
+  std::array<FxAngles, 3> h_angles{};
+};
+
+TriangleState setup_triangle(const std::array<VertexWord, 3>& v, const Params& p, const Tables& t,
+                             DatapathCounters& c);
+
+// L2 (and renormalization, A1) for one fragment: the angles of l' and h'.
+struct LightAngles {
+  FxAngles l;
+  FxAngles h;
+  FxVec3 l_vector;  // l' after L2, before renormalization (vector domain only)
+};
+LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
+                           const Tables& t, DatapathCounters& c);
+
+// A2 + A3: the output code of one fragment.
+std::int64_t shade_fragment(const LightAngles& light, Texel texel, ShadeCoefficients k,
+                            const Params& p, const Tables& t, DatapathCounters& c);
+
+}  // namespace bm::model

@@ -1,0 +1,115 @@
+#include "bm/model/params.hpp"
+
+#include "bm/golden/enum_names.hpp"
+
+namespace bm::model {
+
+namespace {
+
+using golden::NameTable;
+
+constexpr NameTable<Renormalize, 3> kRenormalizeNames{
+    {{Renormalize::kOff, "off"}, {Renormalize::kNewton, "newton"}, {Renormalize::kTable, "table"}}};
+constexpr NameTable<Domain, 2> kDomainNames{
+    {{Domain::kVector, "vector"}, {Domain::kAngle, "angle"}}};
+
+void require(bool ok, const std::string& key, const std::string& why) {
+  if (!ok) throw ParamError(key + ": " + why);
+}
+
+void require_range(int value, int lo, int hi, const std::string& key) {
+  require(value >= lo && value <= hi, key,
+          std::to_string(value) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+              "]");
+}
+
+void validate_host(const HostParams& h) {
+  require_range(h.frame_bits, 4, 24, "host.frame_bits");
+  require_range(h.vector_bits, 4, 24, "host.vector_bits");
+  require_range(h.bary_frac_bits, 4, 24, "host.bary_frac_bits");
+  require_range(h.texel_theta_bits, 2, 16, "host.texel_theta_bits");
+  require_range(h.texel_phi_bits, 2, 16, "host.texel_phi_bits");
+  require_range(h.coef_frac_bits, 2, 16, "host.coef_frac_bits");
+}
+
+void validate_light_unit(const LightUnitParams& l) {
+  require_range(l.vertex_bits, 4, 24, "light_unit.vertex_bits");
+  require_range(l.interp_bits, 4, 26, "light_unit.interp_bits");
+  require_range(l.renorm_addr_bits, 3, kMaxTableAddrBits, "light_unit.renorm_addr_bits");
+  require_range(l.renorm_entry_bits, 4, 24, "light_unit.renorm_entry_bits");
+  // The table is addressed by the top bits of |l|^2, which has
+  // 2 (interp_bits - 2) fraction bits.
+  require(l.renorm_addr_bits <= 2 * (l.interp_bits - 2), "light_unit.renorm_addr_bits",
+          "must not exceed 2 * (light_unit.interp_bits - 2)");
+  require(l.domain == Domain::kVector || l.renormalize == Renormalize::kOff,
+          "light_unit.renormalize",
+          "must be off when light_unit.domain is angle (angles carry no length)");
+}
+
+void validate_angular_unit(const AngularUnitParams& a, const HostParams& h) {
+  require_range(a.angle_bits, 6, 20, "angular_unit.angle_bits");
+  require_range(a.cordic_frac_bits, 4, 30, "angular_unit.cordic_frac_bits");
+  // Beyond the datapath's fraction bits the shifted operands are all sign bits.
+  require_range(a.cordic_iterations, 1, a.cordic_frac_bits, "angular_unit.cordic_iterations");
+  require_range(a.cordic_guard_bits, 0, 8, "angular_unit.cordic_guard_bits");
+  require_range(a.cos_addr_bits, 2, std::min(kMaxTableAddrBits, a.angle_bits - 2),
+                "angular_unit.cos_addr_bits");
+  require_range(a.cos_entry_bits, 4, 24, "angular_unit.cos_entry_bits");
+  require_range(a.shade_frac_bits, 4, 24, "angular_unit.shade_frac_bits");
+  require_range(a.spec_addr_bits, 1, std::min(kMaxTableAddrBits, a.shade_frac_bits),
+                "angular_unit.spec_addr_bits");
+  require_range(a.spec_entry_bits, 4, 24, "angular_unit.spec_entry_bits");
+  require_range(a.output_bits, 1, 16, "angular_unit.output_bits");
+  require(h.texel_theta_bits <= a.angle_bits - 2, "host.texel_theta_bits",
+          "must not exceed angular_unit.angle_bits - 2 (theta_n spans a quarter circle)");
+  require(h.texel_phi_bits <= a.angle_bits, "host.texel_phi_bits",
+          "must not exceed angular_unit.angle_bits");
+}
+
+}  // namespace
+
+void validate(const Params& p) {
+  validate_host(p.host);
+  validate_light_unit(p.light_unit);
+  validate_angular_unit(p.angular_unit, p.host);
+  const double total = total_table_bytes(p);
+  require(total <= kMaxTotalTableBytes, "tables",
+          "total " + std::to_string(static_cast<long long>(total)) +
+              " bytes exceeds the limit of 1 MiB");
+}
+
+std::vector<TableSize> table_sizes(const Params& p) {
+  const AngularUnitParams& a = p.angular_unit;
+  const LightUnitParams& l = p.light_unit;
+  std::vector<TableSize> t;
+  // A3 looks up cos(phi_n - phi), cos(theta_n - theta), cos(theta_n + theta)
+  // for l and for h in the same clock: six copies.
+  t.push_back({"cosine (quarter wave)", 6, std::int64_t{1} << a.cos_addr_bits, a.cos_entry_bits});
+  t.push_back({"specular power", 1, (std::int64_t{1} << a.spec_addr_bits) + 1, a.spec_entry_bits});
+  // Two CORDICs (phi, then theta) for each of l and h.
+  t.push_back({"CORDIC arctangent", 4, a.cordic_iterations, a.angle_bits + a.cordic_guard_bits});
+  if (l.renormalize != Renormalize::kOff) {
+    // m in [1/4, 1): the top quarter of the address space is never read.
+    t.push_back({l.renormalize == Renormalize::kTable ? "renormalization 1/sqrt"
+                                                      : "renormalization seed 1/sqrt",
+                 2, 3 * (std::int64_t{1} << (l.renorm_addr_bits - 2)), l.renorm_entry_bits});
+  }
+  return t;
+}
+
+double total_table_bytes(const Params& p) {
+  double sum = 0.0;
+  for (const TableSize& t : table_sizes(p)) sum += t.bytes();
+  return sum;
+}
+
+std::string to_string(Renormalize r) { return golden::name_of(kRenormalizeNames, r); }
+std::string to_string(Domain d) { return golden::name_of(kDomainNames, d); }
+std::optional<Renormalize> parse_renormalize(const std::string& name) {
+  return golden::value_of(kRenormalizeNames, name);
+}
+std::optional<Domain> parse_domain(const std::string& name) {
+  return golden::value_of(kDomainNames, name);
+}
+
+}  // namespace bm::model

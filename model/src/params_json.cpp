@@ -1,0 +1,134 @@
+#include "bm/model/params_json.hpp"
+
+#include <set>
+
+namespace bm::model {
+
+namespace {
+
+using nlohmann::json;
+
+// Every field once, with its section and key: both directions of the JSON
+// mapping, and the unknown-key check, come from this list.
+template <typename P, typename F>
+void visit_fields(P& p, F&& f) {
+  f("host", "frame_bits", p.host.frame_bits);
+  f("host", "vector_bits", p.host.vector_bits);
+  f("host", "bary_frac_bits", p.host.bary_frac_bits);
+  f("host", "texel_theta_bits", p.host.texel_theta_bits);
+  f("host", "texel_phi_bits", p.host.texel_phi_bits);
+  f("host", "coef_frac_bits", p.host.coef_frac_bits);
+  f("light_unit", "vertex_bits", p.light_unit.vertex_bits);
+  f("light_unit", "vertex_rounding", p.light_unit.vertex_rounding);
+  f("light_unit", "interp_bits", p.light_unit.interp_bits);
+  f("light_unit", "interp_rounding", p.light_unit.interp_rounding);
+  f("light_unit", "renormalize", p.light_unit.renormalize);
+  f("light_unit", "renorm_addr_bits", p.light_unit.renorm_addr_bits);
+  f("light_unit", "renorm_entry_bits", p.light_unit.renorm_entry_bits);
+  f("light_unit", "renorm_rounding", p.light_unit.renorm_rounding);
+  f("light_unit", "domain", p.light_unit.domain);
+  f("angular_unit", "angle_bits", p.angular_unit.angle_bits);
+  f("angular_unit", "cordic_iterations", p.angular_unit.cordic_iterations);
+  f("angular_unit", "cordic_frac_bits", p.angular_unit.cordic_frac_bits);
+  f("angular_unit", "cordic_guard_bits", p.angular_unit.cordic_guard_bits);
+  f("angular_unit", "cordic_rounding", p.angular_unit.cordic_rounding);
+  f("angular_unit", "cos_addr_bits", p.angular_unit.cos_addr_bits);
+  f("angular_unit", "cos_entry_bits", p.angular_unit.cos_entry_bits);
+  f("angular_unit", "shade_frac_bits", p.angular_unit.shade_frac_bits);
+  f("angular_unit", "shade_rounding", p.angular_unit.shade_rounding);
+  f("angular_unit", "spec_addr_bits", p.angular_unit.spec_addr_bits);
+  f("angular_unit", "spec_entry_bits", p.angular_unit.spec_entry_bits);
+  f("angular_unit", "output_bits", p.angular_unit.output_bits);
+  f("angular_unit", "output_rounding", p.angular_unit.output_rounding);
+}
+
+json value_json(int v) { return v; }
+json value_json(Rounding v) { return to_string(v); }
+json value_json(Renormalize v) { return to_string(v); }
+json value_json(Domain v) { return to_string(v); }
+
+std::string choices(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+template <typename E, typename Parse>
+void read_enum(const json& v, const std::string& key, E& out, Parse parse, const char* names) {
+  if (!v.is_string()) throw ParamError(key + ": expected a string (" + names + ")");
+  const auto parsed = parse(v.get<std::string>());
+  if (!parsed) {
+    throw ParamError(key + ": '" + v.get<std::string>() + "' is not one of " + names);
+  }
+  out = *parsed;
+}
+
+void read_value(const json& v, const std::string& key, int& out) {
+  if (!v.is_number_integer()) throw ParamError(key + ": expected an integer, got " + v.dump());
+  const auto x = v.get<long long>();
+  if (x < -1000000 || x > 1000000) throw ParamError(key + ": " + v.dump() + " is out of range");
+  out = static_cast<int>(x);
+}
+void read_value(const json& v, const std::string& key, Rounding& out) {
+  read_enum(v, key, out, parse_rounding, "truncate, round_half_up, convergent");
+}
+void read_value(const json& v, const std::string& key, Renormalize& out) {
+  read_enum(v, key, out, parse_renormalize, "off, newton, table");
+}
+void read_value(const json& v, const std::string& key, Domain& out) {
+  read_enum(v, key, out, parse_domain, "vector, angle");
+}
+
+}  // namespace
+
+json to_json(const Params& p) {
+  json j = json::object();
+  visit_fields(p, [&](const char* section, const char* key, const auto& value) {
+    j[section][key] = value_json(value);
+  });
+  return j;
+}
+
+Params params_from_json(const json& j) {
+  if (!j.is_object()) throw ParamError("parameters: expected a JSON object");
+  Params p;
+  std::set<std::string> sections, keys;
+  visit_fields(p, [&](const char* section, const char* key, auto&) {
+    sections.insert(section);
+    keys.insert(std::string(section) + "." + key);
+  });
+  std::vector<std::string> section_list(sections.begin(), sections.end());
+  for (const auto& [section, body] : j.items()) {
+    if (!sections.count(section)) {
+      throw ParamError(section + ": unknown section (expected one of " + choices(section_list) +
+                       ")");
+    }
+    if (!body.is_object()) throw ParamError(section + ": expected an object");
+    for (const auto& [key, value] : body.items()) {
+      if (!keys.count(section + "." + key)) throw ParamError(section + "." + key + ": unknown key");
+    }
+  }
+  visit_fields(p, [&](const char* section, const char* key, auto& field) {
+    if (j.contains(section) && j[section].contains(key)) {
+      read_value(j[section][key], std::string(section) + "." + key, field);
+    }
+  });
+  validate(p);
+  return p;
+}
+
+json derived_json(const Params& p) {
+  json tables = json::array();
+  for (const TableSize& t : table_sizes(p)) {
+    tables.push_back({{"name", t.name},
+                      {"instances", t.instances},
+                      {"entries", t.entries},
+                      {"entry_bits", t.entry_bits},
+                      {"bytes", t.bytes()}});
+  }
+  return {{"tables", tables},
+          {"total_table_bytes", total_table_bytes(p)},
+          {"texel_bits", p.host.texel_theta_bits + p.host.texel_phi_bits}};
+}
+
+}  // namespace bm::model

@@ -1,0 +1,61 @@
+#include "bm/model/pipeline.hpp"
+
+#include "bm/model/cordic.hpp"
+#include "bm/model/light_unit.hpp"
+
+namespace bm::model {
+
+TriangleState setup_triangle(const std::array<VertexWord, 3>& v, const Params& p, const Tables& t,
+                             DatapathCounters& c) {
+  TriangleState s;
+  for (int k = 0; k < 3; ++k) {
+    bool sat = false;
+    s.l[k] = rotate_into_frame(v[k].frame, v[k].l, p, &sat);
+    s.h[k] = rotate_into_frame(v[k].frame, v[k].h, p, &sat);
+    c.l1_saturated += sat;
+    if (p.light_unit.domain == Domain::kAngle) {
+      const int frac = p.light_unit.vertex_bits - 2;
+      s.l_angles[k] = vector_to_angles(s.l[k], frac, p, t);
+      s.h_angles[k] = vector_to_angles(s.h[k], frac, p, t);
+    }
+  }
+  ++c.triangles;
+  return s;
+}
+
+LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
+                           const Tables& t, DatapathCounters& c) {
+  const std::array<std::int64_t, 3> w{first_weight(f.w1, f.w2, p), f.w1, f.w2};
+  ++c.fragments;
+  LightAngles out;
+  if (p.light_unit.domain == Domain::kAngle) {
+    out.l = interpolate_angles(tri.l_angles, w, p);
+    out.h = interpolate_angles(tri.h_angles, w, p);
+    return out;
+  }
+  bool sat = false;
+  FxVec3 l = interpolate(tri.l, w, p, &sat);
+  FxVec3 h = interpolate(tri.h, w, p, &sat);
+  c.l2_saturated += sat;
+  out.l_vector = l;
+  bool renorm_sat = false;
+  l = renormalize(l, p, t, &renorm_sat);
+  h = renormalize(h, p, t, &renorm_sat);
+  c.renorm_saturated += renorm_sat;
+  const int frac = p.light_unit.interp_bits - 2;
+  out.l = vector_to_angles(l, frac, p, t);
+  out.h = vector_to_angles(h, frac, p, t);
+  return out;
+}
+
+std::int64_t shade_fragment(const LightAngles& light, Texel texel, ShadeCoefficients k,
+                            const Params& p, const Tables& t, DatapathCounters& c) {
+  bool dot_sat = false, clipped = false;
+  const std::int64_t code =
+      shade(decode_texel(texel, p), light.l, light.h, k, p, t, &dot_sat, &clipped);
+  c.a3_saturated += dot_sat;
+  c.output_clipped += clipped;
+  return code;
+}
+
+}  // namespace bm::model
