@@ -5,6 +5,9 @@ add_library(bm_cli_lib STATIC ${BM_CLI_SOURCES})
 target_include_directories(bm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bm_cli_lib PUBLIC bm_golden bm_model PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE bm_warnings)
+# run_parallel() starts std::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(bm_cli_lib PUBLIC Threads::Threads)
 
 add_executable(bumpsim main.cpp)
 target_link_libraries(bumpsim PRIVATE bm_cli_lib bm_warnings)

@@ -6,8 +6,10 @@
 
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/normal_map_command.hpp"
+#include "bm/cli/params_command.hpp"
 #include "bm/cli/render_command.hpp"
 #include "bm/golden/error.hpp"
+#include "bm/model/params.hpp"
 
 namespace bm::cli {
 
@@ -35,6 +37,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   NormalMapOptions normal_map;
   CLI::App* render_cmd = add_render_command(app, render);
   CLI::App* normal_map_cmd = add_normal_map_command(app, normal_map);
+  ParamsOptions params;
+  CLI::App* params_cmd = add_params_command(app, params);
 
   try {
     app.parse(argc, argv);
@@ -52,6 +56,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     if (*render_cmd) run_render(render, out);
     if (*normal_map_cmd) run_normal_map(normal_map, out);
+    if (*params_cmd) run_params(params, out);
+  } catch (const model::ParamError& e) {
+    err << "bumpsim: error: " << one_line(e.what()) << "\n";
+    return kExitUsage;
   } catch (const UsageError& e) {
     err << "bumpsim: error: " << one_line(e.what()) << "\n";
     return kExitUsage;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 #include <vector>
 
 #include "bm/cli/image_io.hpp"
@@ -152,14 +153,20 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
                   "Output .png (8-bit) or .pfm (float); with --method all, -<method> is added "
                   "to the name")
       ->capture_default_str();
+  cmd->add_option("--impl", o.impl,
+                  "golden (float reference) or fixed (the bit-accurate datapath, angular method)")
+      ->check(CLI::IsMember({"golden", "fixed"}))
+      ->capture_default_str();
+  cmd->add_option("--params", o.params, "Datapath parameter file (JSON) for --impl fixed");
   return cmd;
 }
 
-void run_render(const RenderOptions& o, std::ostream& out) {
+RenderJob prepare_render(const RenderOptions& o) {
   // Everything that can be checked before the work starts is checked first.
-  const golden::SceneKind kind = *golden::parse_scene(o.scene);
+  RenderJob job;
+  job.kind = *golden::parse_scene(o.scene);
   image_format_of("--out", o.out);
-  golden::RenderSettings s;
+  golden::RenderSettings& s = job.settings;
   s.light_vector = *golden::parse_light_vector(o.light_vector);
   s.material.ambient = require_range("--ambient", parse_number("--ambient", o.ambient), 0, 1);
   s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
@@ -167,13 +174,37 @@ void run_render(const RenderOptions& o, std::ostream& out) {
       require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
   if (!o.size.empty()) parse_size("--size", o.size, kMaxImageDimension);
 
-  const BumpSource bump = load_bump_source(o.bump, default_map_size(o, kind));
-  const Size image = resolve_image_size(o, kind, {bump.gradients.width, bump.gradients.height});
+  const BumpSource bump = load_bump_source(o.bump, default_map_size(o, job.kind));
+  job.bump_description = bump.description;
+  const Size image = resolve_image_size(o, job.kind, {bump.gradients.width, bump.gradients.height});
   s.width = image.width;
   s.height = image.height;
-  const golden::Scene scene = golden::make_scene(kind, image.width, image.height);
-  s.light = resolve_light(o, scene);
-  const golden::BumpTexture texture = golden::make_bump_texture(bump.gradients, bump.edge);
+  job.scene = golden::make_scene(job.kind, image.width, image.height);
+  s.light = resolve_light(o, job.scene);
+  job.texture = golden::make_bump_texture(bump.gradients, bump.edge);
+  return job;
+}
+
+std::string describe(const RenderJob& job, const RenderOptions& o) {
+  std::ostringstream out;
+  const golden::Light& l = job.settings.light;
+  out << "scene " << o.scene << " " << job.settings.width << "x" << job.settings.height << ", bump "
+      << job.bump_description << ", "
+      << (l.kind == golden::LightKind::kPoint ? "point light at (" : "light towards (") << l.v.x
+      << ", " << l.v.y << ", " << l.v.z << ")";
+  return out.str();
+}
+
+void run_render(const RenderOptions& o, std::ostream& out) {
+  if (o.impl == "fixed") {
+    run_render_fixed(o, out);
+    return;
+  }
+  if (!o.params.empty()) throw UsageError("--params applies to --impl fixed");
+  RenderJob job = prepare_render(o);
+  const golden::Scene& scene = job.scene;
+  const golden::BumpTexture& texture = job.texture;
+  golden::RenderSettings& s = job.settings;
 
   std::vector<MethodRun> runs;
   for (golden::Method m : kAllMethods) {
@@ -198,11 +229,7 @@ void run_render(const RenderOptions& o, std::ostream& out) {
     throw;
   }
 
-  const golden::Light& l = s.light;
-  out << "bumpsim render: scene " << o.scene << " " << image.width << "x" << image.height
-      << ", bump " << bump.description << ", "
-      << (l.kind == golden::LightKind::kPoint ? "point light at (" : "light towards (") << l.v.x
-      << ", " << l.v.y << ", " << l.v.z << "), light vector " << o.light_vector << "\n";
+  out << "bumpsim render: " << describe(job, o) << ", light vector " << o.light_vector << "\n";
   const golden::Image* blinn =
       runs.front().method == golden::Method::kBlinn ? &runs.front().result.image : nullptr;
   print_summary(out, runs, blinn);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bm/cli/bump_source.hpp"
+#include "bm/golden/render.hpp"
 
 namespace CLI {
 class App;
@@ -24,7 +25,22 @@ struct RenderOptions {
   std::string shininess = "32";
   std::string size;  // empty: 512x512, or the map's size on `flat`
   std::string out = "render.png";
+  std::string impl = "golden";  // or "fixed": the bit-accurate datapath
+  std::string params;           // parameter file for --impl fixed
 };
+
+// A validated render: the scene, the bump texture and the settings.
+struct RenderJob {
+  golden::SceneKind kind = golden::SceneKind::kFlat;
+  golden::Scene scene;
+  golden::BumpTexture texture;
+  golden::RenderSettings settings;
+  std::string bump_description;
+};
+
+RenderJob prepare_render(const RenderOptions& options);
+// One line: scene, size, bump map and light.
+std::string describe(const RenderJob& job, const RenderOptions& options);
 
 // Registers the subcommand; the caller runs run_render when it was chosen.
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);
@@ -32,5 +48,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options);
 // Validates everything, renders, then writes every output (so a late error
 // leaves no file). Throws UsageError, FileError or golden::InputError.
 void run_render(const RenderOptions& options, std::ostream& out);
+
+// --impl fixed: the datapath's image, compared with the float angular method
+// and with Blinn's reference (render_fixed.cpp).
+void run_render_fixed(const RenderOptions& options, std::ostream& out);
 
 }  // namespace bm::cli

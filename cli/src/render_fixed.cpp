@@ -1,0 +1,97 @@
+// `bumpsim render --impl fixed`: the datapath's image beside the float
+// references it is judged against.
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+
+#include "bm/cli/image_io.hpp"
+#include "bm/cli/intensity_image.hpp"
+#include "bm/cli/params_file.hpp"
+#include "bm/cli/render_command.hpp"
+#include "bm/model/fixed_render.hpp"
+#include "bm/model/metrics.hpp"
+
+namespace bm::cli {
+
+namespace {
+
+void write_codes(const std::string& path, const model::CodeImage& codes, int bits) {
+  const double max_code = std::ldexp(1.0, bits) - 1.0;
+  if (image_format_of("--out", path) == ImageFormat::kPfm) {
+    golden::Image image(codes.width, codes.height);
+    for (std::size_t k = 0; k < codes.data.size(); ++k) image.data[k] = codes.data[k] / max_code;
+    write_pfm(path, image);
+    return;
+  }
+  if (bits > 8) {
+    throw UsageError("--out: an 8-bit PNG cannot hold " + std::to_string(bits) +
+                     "-bit output codes; write .pfm");
+  }
+  Gray8Image gray(codes.width, codes.height);
+  for (std::size_t k = 0; k < codes.data.size(); ++k) {
+    gray.data[k] = static_cast<std::uint8_t>(std::lround(codes.data[k] * 255.0 / max_code));
+  }
+  write_png(path, gray);
+}
+
+void print_error_row(std::ostream& out, const std::string& name, const model::CodeError& e) {
+  out << "  " << std::left << std::setw(32) << name << std::right << std::fixed
+      << std::setprecision(0) << "max " << std::setw(3) << e.max_abs << " LSB, mean "
+      << std::setprecision(3) << e.mean_abs << ", exact " << std::setprecision(2) << e.exact_percent
+      << "%, within 1 LSB " << e.within_one_percent << "%, PSNR ";
+  if (std::isinf(e.psnr_db)) {
+    out << "inf";
+  } else {
+    out << std::setprecision(2) << e.psnr_db << " dB";
+  }
+  out << "\n";
+}
+
+}  // namespace
+
+void run_render_fixed(const RenderOptions& o, std::ostream& out) {
+  if (o.method != "all" && o.method != "angular") {
+    throw UsageError("--impl fixed implements the angular method, not --method " + o.method);
+  }
+  const model::Params p = load_params(o.params);
+  const int bits = p.angular_unit.output_bits;
+  if (bits > 8 && image_format_of("--out", o.out) == ImageFormat::kPng) {
+    throw UsageError("--out: an 8-bit PNG cannot hold " + std::to_string(bits) +
+                     "-bit output codes; write .pfm");
+  }
+  RenderJob job = prepare_render(o);
+  golden::RenderSettings& s = job.settings;
+
+  const auto start = std::chrono::steady_clock::now();
+  const model::FixedRenderResult fixed = model::render_fixed(job.scene, job.texture, s, p);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  s.method = golden::Method::kAngular;
+  s.light_vector = golden::LightVector::kInterpolated;
+  const golden::RenderResult angular = golden::render(job.scene, job.texture, s);
+  s.method = golden::Method::kBlinn;
+  const golden::RenderResult blinn = golden::render(job.scene, job.texture, s);
+  write_codes(o.out, fixed.codes, bits);
+
+  const model::DatapathCounters& c = fixed.counters;
+  out << "bumpsim render --impl fixed: " << describe(job, o) << "\n"
+      << "  wrote " << o.out << ": " << c.fragments << " fragments, " << c.triangles
+      << " triangles, " << std::fixed << std::setprecision(1) << ms << " ms; tables "
+      << std::setprecision(0) << model::total_table_bytes(p) << " bytes\n";
+  print_error_row(out, "quantization (vs float angular)",
+                  model::compare_codes(fixed.codes, model::reference_codes(angular.image, bits),
+                                       angular.covered, bits));
+  print_error_row(out, "total (vs Blinn)",
+                  model::compare_codes(fixed.codes, model::reference_codes(blinn.image, bits),
+                                       blinn.covered, bits));
+  print_error_row(
+      out, "algorithmic (angular vs Blinn)",
+      model::compare_codes(model::reference_codes(angular.image, bits),
+                           model::reference_codes(blinn.image, bits), blinn.covered, bits));
+  out << "  saturations: L1 " << c.l1_saturated << ", L2 " << c.l2_saturated << ", renormalize "
+      << c.renorm_saturated << ", A3 " << c.a3_saturated << "; output clipped at full scale "
+      << c.output_clipped << "\n";
+}
+
+}  // namespace bm::cli
