@@ -4,10 +4,12 @@
 #include <ostream>
 #include <string>
 
+#include "bm/cli/angular_map_command.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/normal_map_command.hpp"
 #include "bm/cli/params_command.hpp"
 #include "bm/cli/render_command.hpp"
+#include "bm/cli/tables_command.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/model/params.hpp"
 
@@ -39,6 +41,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* normal_map_cmd = add_normal_map_command(app, normal_map);
   ParamsOptions params;
   CLI::App* params_cmd = add_params_command(app, params);
+  TablesOptions tables;
+  CLI::App* tables_cmd = add_tables_command(app, tables);
+  AngularMapOptions angular_map;
+  CLI::App* angular_map_cmd = add_angular_map_command(app, angular_map);
 
   try {
     app.parse(argc, argv);
@@ -57,6 +63,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (*render_cmd) run_render(render, out);
     if (*normal_map_cmd) run_normal_map(normal_map, out);
     if (*params_cmd) run_params(params, out);
+    if (*tables_cmd) run_tables(tables, out);
+    if (*angular_map_cmd) run_angular_map(angular_map, out);
   } catch (const model::ParamError& e) {
     err << "bumpsim: error: " << one_line(e.what()) << "\n";
     return kExitUsage;

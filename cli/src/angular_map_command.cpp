@@ -1,0 +1,56 @@
+#include "bm/cli/angular_map_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <ostream>
+
+#include "bm/cli/atomic_file.hpp"
+#include "bm/cli/params_file.hpp"
+#include "bm/golden/normal_map.hpp"
+#include "bm/model/host_interface.hpp"
+#include "bm/model/metrics.hpp"
+#include "bm/model/tables.hpp"
+
+namespace bm::cli {
+
+CLI::App* add_angular_map_command(CLI::App& app, AngularMapOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "angular-map",
+      "Convert a height or normal map into the angular unit's bump texture (theta_n, phi_n "
+      "codes) as a $readmemh file: word = theta << phi_bits | phi, row 0 first");
+  add_bump_source_options(*cmd, o.bump);
+  cmd->add_option("--params", o.params, "Parameter file (JSON): host.texel_theta_bits, ...");
+  cmd->add_option("--out", o.out, "Output .memh file")->required();
+  return cmd;
+}
+
+void run_angular_map(const AngularMapOptions& o, std::ostream& out) {
+  const model::Params p = load_params(o.params);
+  const BumpSource bump = load_bump_source(o.bump, {256, 256});
+  const golden::NormalMap normals = golden::normal_map_from_gradients(bump.gradients);
+  const model::AngularTexture texture = model::quantize_texture(normals, p);
+  const int tb = p.host.texel_theta_bits, pb = p.host.texel_phi_bits;
+  std::vector<std::int64_t> words(texture.data.size());
+  for (std::size_t k = 0; k < words.size(); ++k) {
+    const model::Texel& t = texture.data[k];
+    words[k] = (t.theta << pb) | (t.phi & ((std::int64_t{1} << pb) - 1));
+  }
+  const std::string text =
+      model::readmemh(words, tb + pb,
+                      "bumpsim angular texture " + std::to_string(texture.width) + "x" +
+                          std::to_string(texture.height) + ", theta " + std::to_string(tb) +
+                          " bits over [0, pi/2), phi " + std::to_string(pb) +
+                          " bits over the circle; " + bump.description);
+  write_atomically(o.out, [&](const std::string& temp) {
+    std::ofstream f(temp);
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error("'" + o.out + "': cannot write");
+  });
+  const model::AngleError e = model::texel_normal_error(normals, p);
+  out << "bumpsim angular-map: " << bump.description << " -> " << o.out << " (" << texture.width
+      << "x" << texture.height << " texels of " << tb + pb << " bits); normal error max "
+      << e.max_degrees << " deg, 99th percentile " << e.p99_degrees << " deg\n";
+}
+
+}  // namespace bm::cli
