@@ -49,7 +49,7 @@ std::int64_t angular_dot(FxAngles n, FxAngles v, const Params& p, const Tables& 
       align(twice, 2 * a.cos_entry_bits + 1, a.shade_frac_bits, a.shade_rounding);
   bool over = false;
   const std::int64_t out =
-      fit(rounded, signed_format(a.shade_frac_bits + 2, 2), Overflow::kSaturate, &over);
+      fit(rounded, Format{a.shade_frac_bits + 2, 2, true}, Overflow::kSaturate, &over);
   if (over && saturated) *saturated = true;
   return out;
 }
@@ -82,7 +82,7 @@ std::int64_t shade(FxAngles n, FxAngles l, FxAngles h, ShadeCoefficients k, cons
   const std::int64_t code = shift_right_rounded(intensity * max_code, s, a.output_rounding);
   bool over = false;
   const std::int64_t out =
-      fit(code, unsigned_format(a.output_bits, a.output_bits), Overflow::kSaturate, &over);
+      fit(code, Format{a.output_bits, a.output_bits, false}, Overflow::kSaturate, &over);
   if (over && clipped) *clipped = true;
   return out;
 }

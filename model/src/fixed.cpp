@@ -1,6 +1,5 @@
 #include "bm/model/fixed.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <ostream>
@@ -22,35 +21,6 @@ constexpr NameTable<Rounding, 3> kRoundingNames{{{Rounding::kTruncate, "truncate
                                                  {Rounding::kConvergent, "convergent"}}};
 constexpr NameTable<Overflow, 2> kOverflowNames{
     {{Overflow::kWrap, "wrap"}, {Overflow::kSaturate, "saturate"}}};
-
-// Integer bits an operand needs inside a signed result: an unsigned value
-// with I integer bits needs one more once a sign bit is added.
-int signed_int_bits(const Format& f) { return f.is_signed ? f.int_bits : f.int_bits + 1; }
-
-void require_operand(const Fixed& x, const char* op) {
-  validate(x.format);
-  if (!in_range(x.raw, x.format)) {
-    throw std::invalid_argument(std::string(op) + ": raw value " + std::to_string(x.raw) +
-                                " lies outside format " + to_string(x.format));
-  }
-}
-
-Format exact_format(int int_bits, int frac, bool is_signed, const char* op) {
-  const Format f{int_bits + frac, int_bits, is_signed};
-  if (f.width > kMaxWidth) {
-    throw std::invalid_argument(std::string(op) + ": the exact result needs format " +
-                                to_string(f) + ", " + std::to_string(f.width) +
-                                " bits wide (at most " + std::to_string(kMaxWidth) + ")");
-  }
-  validate(f);
-  return f;
-}
-
-// Exact because the caller has checked that the result format, which is at
-// least as wide as raw's format plus the shift, fits in kMaxWidth bits.
-std::int64_t align(const Fixed& x, int to_frac) {
-  return detail::shift_left_bits(x.raw, to_frac - x.format.frac());
-}
 
 }  // namespace
 
@@ -135,6 +105,26 @@ void throw_negative_shift(int shift) {
   throw std::invalid_argument("shift_right_rounded: negative shift " + std::to_string(shift));
 }
 
+void throw_operand_out_of_range(const Fixed& x, const char* op) {
+  throw std::invalid_argument(std::string(op) + ": raw value " + std::to_string(x.raw) +
+                              " lies outside format " + to_string(x.format));
+}
+
+void throw_no_exact_format(const Format& f, const char* op) {
+  if (f.width > kMaxWidth) {
+    throw std::invalid_argument(std::string(op) + ": the exact result needs format " +
+                                to_string(f) + ", " + std::to_string(f.width) +
+                                " bits wide (at most " + std::to_string(kMaxWidth) + ")");
+  }
+  try {
+    validate(f);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(op) +
+                                ": the exact result has no valid format: " + e.what());
+  }
+  throw std::logic_error(std::string(op) + ": format " + to_string(f) + " passed validation");
+}
+
 void throw_invalid_format(const Format& f) {
   validate(f);
   // validate() throws for every format is_valid() rejects; reaching this line
@@ -162,46 +152,6 @@ Fixed from_double(double x, const Format& f, Rounding r, Overflow o, bool* overf
   const double mantissa = std::frexp(x, &exponent);
   const auto integer = static_cast<std::int64_t>(std::ldexp(mantissa, 53));
   return Fixed{quantize_raw(integer, 53 - exponent, f, r, o, overflowed), f};
-}
-
-Fixed add(Fixed a, Fixed b) {
-  require_operand(a, "add");
-  require_operand(b, "add");
-  const int frac = std::max(a.format.frac(), b.format.frac());
-  const bool is_signed = a.format.is_signed || b.format.is_signed;
-  const int int_bits = is_signed
-                           ? std::max(signed_int_bits(a.format), signed_int_bits(b.format)) + 1
-                           : std::max(a.format.int_bits, b.format.int_bits) + 1;
-  const Format f = exact_format(int_bits, frac, is_signed, "add");
-  return Fixed{align(a, frac) + align(b, frac), f};
-}
-
-Fixed sub(Fixed a, Fixed b) {
-  require_operand(a, "sub");
-  require_operand(b, "sub");
-  const int frac = std::max(a.format.frac(), b.format.frac());
-  const bool both_unsigned = !a.format.is_signed && !b.format.is_signed;
-  const int int_bits = both_unsigned
-                           ? std::max(a.format.int_bits, b.format.int_bits) + 1
-                           : std::max(signed_int_bits(a.format), signed_int_bits(b.format)) + 1;
-  const Format f = exact_format(int_bits, frac, true, "sub");
-  return Fixed{align(a, frac) - align(b, frac), f};
-}
-
-Fixed mul(Fixed a, Fixed b) {
-  require_operand(a, "mul");
-  require_operand(b, "mul");
-  const Format f =
-      exact_format(a.format.int_bits + b.format.int_bits, a.format.frac() + b.format.frac(),
-                   a.format.is_signed || b.format.is_signed, "mul");
-  // |a.raw| < 2^wa and |b.raw| < 2^wb with wa + wb <= 62, so no overflow.
-  return Fixed{a.raw * b.raw, f};
-}
-
-Fixed negate(Fixed a) {
-  require_operand(a, "negate");
-  const Format f = exact_format(a.format.int_bits + 1, a.format.frac(), true, "negate");
-  return Fixed{-a.raw, f};
 }
 
 }  // namespace bm::model

@@ -10,13 +10,19 @@ namespace bm::model {
 FixedRenderResult render_fixed(const golden::Scene& scene, const golden::BumpTexture& bump,
                                const golden::RenderSettings& s, const Params& p) {
   validate(p);
+  return render_fixed(scene, quantize_texture(bump.normals, p), bump.edge, s, p);
+}
+
+FixedRenderResult render_fixed(const golden::Scene& scene, const AngularTexture& texture,
+                               golden::Edge edge, const golden::RenderSettings& s,
+                               const Params& p) {
+  validate(p);
   golden::validate(s.material);
   const Tables tables = make_tables(p, s.material.shininess);
   const std::vector<golden::VertexInput> inputs =
       golden::vertex_inputs(scene, s.light, s.width, s.height);
   std::vector<VertexWord> words(inputs.size());
   for (std::size_t k = 0; k < inputs.size(); ++k) words[k] = quantize_vertex(inputs[k], p);
-  const AngularTexture texture = quantize_texture(bump.normals, p);
   const ShadeCoefficients coefficients = quantize_material(s.material, p);
 
   FixedRenderResult r;
@@ -39,7 +45,7 @@ FixedRenderResult render_fixed(const golden::Scene& scene, const golden::BumpTex
                                 f.weights[1] * mesh.vertices[idx[1]].uv +
                                 f.weights[2] * mesh.vertices[idx[2]].uv;
         int i = 0, j = 0;
-        golden::texel_of(uv, texture.width, texture.height, bump.edge, i, j);
+        golden::texel_of(uv, texture.width, texture.height, edge, i, j);
         const FragmentWord word = quantize_fragment(f.weights, i, j, p);
         const LightAngles light = light_fragment(tri, word, p, tables, r.counters);
         r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(

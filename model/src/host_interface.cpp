@@ -25,6 +25,19 @@ std::int64_t to_unit_interval(double x, int frac_bits) {
       .raw;
 }
 
+// Barycentrics are quantized twice per fragment, so they skip the general
+// from_double: scaling by 2^frac_bits is exact in double, and ties go to even
+// as in from_double's convergent mode. Inputs are clamped to [0, 1] first,
+// which is the saturation of u1.F.
+std::int64_t weight_to_unit_interval(double w, double scale) {
+  const double x = (w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w)) * scale;
+  const double floor_x = std::floor(x);
+  const auto r = static_cast<std::int64_t>(floor_x);
+  const double rest = x - floor_x;
+  if (rest > 0.5 || (rest == 0.5 && (r & 1))) return r + 1;
+  return r;
+}
+
 }  // namespace
 
 VertexWord quantize_vertex(const golden::VertexInput& v, const Params& p) {
@@ -36,8 +49,9 @@ VertexWord quantize_vertex(const golden::VertexInput& v, const Params& p) {
 
 FragmentWord quantize_fragment(const std::array<double, 3>& weights, int texel_i, int texel_j,
                                const Params& p) {
-  return {to_unit_interval(weights[1], p.host.bary_frac_bits),
-          to_unit_interval(weights[2], p.host.bary_frac_bits), texel_i, texel_j};
+  const double scale = std::ldexp(1.0, p.host.bary_frac_bits);
+  return {weight_to_unit_interval(weights[1], scale), weight_to_unit_interval(weights[2], scale),
+          texel_i, texel_j};
 }
 
 Texel quantize_texel(golden::Vec3 n, const Params& p) {

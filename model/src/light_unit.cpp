@@ -15,7 +15,7 @@ std::int64_t narrow(std::int64_t raw, int from_frac, int bits, Rounding r, bool*
                                    ? shift_right_rounded(raw, from_frac - to_frac, r)
                                    : raw * (std::int64_t{1} << (to_frac - from_frac));
   bool over = false;
-  const std::int64_t out = fit(shifted, signed_format(bits, 2), Overflow::kSaturate, &over);
+  const std::int64_t out = fit(shifted, Format{bits, 2, true}, Overflow::kSaturate, &over);
   if (over && saturated) *saturated = true;
   return out;
 }

@@ -10,6 +10,7 @@
 // back to a default.
 //
 // Value of a Fixed: raw * 2^-frac, with frac = width - int_bits.
+#include <algorithm>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -180,10 +181,13 @@ inline std::int64_t quantize_raw(std::int64_t raw, int from_frac, const Format& 
   const int s = shift < 63 ? shift : 63;
   const std::int64_t hi = to.max_raw() >> s;
   const std::int64_t lo = -((-to.min_raw()) >> s);
-  if (raw >= lo && raw <= hi) return detail::shift_left_bits(raw, shift);
+  if (raw >= lo && raw <= hi) {
+    // From 63 bits on only raw 0 fits, and a shift by 64 or more is undefined.
+    return shift >= 63 ? 0 : detail::shift_left_bits(raw, shift);
+  }
   if (overflowed != nullptr) *overflowed = true;
   if (o == Overflow::kSaturate) return raw < lo ? to.min_raw() : to.max_raw();
-  // Wrapping keeps the low `width` bits; with shift >= 64 >= width none of
+  // Wrapping keeps the low `width` bits; with shift >= 64 > width none of
   // raw's bits land there. Below 64 the shift is modulo 2^64, which wrapping
   // to at most 62 bits cannot tell apart from the exact product.
   if (shift >= 64) return 0;
@@ -220,10 +224,78 @@ Fixed from_double(double x, const Format& f, Rounding r, Overflow o, bool* overf
 //        -max of an unsigned one both need the extra bit).
 // Throws std::invalid_argument when that format would be wider than
 // kMaxWidth, when an operand's format is invalid or when an operand's raw
-// value lies outside its format.
+// value lies outside its format. Inline, like the primitives: out of line,
+// every 24-byte Fixed travels through memory and the loop stalls on it.
 Fixed add(Fixed a, Fixed b);
 Fixed sub(Fixed a, Fixed b);
 Fixed mul(Fixed a, Fixed b);
 Fixed negate(Fixed a);
+
+namespace detail {
+[[noreturn]] void throw_operand_out_of_range(const Fixed& x, const char* op);
+[[noreturn]] void throw_no_exact_format(const Format& f, const char* op);
+
+inline void require_operand(const Fixed& x, const char* op) {
+  if (!is_valid(x.format)) throw_invalid_format(x.format);
+  if (!in_range(x.raw, x.format)) throw_operand_out_of_range(x, op);
+}
+
+inline Format exact_format(int int_bits, int frac, bool is_signed, const char* op) {
+  const Format f{int_bits + frac, int_bits, is_signed};
+  if (!is_valid(f)) throw_no_exact_format(f, op);
+  return f;
+}
+
+// Integer bits an operand needs inside a signed result: an unsigned value
+// with I integer bits needs one more once a sign bit is added.
+constexpr int signed_int_bits(const Format& f) { return f.is_signed ? f.int_bits : f.int_bits + 1; }
+
+// Exact because the result format, at least as wide as x's format plus the
+// shift, has been checked to fit in kMaxWidth bits.
+constexpr std::int64_t align(const Fixed& x, int to_frac) {
+  return shift_left_bits(x.raw, to_frac - x.format.frac());
+}
+}  // namespace detail
+
+inline Fixed add(Fixed a, Fixed b) {
+  detail::require_operand(a, "add");
+  detail::require_operand(b, "add");
+  const int frac = std::max(a.format.frac(), b.format.frac());
+  const bool is_signed = a.format.is_signed || b.format.is_signed;
+  const int int_bits =
+      is_signed ? std::max(detail::signed_int_bits(a.format), detail::signed_int_bits(b.format)) + 1
+                : std::max(a.format.int_bits, b.format.int_bits) + 1;
+  const Format f = detail::exact_format(int_bits, frac, is_signed, "add");
+  return Fixed{detail::align(a, frac) + detail::align(b, frac), f};
+}
+
+inline Fixed sub(Fixed a, Fixed b) {
+  detail::require_operand(a, "sub");
+  detail::require_operand(b, "sub");
+  const int frac = std::max(a.format.frac(), b.format.frac());
+  const bool both_unsigned = !a.format.is_signed && !b.format.is_signed;
+  const int int_bits =
+      both_unsigned
+          ? std::max(a.format.int_bits, b.format.int_bits) + 1
+          : std::max(detail::signed_int_bits(a.format), detail::signed_int_bits(b.format)) + 1;
+  const Format f = detail::exact_format(int_bits, frac, true, "sub");
+  return Fixed{detail::align(a, frac) - detail::align(b, frac), f};
+}
+
+inline Fixed mul(Fixed a, Fixed b) {
+  detail::require_operand(a, "mul");
+  detail::require_operand(b, "mul");
+  const Format f =
+      detail::exact_format(a.format.int_bits + b.format.int_bits, a.format.frac() + b.format.frac(),
+                           a.format.is_signed || b.format.is_signed, "mul");
+  // |a.raw| <= 2^wa and |b.raw| <= 2^wb with wa + wb <= 62: no overflow.
+  return Fixed{a.raw * b.raw, f};
+}
+
+inline Fixed negate(Fixed a) {
+  detail::require_operand(a, "negate");
+  const Format f = detail::exact_format(a.format.int_bits + 1, a.format.frac(), true, "negate");
+  return Fixed{-a.raw, f};
+}
 
 }  // namespace bm::model

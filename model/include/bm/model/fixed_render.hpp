@@ -25,4 +25,10 @@ struct FixedRenderResult {
 FixedRenderResult render_fixed(const golden::Scene& scene, const golden::BumpTexture& bump,
                                const golden::RenderSettings& settings, const Params& p);
 
+// The same with the bump texture already in the texel format (the host's
+// conversion is done once per texture, not per frame).
+FixedRenderResult render_fixed(const golden::Scene& scene, const AngularTexture& texture,
+                               golden::Edge edge, const golden::RenderSettings& settings,
+                               const Params& p);
+
 }  // namespace bm::model
