@@ -4,3 +4,7 @@ foreach(src ${BM_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE bm_model benchmark::benchmark bm_warnings)
 endforeach()
+# fixed_bench compares bm::model::Fixed with sc_fix, so it alone needs SystemC.
+if(TARGET fixed_bench)
+  target_link_libraries(fixed_bench PRIVATE PkgConfig::SYSTEMC)
+endif()

@@ -8,6 +8,7 @@
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/normal_map_command.hpp"
 #include "bm/cli/params_command.hpp"
+#include "bm/cli/precision_command.hpp"
 #include "bm/cli/render_command.hpp"
 #include "bm/cli/tables_command.hpp"
 #include "bm/golden/error.hpp"
@@ -43,6 +44,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* params_cmd = add_params_command(app, params);
   TablesOptions tables;
   CLI::App* tables_cmd = add_tables_command(app, tables);
+  PrecisionOptions precision;
+  CLI::App* precision_cmd = add_precision_command(app, precision);
   AngularMapOptions angular_map;
   CLI::App* angular_map_cmd = add_angular_map_command(app, angular_map);
 
@@ -65,6 +68,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (*params_cmd) run_params(params, out);
     if (*tables_cmd) run_tables(tables, out);
     if (*angular_map_cmd) run_angular_map(angular_map, out);
+    if (*precision_cmd) run_precision(precision, out, err);
   } catch (const model::ParamError& e) {
     err << "bumpsim: error: " << one_line(e.what()) << "\n";
     return kExitUsage;

@@ -1,0 +1,64 @@
+#pragma once
+// The precision study's evaluation of one parameter set: render the standard
+// scenes through the datapath and measure, apart, the quantization error
+// (fixed against the float angular method with the same set-up) and the total
+// error (fixed against Blinn's exact-frame reference). The algorithmic error
+// (float angular against Blinn) does not depend on the parameters and is
+// computed once per scene.
+#include <string>
+#include <vector>
+
+#include "bm/golden/render.hpp"
+#include "bm/model/fixed_render.hpp"
+#include "bm/model/metrics.hpp"
+#include "bm/model/params.hpp"
+
+namespace bm::model {
+
+struct StudyScene {
+  std::string name;  // e.g. "sphere/bricks"
+  golden::Scene scene;
+  golden::BumpTexture bump;
+  golden::RenderSettings settings;
+  golden::RenderResult angular;  // float, same method and set-up as the datapath
+  golden::RenderResult blinn;    // float, exact-frame reference
+};
+
+// flat/bricks, plane/ripples, sphere/bricks and torus/noise at width x height,
+// 256 x 256 maps (flat: the image size), central filter, bump scale 4, wrap,
+// the scene's default light, ambient 0.05, specular 0.3, shininess 32.
+std::vector<StudyScene> standard_scenes(int width, int height);
+
+struct Targets {
+  double within_one_percent = 99.0;
+  double psnr_db = 45.0;
+  double table_bytes = 16.75 * 1024.0;  // Sung Kim, Lee and Park (2001)
+};
+
+struct SceneResult {
+  CodeError quantization;
+  CodeError total;
+  double min_light_length = 1.0;
+  DatapathCounters counters;
+};
+
+struct PointResult {
+  std::vector<SceneResult> scenes;  // in the order of the study scenes
+  CodeError quantization;           // over all scenes' pixels
+  CodeError total;
+  AngleError normal;              // texel quantization, over all scenes' textures
+  double min_light_length = 1.0;  // smallest |l'| after L2, over all scenes
+  double table_bytes = 0.0;
+  bool meets_targets = false;
+};
+
+PointResult evaluate_point(const Params& p, const std::vector<StudyScene>& scenes,
+                           const Targets& targets = {});
+
+// Float angular against Blinn, at the given output bits.
+CodeError algorithmic_error(const StudyScene& s, int output_bits);
+
+// Pixel-weighted combination; PSNR from the pooled mean squared error.
+CodeError combine(const std::vector<CodeError>& parts, int output_bits);
+
+}  // namespace bm::model
