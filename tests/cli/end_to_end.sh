@@ -113,6 +113,27 @@ expect_error "pgm zero width" 1 "'$in/zero.pgm'" -- "${r[@]}" --height-map "$in/
 expect_error "back-facing normal" 1 "points into the surface" -- "${r[@]}" --normal-map "$data/backfacing_normal_map.png"
 expect_error "missing output dir" 1 "cannot write" -- render --scene flat --bump noise --size 16x16 --out "$out/no/such/dir/r.png"
 
+# --- datapath parameters and the precision study -----------------------------
+printf '{"light_unit": {"interp_bitz": 18}}' >"$in/unknown_key.json"
+printf '{"light_unit": {"renormalize": "table", "domain": "angle"}}' >"$in/inconsistent.json"
+printf '{"angular_unit": {"angle_bits": "twelve"}}' >"$in/wrong_type.json"
+printf '{"angular_unit": {"angle_bits": 20, "cos_addr_bits": 16, "cos_entry_bits": 24}}' >"$in/huge_tables.json"
+printf '{"light_unit": ' >"$in/broken.json"
+expect_error "params unknown key" 2 "light_unit.interp_bitz: unknown key" -- params --params "$in/unknown_key.json"
+expect_error "params inconsistent" 2 "light_unit.renormalize" -- params --params "$in/inconsistent.json"
+expect_error "params wrong type" 2 "angular_unit.angle_bits: expected an integer" -- params --params "$in/wrong_type.json"
+expect_error "params tables too large" 2 "exceeds the limit" -- params --params "$in/huge_tables.json"
+expect_error "params broken json" 1 "not valid JSON" -- params --params "$in/broken.json"
+expect_error "params missing file" 1 "cannot open" -- params --params "$in/none.json"
+expect_error "fixed with blinn" 2 "angular method" -- render --impl fixed --method blinn --out "$out/r.png"
+expect_error "params without fixed" 2 "--impl fixed" -- render --params "$in/inconsistent.json" --out "$out/r.png"
+expect_error "fixed bad params" 2 "light_unit.renormalize" -- render --impl fixed --params "$in/inconsistent.json" --out "$out/r.png"
+expect_error "tables shininess" 2 "--shininess" -- tables --shininess 0 --out-dir "$out/t"
+expect_error "sweep syntax" 2 "--sweep" -- precision --sweep angular_unit.angle_bits --out-dir "$out/p"
+expect_error "sweep unknown key" 2 "unknown parameter" -- precision --sweep angular_unit.angel_bits=8:9 --out-dir "$out/p"
+expect_error "sweep invalid point" 2 "angular_unit.cos_addr_bits" -- precision --sweep angular_unit.cos_addr_bits=9:11 --out-dir "$out/p"
+expect_error "study size" 2 "--size" -- precision --size 5000x10 --out-dir "$out/p"
+
 # --- successful runs write whole files --------------------------------------
 rm -rf "$out" && mkdir -p "$out"
 if expect_ok "pgm on flat" render --scene flat --height-map "$in/ok.pgm" --method all --out "$out/r.pfm"; then
@@ -129,6 +150,20 @@ fi
 expect_ok "normal map on sphere" render --scene sphere --normal-map "$in/normal.png" --size 64x64 \
   --method angular --out "$out/n.png"
 [[ -f $out/n.png ]] || fail "normal map render wrote no file"
+expect_ok "params" params --out "$out/params.json"
+grep -q '"total_table_bytes"' "$work/stdout" || fail "params output lacks total_table_bytes"
+expect_ok "params round trip" params --params "$out/params.json"
+expect_ok "tables" tables --out-dir "$out/tables"
+[[ $(grep -vc '^//' "$out/tables/bm_cos.memh") -eq 1024 ]] || fail "bm_cos.memh does not hold 1024 entries"
+expect_ok "angular map" angular-map --bump noise --map-size 16x8 --out "$out/tex.memh"
+[[ $(grep -vc '^//' "$out/tex.memh") -eq 128 ]] || fail "tex.memh does not hold 128 texels"
+expect_ok "render fixed" render --impl fixed --scene flat --bump ripples --size 32x32 --out "$out/fixed.png"
+grep -q "within 1 LSB" "$work/stdout" || fail "render --impl fixed prints no error summary"
+expect_ok "precision" precision --size 32x32 --sweep angular_unit.cos_addr_bits=7:8 --out-dir "$out/study"
+for f in precision.csv precision.json precision_vs_bits.svg precision_vs_table_bytes.svg; do
+  [[ -s $out/study/$f ]] || fail "precision did not write $f"
+done
+[[ $(wc -l <"$out/study/precision.csv") -eq 3 ]] || fail "precision.csv should hold a header and 2 points"
 expect_ok "help" render --help
 grep -q -- "--light-vector" "$work/stdout" || fail "render --help does not list --light-vector"
 
