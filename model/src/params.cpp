@@ -1,5 +1,7 @@
 #include "bm/model/params.hpp"
 
+#include <cmath>
+
 #include "bm/golden/enum_names.hpp"
 
 namespace bm::model {
@@ -66,12 +68,64 @@ void validate_angular_unit(const AngularUnitParams& a, const HostParams& h) {
           "must not exceed angular_unit.angle_bits");
 }
 
+void validate_stage(const StageTiming& t, const std::string& stage) {
+  const std::string key = "microarchitecture." + stage;
+  require_range(t.latency, 1, 1000, key + "_latency");
+  require_range(t.ii, 1, 1000, key + "_ii");
+  // A stage accepts only when its FIFO can hold everything in flight plus the
+  // new item, so a depth of zero would never accept.
+  require_range(t.fifo_depth, 1, 4096, key + "_fifo_depth");
+}
+
+bool is_power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
+
+void validate_microarchitecture(const MicroArchParams& m, const Params& p) {
+  const std::string k = "microarchitecture.";
+  require(std::isfinite(m.clock_mhz) && m.clock_mhz > 0.0 && m.clock_mhz <= 100000.0,
+          k + "clock_mhz", "must be in (0, 100000]");
+  require_range(m.pipes, 1, 64, k + "pipes");
+  require_range(m.source_interval, 1, 1000, k + "source_interval");
+  require(std::isfinite(m.source_bubble_probability) && m.source_bubble_probability >= 0.0 &&
+              m.source_bubble_probability < 1.0,
+          k + "source_bubble_probability", "must be in [0, 1)");
+  validate_stage(m.l1, "l1");
+  validate_stage(m.l2, "l2");
+  validate_stage(m.a1, "a1");
+  validate_stage(m.a3, "a3");
+  require_range(m.a2_fifo_depth, 1, 4096, k + "a2_fifo_depth");
+  require_range(m.memory_latency, 1, 100000, k + "memory_latency");
+  require_range(m.memory_bytes_per_cycle, 1, 4096, k + "memory_bytes_per_cycle");
+  require_range(m.cache_bytes, 0, 1 << 24, k + "cache_bytes");
+  if (m.cache_bytes > 0) {
+    require(is_power_of_two(m.cache_line_bytes) && m.cache_line_bytes >= texel_bytes(p) &&
+                m.cache_line_bytes <= 4096,
+            k + "cache_line_bytes",
+            "must be a power of two of at least one texel (" + std::to_string(texel_bytes(p)) +
+                " bytes) and at most 4096");
+    require_range(m.cache_ways, 1, 64, k + "cache_ways");
+    require(m.cache_bytes % (m.cache_line_bytes * m.cache_ways) == 0 &&
+                is_power_of_two(m.cache_bytes / (m.cache_line_bytes * m.cache_ways)),
+            k + "cache_bytes",
+            "must be cache_line_bytes x cache_ways x a power-of-two number of sets");
+    require_range(m.cache_hit_latency, 1, 1000, k + "cache_hit_latency");
+  }
+  require(std::isfinite(m.sink_ready_probability) && m.sink_ready_probability > 0.0 &&
+              m.sink_ready_probability <= 1.0,
+          k + "sink_ready_probability", "must be in (0, 1]; at 0 the sink never accepts");
+  require(m.seed >= 0, k + "seed", "must not be negative");
+}
+
 }  // namespace
+
+int texel_bytes(const Params& p) {
+  return (p.host.texel_theta_bits + p.host.texel_phi_bits + 7) / 8;
+}
 
 void validate(const Params& p) {
   validate_host(p.host);
   validate_light_unit(p.light_unit);
   validate_angular_unit(p.angular_unit, p.host);
+  validate_microarchitecture(p.microarchitecture, p);
   const double total = total_table_bytes(p);
   require(total <= kMaxTotalTableBytes, "tables",
           "total " + std::to_string(static_cast<long long>(total)) +

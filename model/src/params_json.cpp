@@ -40,9 +40,36 @@ void visit_fields(P& p, F&& f) {
   f("angular_unit", "spec_entry_bits", p.angular_unit.spec_entry_bits);
   f("angular_unit", "output_bits", p.angular_unit.output_bits);
   f("angular_unit", "output_rounding", p.angular_unit.output_rounding);
+  auto& m = p.microarchitecture;
+  f("microarchitecture", "clock_mhz", m.clock_mhz);
+  f("microarchitecture", "pipes", m.pipes);
+  f("microarchitecture", "source_interval", m.source_interval);
+  f("microarchitecture", "source_bubble_probability", m.source_bubble_probability);
+  f("microarchitecture", "l1_latency", m.l1.latency);
+  f("microarchitecture", "l1_ii", m.l1.ii);
+  f("microarchitecture", "l1_fifo_depth", m.l1.fifo_depth);
+  f("microarchitecture", "l2_latency", m.l2.latency);
+  f("microarchitecture", "l2_ii", m.l2.ii);
+  f("microarchitecture", "l2_fifo_depth", m.l2.fifo_depth);
+  f("microarchitecture", "a1_latency", m.a1.latency);
+  f("microarchitecture", "a1_ii", m.a1.ii);
+  f("microarchitecture", "a1_fifo_depth", m.a1.fifo_depth);
+  f("microarchitecture", "a2_fifo_depth", m.a2_fifo_depth);
+  f("microarchitecture", "memory_latency", m.memory_latency);
+  f("microarchitecture", "memory_bytes_per_cycle", m.memory_bytes_per_cycle);
+  f("microarchitecture", "cache_bytes", m.cache_bytes);
+  f("microarchitecture", "cache_line_bytes", m.cache_line_bytes);
+  f("microarchitecture", "cache_ways", m.cache_ways);
+  f("microarchitecture", "cache_hit_latency", m.cache_hit_latency);
+  f("microarchitecture", "a3_latency", m.a3.latency);
+  f("microarchitecture", "a3_ii", m.a3.ii);
+  f("microarchitecture", "a3_fifo_depth", m.a3.fifo_depth);
+  f("microarchitecture", "sink_ready_probability", m.sink_ready_probability);
+  f("microarchitecture", "seed", m.seed);
 }
 
 json value_json(int v) { return v; }
+json value_json(double v) { return v; }
 json value_json(Rounding v) { return to_string(v); }
 json value_json(Renormalize v) { return to_string(v); }
 json value_json(Domain v) { return to_string(v); }
@@ -68,6 +95,10 @@ void read_value(const json& v, const std::string& key, int& out) {
   const auto x = v.get<long long>();
   if (x < -1000000 || x > 1000000) throw ParamError(key + ": " + v.dump() + " is out of range");
   out = static_cast<int>(x);
+}
+void read_value(const json& v, const std::string& key, double& out) {
+  if (!v.is_number()) throw ParamError(key + ": expected a number, got " + v.dump());
+  out = v.get<double>();
 }
 void read_value(const json& v, const std::string& key, Rounding& out) {
   read_enum(v, key, out, parse_rounding, "truncate, round_half_up, convergent");

@@ -59,11 +59,51 @@ struct AngularUnitParams {
   Rounding output_rounding = Rounding::kRoundHalfUp;
 };
 
+// One pipeline stage's timing: a fixed-latency pipeline of `latency` cycles
+// accepting one item every `ii` cycles, with an output FIFO of `fifo_depth`
+// entries and credit flow control (TIMING.md). The datapath ignores these;
+// only the TLM model and the RTL harness know time.
+struct StageTiming {
+  int latency = 1;
+  int ii = 1;
+  int fifo_depth = 2;
+};
+
+struct MicroArchParams {
+  double clock_mhz = 400.0;
+  int pipes = 1;
+  // The rasterizer offers a pipe one fragment every source_interval cycles,
+  // plus seeded one-cycle bubbles with this probability.
+  int source_interval = 1;
+  double source_bubble_probability = 0.0;
+  StageTiming l1{4, 3, 4};  // per triangle: six rotations on two rotators
+  StageTiming l2{3, 1, 4};
+  StageTiming a1{14, 1, 15};
+  StageTiming a3{5, 1, 6};
+  // A2: request issue one per clock; the texture memory answers after
+  // memory_latency cycles, moving memory_bytes_per_cycle; responses in order.
+  int a2_fifo_depth = 24;
+  int memory_latency = 20;
+  int memory_bytes_per_cycle = 4;
+  // Texel cache after Kugler (1998): 0 bytes means no cache.
+  int cache_bytes = 0;
+  int cache_line_bytes = 32;
+  int cache_ways = 2;
+  int cache_hit_latency = 2;
+  // The sink accepts on a cycle with this probability (1: always ready).
+  double sink_ready_probability = 1.0;
+  int seed = 1;
+};
+
 struct Params {
   HostParams host;
   LightUnitParams light_unit;
   AngularUnitParams angular_unit;
+  MicroArchParams microarchitecture;
 };
+
+// Bytes of one texel word in texture memory.
+int texel_bytes(const Params& p);
 
 // Throws ParamError naming the first offending key.
 void validate(const Params& p);
