@@ -23,29 +23,45 @@ TriangleState setup_triangle(const std::array<VertexWord, 3>& v, const Params& p
   return s;
 }
 
-LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
-                           const Tables& t, DatapathCounters& c) {
+LightVectors l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
+                         const Tables& t, DatapathCounters& c) {
   const std::array<std::int64_t, 3> w{first_weight(f.w1, f.w2, p), f.w1, f.w2};
   ++c.fragments;
-  LightAngles out;
+  LightVectors out;
   if (p.light_unit.domain == Domain::kAngle) {
-    out.l = interpolate_angles(tri.l_angles, w, p);
-    out.h = interpolate_angles(tri.h_angles, w, p);
+    out.l_angles = interpolate_angles(tri.l_angles, w, p);
+    out.h_angles = interpolate_angles(tri.h_angles, w, p);
     return out;
   }
   bool sat = false;
-  FxVec3 l = interpolate(tri.l, w, p, &sat);
-  FxVec3 h = interpolate(tri.h, w, p, &sat);
+  out.l = interpolate(tri.l, w, p, &sat);
+  out.h = interpolate(tri.h, w, p, &sat);
   c.l2_saturated += sat;
-  out.l_vector = l;
+  out.l_interpolated = out.l;
   bool renorm_sat = false;
-  l = renormalize(l, p, t, &renorm_sat);
-  h = renormalize(h, p, t, &renorm_sat);
+  out.l = renormalize(out.l, p, t, &renorm_sat);
+  out.h = renormalize(out.h, p, t, &renorm_sat);
   c.renorm_saturated += renorm_sat;
-  const int frac = p.light_unit.interp_bits - 2;
-  out.l = vector_to_angles(l, frac, p, t);
-  out.h = vector_to_angles(h, frac, p, t);
   return out;
+}
+
+LightAngles a1_fragment(const LightVectors& v, const Params& p, const Tables& t) {
+  LightAngles out;
+  if (p.light_unit.domain == Domain::kAngle) {
+    out.l = v.l_angles;
+    out.h = v.h_angles;
+    return out;
+  }
+  const int frac = p.light_unit.interp_bits - 2;
+  out.l = vector_to_angles(v.l, frac, p, t);
+  out.h = vector_to_angles(v.h, frac, p, t);
+  out.l_vector = v.l_interpolated;
+  return out;
+}
+
+LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
+                           const Tables& t, DatapathCounters& c) {
+  return a1_fragment(l2_fragment(tri, f, p, t, c), p, t);
 }
 
 std::int64_t shade_fragment(const LightAngles& light, Texel texel, ShadeCoefficients k,

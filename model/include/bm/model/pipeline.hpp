@@ -38,12 +38,28 @@ struct TriangleState {
 TriangleState setup_triangle(const std::array<VertexWord, 3>& v, const Params& p, const Tables& t,
                              DatapathCounters& c);
 
-// L2 (and renormalization, A1) for one fragment: the angles of l' and h'.
+// What L2 (and renormalization) leaves for one fragment: l' and h' as
+// vectors (vector domain), or already as angles (angle domain).
+struct LightVectors {
+  FxVec3 l;
+  FxVec3 h;
+  FxVec3 l_interpolated;  // l' after L2, before renormalization (vector domain)
+  FxAngles l_angles;      // angle domain
+  FxAngles h_angles;
+};
+LightVectors l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
+                         const Tables& t, DatapathCounters& c);
+
+// A1 for one fragment: the angles of l' and h' (a pass-through in the angle
+// domain, where A1 ran per vertex).
 struct LightAngles {
   FxAngles l;
   FxAngles h;
   FxVec3 l_vector;  // l' after L2, before renormalization (vector domain only)
 };
+LightAngles a1_fragment(const LightVectors& v, const Params& p, const Tables& t);
+
+// L2 then A1.
 LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
                            const Tables& t, DatapathCounters& c);
 

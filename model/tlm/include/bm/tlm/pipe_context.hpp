@@ -1,0 +1,20 @@
+#pragma once
+// What every module of one pipe shares: the parameters, the host's stream,
+// the clock, the timing mode and the datapath's event counters.
+#include "bm/model/host_stream.hpp"
+#include "bm/model/params.hpp"
+#include "bm/model/pipeline.hpp"
+#include "bm/tlm/token.hpp"
+
+namespace bm::tlm {
+
+struct PipeContext {
+  const model::Params* params = nullptr;
+  const model::HostStream* host = nullptr;
+  Clock clock;
+  int pipe = 0;
+  bool credits = true;  // false in the loosely-timed mode
+  model::DatapathCounters counters;
+};
+
+}  // namespace bm::tlm

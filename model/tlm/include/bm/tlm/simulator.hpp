@@ -1,0 +1,67 @@
+#pragma once
+// The architects' throughput simulator: builds the TLM model of `pipes`
+// pipes for one frame, runs it, and reports cycles, throughput, stalls by
+// cause, FIFO occupancy, memory traffic and the image. Each run has its own
+// SystemC simulation context, so a process may run many (design-space
+// sweeps), one after another.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bm/golden/render.hpp"
+#include "bm/model/host_stream.hpp"
+#include "bm/model/metrics.hpp"
+#include "bm/model/params.hpp"
+#include "bm/tlm/sink_module.hpp"
+
+namespace bm::tlm {
+
+enum class TimingMode { kExact, kLoose };
+
+struct SimulationOptions {
+  TimingMode mode = TimingMode::kExact;
+  std::size_t loose_batch = 256;  // fragments per transaction, loosely-timed
+  std::int64_t loose_quantum_cycles = 10000;
+  // Called with (fragments done, fragments in all) from time to time.
+  std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+struct StageReport {
+  std::string name;  // l1, l2, a1, a2, a3, sink
+  std::int64_t items = 0;
+  double utilization = 0.0;  // items x II / cycles, averaged over pipes
+  Cycle ii_stall = 0;
+  Cycle credit_stall = 0;        // a full FIFO downstream
+  Cycle setup_stall = 0;         // l2: waiting for the triangle set-up
+  Cycle memory_stall = 0;        // a2: texels later than the unloaded latency
+  Cycle backpressure_stall = 0;  // sink: the ready pattern
+  int peak_occupancy = 0;        // output FIFO, exact mode
+  int fifo_depth = 0;
+};
+
+struct SimulationResult {
+  TimingMode mode = TimingMode::kExact;
+  std::int64_t fragments = 0;
+  std::int64_t triangles = 0;  // triangle set-ups, summed over pipes
+  Cycle cycles = 0;            // 1 + the last sink accept
+  double fragments_per_cycle = 0.0;
+  double pixels_per_second = 0.0;
+  std::vector<StageReport> stages;
+  std::int64_t memory_bytes = 0;
+  std::int64_t memory_requests = 0;
+  std::int64_t cache_hits = 0;
+  std::int64_t cache_misses = 0;
+  model::DatapathCounters counters;
+  model::CodeImage codes;  // the frame, last fragment per pixel in drawing order
+  golden::Grid<std::uint8_t> covered;
+  FragmentRecords records;  // per fragment, frame order
+  double wall_seconds = 0.0;
+};
+
+SimulationResult simulate(const model::HostStream& host, const model::Params& p,
+                          const SimulationOptions& options);
+
+std::string to_string(TimingMode m);
+
+}  // namespace bm::tlm

@@ -1,0 +1,42 @@
+#pragma once
+// The pixel sink of one pipe: accepts each fragment on the first cycle its
+// seeded ready pattern allows (TIMING.md section 5) and records its output
+// code and every stamp.
+#include <tlm_utils/simple_target_socket.h>
+
+#include <cstdint>
+#include <systemc>
+#include <tlm>
+#include <vector>
+
+#include "bm/tlm/pipe_context.hpp"
+
+namespace bm::tlm {
+
+// Per-fragment results, indexed by the fragment's frame order.
+struct FragmentRecords {
+  std::vector<std::int64_t> codes;
+  std::vector<StageStamps> stamps;
+};
+
+class SinkModule : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_target_socket<SinkModule> in;
+
+  SinkModule(sc_core::sc_module_name name, const PipeContext& context, FragmentRecords& records);
+
+  std::int64_t accepted() const { return accepted_; }
+  Cycle backpressure_stall() const { return backpressure_stall_; }
+  Cycle last_accept() const { return last_; }
+
+ private:
+  void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
+
+  const PipeContext& context_;
+  FragmentRecords& records_;
+  Cycle last_ = -1;
+  std::int64_t accepted_ = 0;
+  Cycle backpressure_stall_ = 0;
+};
+
+}  // namespace bm::tlm

@@ -1,0 +1,48 @@
+#pragma once
+// The shape shared by the pipeline stages L1/L2, A1, A2 and A3: a target
+// socket that receives a batch of fragment tokens, the stage's work on each,
+// and an initiator socket that passes the batch on. Stages are loosely-timed
+// targets: they never wait(); the cycle stamps travel in the tokens and the
+// annotated delay is left to the source.
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <string>
+#include <systemc>
+#include <tlm>
+
+#include "bm/tlm/pipe_context.hpp"
+
+namespace bm::tlm {
+
+class StageModule : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_target_socket<StageModule> in;
+  tlm_utils::simple_initiator_socket<StageModule> out;
+
+  StageModule(sc_core::sc_module_name name, PipeContext& context);
+
+ protected:
+  // Called for each token before the batch goes downstream, and after it
+  // returned (when the next stage's accept cycles are known).
+  virtual void process(FragmentToken& token) = 0;
+  virtual void returned(const FragmentToken& token) = 0;
+
+  PipeContext& context_;
+
+ private:
+  void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
+};
+
+// Sends the payload and checks the response status; throws naming `who`.
+void check_response(const ::tlm::tlm_generic_payload& payload, const char* who);
+
+template <typename Socket>
+void send(Socket& socket, ::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay,
+          const char* who) {
+  payload.set_response_status(::tlm::TLM_INCOMPLETE_RESPONSE);
+  socket->b_transport(payload, delay);
+  check_response(payload, who);
+}
+
+}  // namespace bm::tlm

@@ -1,0 +1,36 @@
+#pragma once
+// A2 of one pipe: issues one texture read per fragment (a TLM-2.0 generic
+// payload through `memory`, to the texel cache or the texture memory), and
+// passes fragments on in order, one per cycle, as their texels arrive.
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "bm/tlm/stage_module.hpp"
+
+namespace bm::tlm {
+
+class TexelFetchModule : public StageModule {
+ public:
+  tlm_utils::simple_initiator_socket<TexelFetchModule> memory;
+
+  TexelFetchModule(sc_core::sc_module_name name, PipeContext& context);
+  const StageTimer& timer() const { return timer_; }
+  Cycle memory_stall() const { return memory_stall_; }
+
+ private:
+  void process(FragmentToken& token) override;
+  void returned(const FragmentToken& token) override;
+
+  StageTimer timer_;
+  ::tlm::tlm_generic_payload request_;
+  Cycle last_response_ = -1;
+  Cycle unloaded_latency_ = 0;
+  Cycle memory_stall_ = 0;
+};
+
+// The texel's address in texture memory: (j width + i) texel bytes.
+std::uint64_t texel_address(const model::HostStream& host, const model::FragmentWord& f,
+                            int texel_bytes);
+// The texel word's fields from its little-endian bytes.
+model::Texel decode_texel_word(const unsigned char* bytes, int texel_bytes, const model::Params& p);
+
+}  // namespace bm::tlm

@@ -1,0 +1,180 @@
+#include "bm/tlm/simulator.hpp"
+
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include <chrono>
+#include <memory>
+
+#include "bm/tlm/angle_unit_module.hpp"
+#include "bm/tlm/light_unit_module.hpp"
+#include "bm/tlm/shade_unit_module.hpp"
+#include "bm/tlm/source_module.hpp"
+#include "bm/tlm/texel_cache_module.hpp"
+#include "bm/tlm/texel_fetch_module.hpp"
+#include "bm/tlm/texture_memory_module.hpp"
+
+namespace bm::tlm {
+
+namespace {
+
+// SystemC elaborates once per simulation context; a fresh context per run
+// lets one process run many simulations in sequence.
+void fresh_simulation_context() {
+  delete sc_core::sc_curr_simcontext;
+  sc_core::sc_curr_simcontext = new sc_core::sc_simcontext;
+  sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
+}
+
+struct Pipe {
+  PipeContext context;
+  std::unique_ptr<SourceModule> source;
+  std::unique_ptr<LightUnitModule> light;
+  std::unique_ptr<AngleUnitModule> angle;
+  std::unique_ptr<TexelFetchModule> fetch;
+  std::unique_ptr<TexelCacheModule> cache;
+  std::unique_ptr<TextureMemoryModule> memory;
+  std::unique_ptr<ShadeUnitModule> shade;
+  std::unique_ptr<SinkModule> sink;
+};
+
+void add_stage(std::vector<StageReport>& stages, const std::string& name, const StageTimer& t,
+               Cycle cycles) {
+  StageReport* r = nullptr;
+  for (StageReport& s : stages) {
+    if (s.name == name) r = &s;
+  }
+  if (r == nullptr) {
+    stages.push_back({});
+    r = &stages.back();
+    r->name = name;
+    r->fifo_depth = t.timing().fifo_depth;
+  }
+  const StageStats& s = t.stats();
+  r->items += s.items;
+  r->ii_stall += s.ii_stall;
+  r->credit_stall += s.credit_stall;
+  r->peak_occupancy = std::max(r->peak_occupancy, s.peak_occupancy);
+  r->utilization += cycles > 0 ? static_cast<double>(s.items) * t.timing().ii / cycles : 0.0;
+}
+
+void add_counters(model::DatapathCounters& to, const model::DatapathCounters& c) {
+  to.triangles += c.triangles;
+  to.fragments += c.fragments;
+  to.l1_saturated += c.l1_saturated;
+  to.l2_saturated += c.l2_saturated;
+  to.renorm_saturated += c.renorm_saturated;
+  to.a3_saturated += c.a3_saturated;
+  to.output_clipped += c.output_clipped;
+}
+
+}  // namespace
+
+std::string to_string(TimingMode m) { return m == TimingMode::kExact ? "exact" : "loose"; }
+
+SimulationResult simulate(const model::HostStream& host, const model::Params& p,
+                          const SimulationOptions& options) {
+  model::validate(p);
+  const auto wall_start = std::chrono::steady_clock::now();
+  fresh_simulation_context();
+  const model::MicroArchParams& m = p.microarchitecture;
+  const bool exact = options.mode == TimingMode::kExact;
+  const Clock clock{sc_core::sc_time(1e3 / m.clock_mhz, sc_core::SC_NS)};
+  tlm_utils::tlm_quantumkeeper::set_global_quantum(
+      clock.at(exact ? 1 : options.loose_quantum_cycles));
+
+  SimulationResult r;
+  r.mode = options.mode;
+  r.fragments = static_cast<std::int64_t>(host.fragments.size());
+  r.records.codes.assign(host.fragments.size(), 0);
+  r.records.stamps.assign(host.fragments.size(), {});
+
+  std::vector<std::vector<std::int64_t>> by_pipe(static_cast<std::size_t>(m.pipes));
+  for (std::size_t k = 0; k < host.fragments.size(); ++k) {
+    by_pipe[k % static_cast<std::size_t>(m.pipes)].push_back(static_cast<std::int64_t>(k));
+  }
+  std::vector<std::int64_t> done(static_cast<std::size_t>(m.pipes), 0);
+  std::vector<std::unique_ptr<Pipe>> pipes;
+  for (int i = 0; i < m.pipes; ++i) {
+    auto pipe = std::make_unique<Pipe>();
+    pipe->context = {&p, &host, clock, i, exact, {}};
+    PipeContext& c = pipe->context;
+    const std::string n = "pipe" + std::to_string(i) + "_";
+    auto progress = [&, i](std::int64_t sent) {
+      done[static_cast<std::size_t>(i)] = sent;
+      if (!options.progress) return;
+      std::int64_t all = 0;
+      for (std::int64_t d : done) all += d;
+      options.progress(all, r.fragments);
+    };
+    pipe->source = std::make_unique<SourceModule>((n + "source").c_str(), c,
+                                                  by_pipe[static_cast<std::size_t>(i)],
+                                                  exact ? 1 : options.loose_batch, progress);
+    pipe->light = std::make_unique<LightUnitModule>((n + "light_unit").c_str(), c);
+    pipe->angle = std::make_unique<AngleUnitModule>((n + "angle_unit").c_str(), c);
+    pipe->fetch = std::make_unique<TexelFetchModule>((n + "texel_fetch").c_str(), c);
+    pipe->memory = std::make_unique<TextureMemoryModule>((n + "texture_memory").c_str(), c);
+    pipe->shade = std::make_unique<ShadeUnitModule>((n + "shade_unit").c_str(), c);
+    pipe->sink = std::make_unique<SinkModule>((n + "sink").c_str(), c, r.records);
+    pipe->source->out.bind(pipe->light->in);
+    pipe->light->out.bind(pipe->angle->in);
+    pipe->angle->out.bind(pipe->fetch->in);
+    if (m.cache_bytes > 0) {
+      pipe->cache = std::make_unique<TexelCacheModule>((n + "texel_cache").c_str(), c);
+      pipe->fetch->memory.bind(pipe->cache->in);
+      pipe->cache->memory.bind(pipe->memory->socket);
+    } else {
+      pipe->fetch->memory.bind(pipe->memory->socket);
+    }
+    pipe->fetch->out.bind(pipe->shade->in);
+    pipe->shade->out.bind(pipe->sink->in);
+    pipes.push_back(std::move(pipe));
+  }
+
+  sc_core::sc_start();
+
+  Cycle last = -1;
+  for (const auto& pipe : pipes) last = std::max(last, pipe->sink->last_accept());
+  r.cycles = last + 1;
+  for (const auto& pipe : pipes) {
+    add_stage(r.stages, "l1", pipe->light->l1(), r.cycles);
+    add_stage(r.stages, "l2", pipe->light->l2(), r.cycles);
+    add_stage(r.stages, "a1", pipe->angle->timer(), r.cycles);
+    add_stage(r.stages, "a2", pipe->fetch->timer(), r.cycles);
+    add_stage(r.stages, "a3", pipe->shade->timer(), r.cycles);
+    r.stages[1].setup_stall += pipe->light->setup_stall();
+    r.stages[3].memory_stall += pipe->fetch->memory_stall();
+    r.memory_bytes += pipe->memory->bytes_read();
+    r.memory_requests += pipe->memory->requests();
+    if (pipe->cache) {
+      r.cache_hits += pipe->cache->hits();
+      r.cache_misses += pipe->cache->misses();
+    }
+    add_counters(r.counters, pipe->context.counters);
+  }
+  StageReport sink;
+  sink.name = "sink";
+  for (const auto& pipe : pipes) {
+    sink.items += pipe->sink->accepted();
+    sink.backpressure_stall += pipe->sink->backpressure_stall();
+  }
+  sink.utilization = r.cycles > 0 ? static_cast<double>(sink.items) / r.cycles : 0.0;
+  r.stages.push_back(sink);
+  for (StageReport& s : r.stages) s.utilization /= m.pipes;
+  r.triangles = r.stages[0].items;
+  r.fragments_per_cycle = r.cycles > 0 ? static_cast<double>(r.fragments) / r.cycles : 0.0;
+  r.pixels_per_second = r.fragments_per_cycle * m.clock_mhz * 1e6;
+
+  r.codes = model::CodeImage(host.width, host.height, 0);
+  r.covered = golden::Grid<std::uint8_t>(host.width, host.height, 0);
+  for (std::size_t k = 0; k < host.fragments.size(); ++k) {
+    const model::HostFragment& f = host.fragments[k];
+    r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(r.records.codes[k]);
+    r.covered.at(f.x, f.y) = 1;
+  }
+  pipes.clear();
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace bm::tlm

@@ -1,0 +1,36 @@
+#include "bm/tlm/sink_module.hpp"
+
+#include <algorithm>
+
+#include "bm/tlm/patterns.hpp"
+
+namespace bm::tlm {
+
+SinkModule::SinkModule(sc_core::sc_module_name name, const PipeContext& context,
+                       FragmentRecords& records)
+    : sc_core::sc_module(name), in("in"), context_(context), records_(records) {
+  in.register_b_transport(this, &SinkModule::b_transport);
+}
+
+void SinkModule::b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& /*delay*/) {
+  TokenExtension& batch = tokens_of(payload);
+  const model::MicroArchParams& m = context_.params->microarchitecture;
+  for (std::size_t k = 0; k < batch.count; ++k) {
+    FragmentToken& t = batch.tokens[k];
+    const Cycle earliest = std::max(t.ready, last_ + 1);
+    Cycle c = earliest;
+    while (!pattern_event(static_cast<std::uint64_t>(m.seed), sink_stream(context_.pipe),
+                          static_cast<std::uint64_t>(c), m.sink_ready_probability)) {
+      ++c;
+    }
+    backpressure_stall_ += c - earliest;
+    t.stamps.sink = c;
+    last_ = c;
+    ++accepted_;
+    records_.codes[static_cast<std::size_t>(t.index)] = t.code;
+    records_.stamps[static_cast<std::size_t>(t.index)] = t.stamps;
+  }
+  payload.set_response_status(::tlm::TLM_OK_RESPONSE);
+}
+
+}  // namespace bm::tlm

@@ -1,0 +1,87 @@
+#include "bm/tlm/source_module.hpp"
+
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include "bm/tlm/patterns.hpp"
+#include "bm/tlm/stage_module.hpp"
+
+namespace bm::tlm {
+
+std::vector<Cycle> offer_cycles(const model::MicroArchParams& m, int pipe, std::size_t n) {
+  std::vector<Cycle> o(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Cycle bubble = pattern_event(static_cast<std::uint64_t>(m.seed), source_stream(pipe), k,
+                                       m.source_bubble_probability)
+                             ? 1
+                             : 0;
+    o[k] = k == 0 ? bubble : o[k - 1] + m.source_interval + bubble;
+  }
+  return o;
+}
+
+SourceModule::SourceModule(sc_core::sc_module_name name, PipeContext& context,
+                           std::vector<std::int64_t> fragments, std::size_t batch,
+                           std::function<void(std::int64_t)> progress)
+    : sc_core::sc_module(name),
+      out("out"),
+      context_(context),
+      fragments_(std::move(fragments)),
+      batch_size_(batch == 0 ? 1 : batch),
+      progress_(std::move(progress)) {
+  SC_HAS_PROCESS(SourceModule);
+  SC_THREAD(run);
+}
+
+void SourceModule::transport(std::vector<FragmentToken>& batch) {
+  TokenExtension extension;
+  extension.tokens = batch.data();
+  extension.count = batch.size();
+  ::tlm::tlm_generic_payload payload;
+  payload.set_command(::tlm::TLM_IGNORE_COMMAND);
+  payload.set_data_length(0);
+  payload.set_extension(&extension);
+  // The tokens carry their cycles; the annotated delay is the initiator's
+  // local time, which the quantum keeper brings back to SystemC time.
+  sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+  try {
+    send(out, payload, delay, name());
+  } catch (...) {
+    payload.clear_extension(&extension);
+    throw;
+  }
+  payload.clear_extension(&extension);
+}
+
+void SourceModule::run() {
+  const std::vector<Cycle> offers =
+      offer_cycles(context_.params->microarchitecture, context_.pipe, fragments_.size());
+  const auto& host = *context_.host;
+  tlm_utils::tlm_quantumkeeper keeper;
+  keeper.reset();
+  std::vector<FragmentToken> batch;
+  batch.reserve(batch_size_);
+  int last_triangle = -1;
+  for (std::size_t k = 0; k < fragments_.size(); ++k) {
+    FragmentToken t;
+    t.index = fragments_[k];
+    t.pipe = context_.pipe;
+    t.fragment = &host.fragments[static_cast<std::size_t>(t.index)];
+    t.first_of_triangle = t.fragment->triangle != last_triangle;
+    last_triangle = t.fragment->triangle;
+    t.stamps.offer = offers[k];
+    t.ready = offers[k];
+    batch.push_back(t);
+    if (batch.size() == batch_size_ || k + 1 == fragments_.size()) {
+      transport(batch);
+      // Temporal decoupling: run ahead of SystemC time up to a quantum.
+      keeper.set(context_.clock.at(batch.back().stamps.offer) - sc_core::sc_time_stamp());
+      if (keeper.need_sync()) keeper.sync();
+      batch.clear();
+    }
+    if (progress_ && (k + 1) % 4096 == 0) progress_(static_cast<std::int64_t>(k + 1));
+  }
+  keeper.sync();
+  if (progress_) progress_(static_cast<std::int64_t>(fragments_.size()));
+}
+
+}  // namespace bm::tlm

@@ -1,0 +1,49 @@
+#include "bm/tlm/stage_timer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace bm::tlm {
+
+StageTimer::StageTimer(model::StageTiming timing, bool credits)
+    : timing_(timing), credits_(credits), pops_(static_cast<std::size_t>(timing.fifo_depth)) {}
+
+Cycle StageTimer::accept(Cycle in) {
+  const std::int64_t k = stats_.items;
+  if (credits_ && popped_ != k)
+    throw std::logic_error("StageTimer: item accepted before the previous was popped");
+  Cycle a = in;
+  if (any_) {
+    const Cycle by_ii = last_accept_ + timing_.ii;
+    if (by_ii > a) {
+      stats_.ii_stall += by_ii - a;
+      a = by_ii;
+    }
+  }
+  if (credits_ && k >= timing_.fifo_depth) {
+    const Cycle by_credit = pops_[static_cast<std::size_t>(k % timing_.fifo_depth)] + 1;
+    if (by_credit > a) {
+      stats_.credit_stall += by_credit - a;
+      a = by_credit;
+    }
+  }
+  last_accept_ = a;
+  any_ = true;
+  ++stats_.items;
+  return a;
+}
+
+void StageTimer::arrived(Cycle done) {
+  // Occupancy peaks when an item arrives in the FIFO: it and every earlier
+  // item not yet popped by then.
+  while (!later_pops_.empty() && later_pops_.front() <= done) later_pops_.pop_front();
+  stats_.peak_occupancy = std::max(stats_.peak_occupancy, static_cast<int>(later_pops_.size()) + 1);
+}
+
+void StageTimer::popped(Cycle p) {
+  pops_[static_cast<std::size_t>(popped_ % timing_.fifo_depth)] = p;
+  ++popped_;
+  later_pops_.push_back(p);
+}
+
+}  // namespace bm::tlm

@@ -1,0 +1,67 @@
+#include "bm/tlm/texture_memory_module.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace bm::tlm {
+
+std::vector<unsigned char> texture_bytes(const model::AngularTexture& texture,
+                                         const model::Params& p) {
+  const int bytes = model::texel_bytes(p);
+  const int pb = p.host.texel_phi_bits;
+  std::vector<unsigned char> out(texture.data.size() * static_cast<std::size_t>(bytes));
+  for (std::size_t k = 0; k < texture.data.size(); ++k) {
+    const model::Texel& t = texture.data[k];
+    const std::uint64_t word = (static_cast<std::uint64_t>(t.theta) << pb) |
+                               (static_cast<std::uint64_t>(t.phi) & ((std::uint64_t{1} << pb) - 1));
+    for (int b = 0; b < bytes; ++b) {
+      out[k * static_cast<std::size_t>(bytes) + static_cast<std::size_t>(b)] =
+          static_cast<unsigned char>(word >> (8 * b));
+    }
+  }
+  return out;
+}
+
+TextureMemoryModule::TextureMemoryModule(sc_core::sc_module_name name, const PipeContext& context)
+    : sc_core::sc_module(name),
+      socket("socket"),
+      context_(context),
+      bytes_(texture_bytes(context.host->texture, *context.params)) {
+  socket.register_b_transport(this, &TextureMemoryModule::b_transport);
+}
+
+void TextureMemoryModule::b_transport(::tlm::tlm_generic_payload& payload,
+                                      sc_core::sc_time& delay) {
+  if (payload.get_command() != ::tlm::TLM_READ_COMMAND) {
+    payload.set_response_status(::tlm::TLM_COMMAND_ERROR_RESPONSE);
+    return;
+  }
+  if (payload.get_byte_enable_ptr() != nullptr ||
+      payload.get_streaming_width() != payload.get_data_length()) {
+    payload.set_response_status(::tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+    return;
+  }
+  const std::uint64_t address = payload.get_address();
+  const unsigned length = payload.get_data_length();
+  // A cache line read may run past the last texel: those bytes read as zero.
+  if (address >= bytes_.size()) {
+    payload.set_response_status(::tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return;
+  }
+  const std::size_t available = std::min<std::size_t>(length, bytes_.size() - address);
+  std::memset(payload.get_data_ptr(), 0, length);
+  std::memcpy(payload.get_data_ptr(), bytes_.data() + address, available);
+
+  const model::MicroArchParams& m = context_.params->microarchitecture;
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  const Cycle issue = context_.clock.cycle_of(now + delay);
+  const Cycle start = std::max(issue, free_);
+  free_ = start +
+          (static_cast<Cycle>(length) + m.memory_bytes_per_cycle - 1) / m.memory_bytes_per_cycle;
+  delay = context_.clock.at(start + m.memory_latency) - now;
+  bytes_read_ += length;
+  ++requests_;
+  payload.set_response_status(::tlm::TLM_OK_RESPONSE);
+}
+
+}  // namespace bm::tlm
