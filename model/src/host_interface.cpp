@@ -58,8 +58,10 @@ Texel quantize_texel(golden::Vec3 n, const Params& p) {
   const double theta = std::atan2(std::hypot(n.x, n.y), n.z);
   const int tb = p.host.texel_theta_bits;
   const std::int64_t max_code = (std::int64_t{1} << tb) - 1;
-  const auto code =
-      static_cast<std::int64_t>(std::nearbyint(theta / (kPi / 2) * std::ldexp(1.0, tb)));
+  const std::int64_t code =
+      from_double(theta / (kPi / 2) * std::ldexp(1.0, tb), Format{62, 62, true},
+                  Rounding::kConvergent, Overflow::kSaturate)
+          .raw;
   return {code < 0 ? 0 : (code > max_code ? max_code : code),
           radians_to_angle(std::atan2(n.y, n.x), p.host.texel_phi_bits)};
 }

@@ -69,7 +69,7 @@ AngleError texel_normal_error(const golden::NormalMap& normals, const Params& p)
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return 0.0;
   const auto rank =
-      static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
+      static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size()) / 100.0));
   const std::size_t index = rank == 0 ? 0 : rank - 1;
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index),
                    values.end());

@@ -58,7 +58,8 @@ void validate_angular_unit(const AngularUnitParams& a, const HostParams& h) {
                 "angular_unit.cos_addr_bits");
   require_range(a.cos_entry_bits, 4, 24, "angular_unit.cos_entry_bits");
   require_range(a.shade_frac_bits, 4, 24, "angular_unit.shade_frac_bits");
-  require_range(a.spec_addr_bits, 1, std::min(kMaxTableAddrBits, a.shade_frac_bits),
+  // The power table holds 2^spec_addr_bits + 1 knots.
+  require_range(a.spec_addr_bits, 1, std::min(kMaxTableAddrBits - 1, a.shade_frac_bits),
                 "angular_unit.spec_addr_bits");
   require_range(a.spec_entry_bits, 4, 24, "angular_unit.spec_entry_bits");
   require_range(a.output_bits, 1, 16, "angular_unit.output_bits");
