@@ -17,6 +17,7 @@ bm_layer_tests(golden golden bm_golden)
 bm_layer_tests(model model bm_model)
 # Checks of the datapath against SystemC's own types (sc_fixed as an oracle).
 bm_layer_tests(model_oracle model bm_model PkgConfig::SYSTEMC)
+bm_layer_tests(tlm tlm bm_tlm)
 bm_layer_tests(cli cli bm_cli_lib)
 
 # End-to-end tests of the bumpsim executable: exit codes, one-line errors, no
