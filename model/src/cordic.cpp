@@ -19,15 +19,12 @@ CordicResult cordic_vectoring(std::int64_t x, std::int64_t y, const Tables& t, i
   for (int i = 0; i < iterations; ++i) {
     const std::int64_t dx = y >> i;
     const std::int64_t dy = x >> i;
-    if (y >= 0) {
-      x += dx;
-      y -= dy;
-      angle += t.atan[static_cast<std::size_t>(i)];
-    } else {
-      x -= dx;
-      y += dy;
-      angle -= t.atan[static_cast<std::size_t>(i)];
-    }
+    // The direction depends on the data, so a branch would be mispredicted
+    // half the time; negate through the sign mask instead (0 or -1).
+    const std::int64_t s = y >> 63;
+    x += (dx ^ s) - s;
+    y -= (dy ^ s) - s;
+    angle += (t.atan[static_cast<std::size_t>(i)] ^ s) - s;
   }
   return {angle, x};
 }

@@ -31,7 +31,7 @@ FixedRenderResult render_fixed(const golden::Scene& scene, const AngularTexture&
     }
     const LightAngles light = light_fragment(tri, f.word, p, h.tables, r.counters);
     r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(
-        shade_fragment(light, h.texture.at(f.word.texel_i, f.word.texel_j), h.coefficients, p,
+        shade_fragment(light, h.texture->at(f.word.texel_i, f.word.texel_j), h.coefficients, p,
                        h.tables, r.counters));
     r.covered.at(f.x, f.y) = 1;
     if (p.light_unit.domain == Domain::kVector) {

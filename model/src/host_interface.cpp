@@ -11,47 +11,54 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::int64_t to_signed(double x, int bits) {
-  return from_double(x, signed_format(bits, 2), Rounding::kConvergent, Overflow::kSaturate).raw;
-}
-
-FxVec3 to_signed(golden::Vec3 v, int bits) {
-  return {to_signed(v.x, bits), to_signed(v.y, bits), to_signed(v.z, bits)};
-}
-
-std::int64_t to_unit_interval(double x, int frac_bits) {
-  return from_double(x, unsigned_format(frac_bits + 1, 1), Rounding::kConvergent,
-                     Overflow::kSaturate)
-      .raw;
-}
-
-// Barycentrics are quantized twice per fragment, so they skip the general
-// from_double: scaling by 2^frac_bits is exact in double, and ties go to even
-// as in from_double's convergent mode. Inputs are clamped to [0, 1] first,
-// which is the saturation of u1.F.
-std::int64_t weight_to_unit_interval(double w, double scale) {
-  const double x = (w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w)) * scale;
+// The host quantizes every vertex and two weights per fragment, so these
+// skip the general from_double: scaling by 2^frac_bits is exact in double,
+// ties go to even as in from_double's convergent mode, and the saturation is
+// a clamp to the format's range. Finite inputs only (the golden layer
+// guarantees them).
+std::int64_t round_convergent_saturated(double value, double scale, std::int64_t lo,
+                                        std::int64_t hi) {
+  const double x = value * scale;  // scale = 2^frac_bits: exact
+  if (!(x > static_cast<double>(lo))) return lo;
+  if (!(x < static_cast<double>(hi))) return hi;
   const double floor_x = std::floor(x);
   const auto r = static_cast<std::int64_t>(floor_x);
   const double rest = x - floor_x;
-  if (rest > 0.5 || (rest == 0.5 && (r & 1))) return r + 1;
-  return r;
+  const std::int64_t rounded = (rest > 0.5 || (rest == 0.5 && (r & 1))) ? r + 1 : r;
+  return rounded > hi ? hi : rounded;
+}
+
+// s2.(bits - 2)
+struct SignedQuantizer {
+  explicit SignedQuantizer(int bits)
+      : scale(std::ldexp(1.0, bits - 2)), half_range(std::int64_t{1} << (bits - 1)) {}
+  std::int64_t operator()(double x) const {
+    return round_convergent_saturated(x, scale, -half_range, half_range - 1);
+  }
+  FxVec3 operator()(golden::Vec3 v) const { return {(*this)(v.x), (*this)(v.y), (*this)(v.z)}; }
+  double scale;
+  std::int64_t half_range;
+};
+
+// u1.frac_bits
+std::int64_t to_unit_interval(double x, int frac_bits) {
+  return round_convergent_saturated(x, std::ldexp(1.0, frac_bits), 0,
+                                    (std::int64_t{2} << frac_bits) - 1);
 }
 
 }  // namespace
 
 VertexWord quantize_vertex(const golden::VertexInput& v, const Params& p) {
-  const int fb = p.host.frame_bits, vb = p.host.vector_bits;
-  return {{to_signed(v.frame.t, fb), to_signed(v.frame.b, fb), to_signed(v.frame.n, fb)},
-          to_signed(v.l, vb),
-          to_signed(v.h, vb)};
+  const SignedQuantizer frame(p.host.frame_bits), vector(p.host.vector_bits);
+  return {{frame(v.frame.t), frame(v.frame.b), frame(v.frame.n)}, vector(v.l), vector(v.h)};
 }
 
 FragmentWord quantize_fragment(const std::array<double, 3>& weights, int texel_i, int texel_j,
                                const Params& p) {
   const double scale = std::ldexp(1.0, p.host.bary_frac_bits);
-  return {weight_to_unit_interval(weights[1], scale), weight_to_unit_interval(weights[2], scale),
-          texel_i, texel_j};
+  const std::int64_t max_weight = (std::int64_t{2} << p.host.bary_frac_bits) - 1;
+  return {round_convergent_saturated(weights[1], scale, 0, max_weight),
+          round_convergent_saturated(weights[2], scale, 0, max_weight), texel_i, texel_j};
 }
 
 Texel quantize_texel(golden::Vec3 n, const Params& p) {

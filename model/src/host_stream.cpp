@@ -18,7 +18,7 @@ HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& t
   h.width = s.width;
   h.height = s.height;
   h.edge = edge;
-  h.texture = texture;
+  h.texture = &texture;
   h.coefficients = quantize_material(s.material, p);
   h.tables = make_tables(p, s.material.shininess);
   const std::vector<golden::VertexInput> inputs =
@@ -30,6 +30,8 @@ HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& t
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     h.triangles[t].vertices = mesh.triangles[t];
   }
+  // At most about one visible fragment per pixel for closed meshes.
+  h.fragments.reserve(static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height));
   golden::for_each_visible_fragment(
       scene, inputs, s.width, s.height, h.raster, [&](int t, const golden::Fragment& f) {
         const auto& idx = mesh.triangles[static_cast<std::size_t>(t)];

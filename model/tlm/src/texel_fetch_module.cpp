@@ -8,7 +8,7 @@ namespace bm::tlm {
 
 std::uint64_t texel_address(const model::HostStream& host, const model::FragmentWord& f,
                             int texel_bytes) {
-  return (static_cast<std::uint64_t>(f.texel_j) * static_cast<std::uint64_t>(host.texture.width) +
+  return (static_cast<std::uint64_t>(f.texel_j) * static_cast<std::uint64_t>(host.texture->width) +
           static_cast<std::uint64_t>(f.texel_i)) *
          static_cast<std::uint64_t>(texel_bytes);
 }

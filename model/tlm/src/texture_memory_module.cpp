@@ -26,7 +26,7 @@ TextureMemoryModule::TextureMemoryModule(sc_core::sc_module_name name, const Pip
     : sc_core::sc_module(name),
       socket("socket"),
       context_(context),
-      bytes_(texture_bytes(context.host->texture, *context.params)) {
+      bytes_(texture_bytes(*context.host->texture, *context.params)) {
   socket.register_b_transport(this, &TextureMemoryModule::b_transport);
 }
 

@@ -33,7 +33,9 @@ struct HostStream {
   std::vector<VertexWord> vertices;     // every mesh vertex, quantized once
   std::vector<HostTriangle> triangles;  // every triangle of the mesh, by index
   std::vector<HostFragment> fragments;
-  AngularTexture texture;
+  // The bump texture, not owned: it must outlive the stream (textures are
+  // converted once and shared by every frame that uses them).
+  const AngularTexture* texture = nullptr;
   ShadeCoefficients coefficients;
   Tables tables;
   golden::RasterStats raster;
