@@ -41,12 +41,7 @@ void run_angular_map(const AngularMapOptions& o, std::ostream& out) {
                           std::to_string(texture.height) + ", theta " + std::to_string(tb) +
                           " bits over [0, pi/2), phi " + std::to_string(pb) +
                           " bits over the circle; " + bump.description);
-  write_atomically(o.out, [&](const std::string& temp) {
-    std::ofstream f(temp);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("'" + o.out + "': cannot write");
-  });
+  write_text_atomically(o.out, text);
   const model::AngleError e = model::texel_normal_error(normals, p);
   out << "bumpsim angular-map: " << bump.description << " -> " << o.out << " (" << texture.width
       << "x" << texture.height << " texels of " << tb + pb << " bits); normal error max "

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 namespace bm::cli {
@@ -25,6 +26,15 @@ void write_atomically(const std::string& path,
     std::remove(temp.c_str());
     throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
   }
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& temp) {
+    std::ofstream f(temp, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw std::runtime_error("'" + path + "': cannot write");
+  });
 }
 
 }  // namespace bm::cli

@@ -23,11 +23,7 @@ CLI::App* add_params_command(CLI::App& app, ParamsOptions& o) {
 void run_params(const ParamsOptions& o, std::ostream& out) {
   const model::Params p = load_params(o.params);
   if (!o.out.empty()) {
-    write_atomically(o.out, [&](const std::string& temp) {
-      std::ofstream f(temp);
-      f << model::to_json(p).dump(2) << "\n";
-      if (!f) throw std::runtime_error("'" + o.out + "': cannot write");
-    });
+    write_text_atomically(o.out, model::to_json(p).dump(2) + "\n");
   }
   nlohmann::ordered_json report;
   report["params"] = model::to_json(p);

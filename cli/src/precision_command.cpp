@@ -204,15 +204,6 @@ PlotSpec plot_against_bytes(const std::vector<Point>& points, const model::Targe
   return spec;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  write_atomically(path, [&](const std::string& temp) {
-    std::ofstream f(temp);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("'" + path + "': cannot write");
-  });
-}
-
 }  // namespace
 
 CLI::App* add_precision_command(CLI::App& app, PrecisionOptions& o) {
@@ -261,8 +252,8 @@ void run_precision(const PrecisionOptions& o, std::ostream& out, std::ostream& e
     }
   }
   const std::string dir = o.out_dir + "/";
-  write_text(dir + "precision.csv", csv(axes, points));
-  write_text(dir + "precision.json",
+  write_text_atomically(dir + "precision.csv", csv(axes, points));
+  write_text_atomically(dir + "precision.json",
              report_json(o, axes, points, scenes, targets, cheapest).dump(2) + "\n");
   std::vector<std::string> files{dir + "precision.csv", dir + "precision.json"};
   if (!axes.empty() && points.front().values.at(axes.front().key).is_number()) {

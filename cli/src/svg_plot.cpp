@@ -396,12 +396,7 @@ std::string render_svg(const PlotSpec& spec) {
 void write_svg(const std::string& path, const PlotSpec& spec) {
   // Rendered first, so that a bad spec leaves no file at all.
   const std::string svg = render_svg(spec);
-  write_atomically(path, [&](const std::string& temp) {
-    std::ofstream out(temp, std::ios::binary);
-    out << svg;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  });
+  write_text_atomically(path, svg);
 }
 
 }  // namespace bm::cli

@@ -22,15 +22,6 @@ struct TableFile {
   std::string content;
 };
 
-void write_text(const std::string& path, const std::string& text) {
-  write_atomically(path, [&](const std::string& temp) {
-    std::ofstream f(temp);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("'" + path + "': cannot write");
-  });
-}
-
 }  // namespace
 
 CLI::App* add_tables_command(CLI::App& app, TablesOptions& o) {
@@ -83,7 +74,7 @@ void run_tables(const TablesOptions& o, std::ostream& out) {
   try {
     for (const TableFile& f : files) {
       const std::string path = (std::filesystem::path(o.out_dir) / f.name).string();
-      write_text(path, f.content);
+      write_text_atomically(path, f.content);
       written.push_back(path);
     }
   } catch (...) {

@@ -5,15 +5,6 @@
 
 namespace bm::model {
 
-namespace {
-
-std::int64_t align(std::int64_t v, int from_frac, int to_frac, Rounding r) {
-  return to_frac >= from_frac ? v * (std::int64_t{1} << (to_frac - from_frac))
-                              : shift_right_rounded(v, from_frac - to_frac, r);
-}
-
-}  // namespace
-
 FxAngles decode_texel(Texel texel, const Params& p) {
   const int a = p.angular_unit.angle_bits;
   return {texel.theta * (std::int64_t{1} << (a - 2 - p.host.texel_theta_bits)),
@@ -46,7 +37,7 @@ std::int64_t angular_dot(FxAngles n, FxAngles v, const Params& p, const Tables& 
   // Exact: 2 cos_entry_bits fraction bits, and the halving folds into the shift.
   const std::int64_t twice = (one + c_dphi) * c_minus + (one - c_dphi) * c_plus;
   const std::int64_t rounded =
-      align(twice, 2 * a.cos_entry_bits + 1, a.shade_frac_bits, a.shade_rounding);
+      align_fraction(twice, 2 * a.cos_entry_bits + 1, a.shade_frac_bits, a.shade_rounding);
   bool over = false;
   const std::int64_t out =
       fit(rounded, Format{a.shade_frac_bits + 2, 2, true}, Overflow::kSaturate, &over);
@@ -73,10 +64,10 @@ std::int64_t shade(FxAngles n, FxAngles l, FxAngles h, ShadeCoefficients k, cons
   const int s = a.shade_frac_bits;
   const int q = p.host.coef_frac_bits;
   const std::int64_t diffuse = std::max<std::int64_t>(0, angular_dot(n, l, p, t, dot_saturated));
-  std::int64_t intensity = align(k.ambient, q, s, a.shade_rounding) + diffuse;
+  std::int64_t intensity = align_fraction(k.ambient, q, s, a.shade_rounding) + diffuse;
   if (k.specular != 0) {
     const std::int64_t power = specular_power(angular_dot(n, h, p, t, dot_saturated), p, t);
-    intensity += align(k.specular * power, q + a.spec_entry_bits - 1, s, a.shade_rounding);
+    intensity += align_fraction(k.specular * power, q + a.spec_entry_bits - 1, s, a.shade_rounding);
   }
   const std::int64_t max_code = (std::int64_t{1} << a.output_bits) - 1;
   const std::int64_t code = shift_right_rounded(intensity * max_code, s, a.output_rounding);

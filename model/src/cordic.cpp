@@ -5,15 +5,6 @@
 
 namespace bm::model {
 
-namespace {
-
-std::int64_t align(std::int64_t v, int from_frac, int to_frac, Rounding r) {
-  return to_frac >= from_frac ? v * (std::int64_t{1} << (to_frac - from_frac))
-                              : shift_right_rounded(v, from_frac - to_frac, r);
-}
-
-}  // namespace
-
 CordicResult cordic_vectoring(std::int64_t x, std::int64_t y, const Tables& t, int iterations) {
   std::int64_t angle = 0;
   for (int i = 0; i < iterations; ++i) {
@@ -33,9 +24,9 @@ FxAngles vector_to_angles(FxVec3 v, int in_frac, const Params& p, const Tables& 
   const AngularUnitParams& a = p.angular_unit;
   const int c = a.cordic_frac_bits;
   const int acc_bits = a.angle_bits + a.cordic_guard_bits;
-  std::int64_t x = align(v.x, in_frac, c, a.cordic_rounding);
-  std::int64_t y = align(v.y, in_frac, c, a.cordic_rounding);
-  const std::int64_t z = align(v.z, in_frac, c, a.cordic_rounding);
+  std::int64_t x = align_fraction(v.x, in_frac, c, a.cordic_rounding);
+  std::int64_t y = align_fraction(v.y, in_frac, c, a.cordic_rounding);
+  const std::int64_t z = align_fraction(v.z, in_frac, c, a.cordic_rounding);
 
   // phi: bring (x, y) into the right half-plane by a half turn, then vector.
   std::int64_t phi_acc = 0, rho = 0;

@@ -11,9 +11,7 @@ namespace {
 // signed format s2.(bits-2): rounded right shift, then saturation.
 std::int64_t narrow(std::int64_t raw, int from_frac, int bits, Rounding r, bool* saturated) {
   const int to_frac = bits - 2;
-  const std::int64_t shifted = from_frac >= to_frac
-                                   ? shift_right_rounded(raw, from_frac - to_frac, r)
-                                   : raw * (std::int64_t{1} << (to_frac - from_frac));
+  const std::int64_t shifted = align_fraction(raw, from_frac, to_frac, r);
   bool over = false;
   const std::int64_t out = fit(shifted, Format{bits, 2, true}, Overflow::kSaturate, &over);
   if (over && saturated) *saturated = true;
@@ -82,9 +80,7 @@ FxVec3 renormalize(FxVec3 v, const Params& p, const Tables& t, bool* saturated) 
   std::int64_t r = t.rsqrt[static_cast<std::size_t>(index)];
   if (l.renormalize == Renormalize::kNewton) {
     // y1 = y0 (3 - m y0^2) / 2, each product narrowed back to ef fraction bits.
-    const std::int64_t m_e = 2 * in_frac >= ef
-                                 ? shift_right_rounded(m, 2 * in_frac - ef, l.renorm_rounding)
-                                 : m * (std::int64_t{1} << (ef - 2 * in_frac));
+    const std::int64_t m_e = align_fraction(m, 2 * in_frac, ef, l.renorm_rounding);
     const std::int64_t y2 = shift_right_rounded(r * r, ef, l.renorm_rounding);
     const std::int64_t my2 = shift_right_rounded(m_e * y2, ef, l.renorm_rounding);
     const std::int64_t three = std::int64_t{3} << ef;

@@ -13,4 +13,7 @@ namespace bm::cli {
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write);
 
+// A whole text file, atomically; std::runtime_error "'<path>': cannot write".
+void write_text_atomically(const std::string& path, const std::string& text);
+
 }  // namespace bm::cli

@@ -166,6 +166,14 @@ inline std::int64_t fit(std::int64_t raw, const Format& f, Overflow o, bool* ove
                                    static_cast<std::uint64_t>(hi));
 }
 
+// raw * 2^-from_frac re-expressed with to_frac fraction bits, without range
+// handling: an exact left shift or a rounded right shift (DATAPATH.md's
+// align()). For the datapath's own narrowings, whose ranges are proven.
+inline std::int64_t align_fraction(std::int64_t raw, int from_frac, int to_frac, Rounding r) {
+  return to_frac >= from_frac ? raw * (std::int64_t{1} << (to_frac - from_frac))
+                              : shift_right_rounded(raw, from_frac - to_frac, r);
+}
+
 // The value raw * 2^-from_frac requantized to `to`: the binary point is
 // aligned by an exact left shift or by a rounded right shift, then the result
 // is fitted. Quantization happens before overflow handling, as in SystemC.
