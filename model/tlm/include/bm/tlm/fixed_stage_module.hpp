@@ -1,0 +1,29 @@
+#pragma once
+// A fixed-latency stage (TIMING.md section 3) as a module: accept by the
+// recurrence, compute with the datapath, stamp the accept cycle, and record
+// the pop when the next stage has accepted. A1 and A3 are such stages.
+#include "bm/tlm/stage_module.hpp"
+
+namespace bm::tlm {
+
+class FixedStageModule : public StageModule {
+ public:
+  const StageTimer& timer() const { return timer_; }
+
+ protected:
+  // accepted: the stamp this stage sets; popped_by: the next stage's stamp.
+  FixedStageModule(sc_core::sc_module_name name, PipeContext& context, model::StageTiming timing,
+                   Cycle StageStamps::*accepted, Cycle StageStamps::*popped_by);
+  // The stage's datapath work on one fragment.
+  virtual void compute(FragmentToken& token) = 0;
+
+ private:
+  void process(FragmentToken& token) final;
+  void returned(const FragmentToken& token) final;
+
+  StageTimer timer_;
+  Cycle StageStamps::*accepted_;
+  Cycle StageStamps::*popped_by_;
+};
+
+}  // namespace bm::tlm
