@@ -8,3 +8,7 @@ endforeach()
 if(TARGET fixed_bench)
   target_link_libraries(fixed_bench PRIVATE PkgConfig::SYSTEMC)
 endif()
+# simulate_bench runs the TLM model beside the untimed datapath.
+if(TARGET simulate_bench)
+  target_link_libraries(simulate_bench PRIVATE bm_tlm)
+endif()

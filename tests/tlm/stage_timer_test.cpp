@@ -1,0 +1,162 @@
+// StageTimer alone: the recurrence of TIMING.md section 3,
+//   a[k] = max(in[k], a[k-1] + II, p[k-D] + 1),
+// with the item in the output FIFO from a[k] + L until its pop p[k].
+#include "bm/tlm/stage_timer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <vector>
+
+namespace bm::tlm {
+namespace {
+
+// Offers items available at in[k] with pops p[k] = pop(k, done[k]), as a stage
+// driver does: accept, report the FIFO arrival, then the pop, item by item.
+template <typename Pop>
+std::vector<Cycle> run(StageTimer& timer, const std::vector<Cycle>& in, Pop pop) {
+  std::vector<Cycle> accepts;
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    const Cycle a = timer.accept(in[k]);
+    timer.arrived(timer.done(a));
+    timer.popped(pop(k, timer.done(a)));
+    accepts.push_back(a);
+  }
+  return accepts;
+}
+
+std::vector<Cycle> iota_cycles(std::size_t n, Cycle first = 0) {
+  std::vector<Cycle> v(n);
+  for (std::size_t k = 0; k < n; ++k) v[k] = first + static_cast<Cycle>(k);
+  return v;
+}
+
+TEST(StageTimer, LoneItem) {
+  // L = 4, II = 2, D = 3. A lone item available at 5 is accepted at once
+  // (no earlier item, no credit term): a = 5, in the FIFO at 5 + 4 = 9.
+  StageTimer t({4, 2, 3}, true);
+  const Cycle a = t.accept(5);
+  EXPECT_EQ(a, 5);
+  EXPECT_EQ(t.done(a), 9);
+  t.arrived(t.done(a));
+  t.popped(12);
+  EXPECT_EQ(t.stats().items, 1);
+  EXPECT_EQ(t.stats().ii_stall, 0);
+  EXPECT_EQ(t.stats().credit_stall, 0);
+  // The one item is in the FIFO from 9 until 12: occupancy 1.
+  EXPECT_EQ(t.stats().peak_occupancy, 1);
+  EXPECT_EQ(t.timing().latency, 4);
+}
+
+TEST(StageTimer, BackToBackAtIiOne) {
+  // L = 3, II = 1, D = 4 = L + 1. Items arrive one per cycle, in[k] = k, and
+  // the next stage pops each as soon as it is done, p[k] = a[k] + 3.
+  // a[k] = max(k, a[k-1] + 1, p[k-4] + 1) = max(k, k, (k - 4) + 3 + 1) = k:
+  // D = L + 1 is exactly enough for one item per cycle, no stall.
+  StageTimer t({3, 1, 4}, true);
+  const auto a = run(t, iota_cycles(20), [](std::size_t, Cycle done) { return done; });
+  EXPECT_EQ(a, iota_cycles(20));
+  EXPECT_EQ(t.stats().items, 20);
+  EXPECT_EQ(t.stats().ii_stall, 0);
+  EXPECT_EQ(t.stats().credit_stall, 0);
+  // Each item leaves on the cycle it arrives; at item k's arrival (k + 3)
+  // item k - 1 has left (at k + 2): one item at a time.
+  EXPECT_EQ(t.stats().peak_occupancy, 1);
+}
+
+TEST(StageTimer, AllAvailableAtOnceAtIiOne) {
+  // Ten items all available at cycle 0, II = 1: a[k] = k, and item k was held
+  // k cycles by the initiation interval: 0 + 1 + ... + 9 = 45.
+  StageTimer t({2, 1, 3}, true);
+  const auto a = run(t, std::vector<Cycle>(10, 0), [](std::size_t, Cycle done) { return done; });
+  EXPECT_EQ(a, iota_cycles(10));
+  EXPECT_EQ(t.stats().ii_stall, 45);
+  EXPECT_EQ(t.stats().credit_stall, 0);
+}
+
+TEST(StageTimer, BackToBackAtIiThree) {
+  // L = 2, II = 3, D = 3. Items arrive one per cycle, in[k] = k, popped when
+  // done. a[k] = max(k, a[k-1] + 3, p[k-3] + 1) = 3k (the credit term is
+  // 3(k-3) + 2 + 1 = 3k - 6). Item k waits 3k - k = 2k cycles for the
+  // interval: 2 (0 + 1 + ... + 9) = 90 over ten items.
+  StageTimer t({2, 3, 3}, true);
+  const auto a = run(t, iota_cycles(10), [](std::size_t, Cycle done) { return done; });
+  std::vector<Cycle> expected;
+  for (Cycle k = 0; k < 10; ++k) expected.push_back(3 * k);
+  EXPECT_EQ(a, expected);
+  EXPECT_EQ(t.stats().ii_stall, 90);
+  EXPECT_EQ(t.stats().credit_stall, 0);
+  EXPECT_EQ(t.stats().peak_occupancy, 1);
+}
+
+TEST(StageTimer, CreditStallWhenPopsAreLate) {
+  // L = 2, II = 1, D = 2, in[k] = k; the next stage pops one item every three
+  // cycles from cycle 10: p[k] = 10 + 3k (never before done[k] = a[k] + 2).
+  //   a[0] = 0, a[1] = 1                      (two credits)
+  //   a[2] = max(2, 2, p[0] + 1 = 11) = 11    ii 0, credit 11 - 2 = 9
+  //   a[3] = max(3, 12, p[1] + 1 = 14) = 14   ii 12 - 3 = 9, credit 2
+  //   a[4] = max(4, 15, p[2] + 1 = 17) = 17   ii 15 - 4 = 11, credit 2
+  //   a[5] = max(5, 18, p[3] + 1 = 20) = 20   ii 18 - 5 = 13, credit 2
+  // ii stall 9 + 11 + 13 = 33, credit stall 9 + 2 + 2 + 2 = 15; together
+  // they are the sum of a[k] - in[k] = 0 + 0 + 9 + 11 + 13 + 15 = 48.
+  StageTimer t({2, 1, 2}, true);
+  const auto a =
+      run(t, iota_cycles(6), [](std::size_t k, Cycle) { return 10 + 3 * static_cast<Cycle>(k); });
+  EXPECT_EQ(a, (std::vector<Cycle>{0, 1, 11, 14, 17, 20}));
+  EXPECT_EQ(t.stats().ii_stall, 33);
+  EXPECT_EQ(t.stats().credit_stall, 15);
+  // Done at 2, 3, 13, 16, 19, 22; popped at 10, 13, 16, 19, 22, 25. When item
+  // 1 arrives (3), item 0 is still there (until 10): the FIFO is full, two
+  // items. Later each arrival coincides with the previous item's pop.
+  EXPECT_EQ(t.stats().peak_occupancy, 2);
+}
+
+TEST(StageTimer, PeakOccupancyReachesDepth) {
+  // L = 1, II = 1, D = 4, in[k] = k, pops p[k] = 20 + k. Items 0..3 are
+  // accepted at 0..3 and arrive at 1..4; item 4 waits for p[0] + 1 = 21.
+  // When item 3 arrives (4), items 0..2 are still there (popped 20, 21, 22):
+  // four items, the whole FIFO. Items 4..7 are accepted at 21..24 (credits of
+  // items 0..3, popped at 20..23) and arrive at 22..25, when each finds only
+  // the item before it (popped one cycle later): two. The peak is four.
+  StageTimer t({1, 1, 4}, true);
+  const auto a =
+      run(t, iota_cycles(8), [](std::size_t k, Cycle) { return 20 + static_cast<Cycle>(k); });
+  EXPECT_EQ(a, (std::vector<Cycle>{0, 1, 2, 3, 21, 22, 23, 24}));
+  EXPECT_EQ(t.stats().peak_occupancy, 4);
+  // Item 4: in 4, by II 4, by credit 21: 17 credit cycles; items 5..7 are
+  // held by the interval to 22..24 (from 5..7: 17 each) and not beyond.
+  EXPECT_EQ(t.stats().credit_stall, 17);
+  EXPECT_EQ(t.stats().ii_stall, 3 * 17);
+}
+
+TEST(StageTimer, LooseIgnoresPops) {
+  // The late pops of CreditStallWhenPopsAreLate, without credits: only the
+  // input and the interval count, a[k] = k.
+  StageTimer t({2, 1, 2}, false);
+  const auto a =
+      run(t, iota_cycles(6), [](std::size_t k, Cycle) { return 10 + 3 * static_cast<Cycle>(k); });
+  EXPECT_EQ(a, iota_cycles(6));
+  EXPECT_EQ(t.stats().credit_stall, 0);
+  EXPECT_EQ(t.stats().ii_stall, 0);
+}
+
+TEST(StageTimer, LooseAcceptsBeforeAnyPop) {
+  // Loosely timed, a batch is accepted before any of it is popped (the pops
+  // come back with the transaction): no pop is needed, and the interval
+  // still holds, a[k] = 2k at II = 2 for items all available at 0.
+  StageTimer t({3, 2, 1}, false);
+  for (Cycle k = 0; k < 5; ++k) EXPECT_EQ(t.accept(0), 2 * k);
+  for (Cycle k = 0; k < 5; ++k) t.popped(100 + k);
+  EXPECT_EQ(t.accept(0), 10);
+}
+
+TEST(StageTimer, ExactRefusesAnAcceptBeforeThePreviousPop) {
+  // With credits, item k's credit term needs p[k - D]; the caller must
+  // report every pop before the next accept.
+  StageTimer t({3, 1, 4}, true);
+  t.accept(0);
+  EXPECT_THROW(t.accept(1), std::logic_error);
+}
+
+}  // namespace
+}  // namespace bm::tlm
