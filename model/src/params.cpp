@@ -119,7 +119,12 @@ void validate_microarchitecture(const MicroArchParams& m, const Params& p) {
 }  // namespace
 
 int texel_bytes(const Params& p) {
-  return (p.host.texel_theta_bits + p.host.texel_phi_bits + 7) / 8;
+  // Words are stored at a power-of-two stride so that no texel straddles a
+  // cache line (lines are powers of two too).
+  const int bytes = (p.host.texel_theta_bits + p.host.texel_phi_bits + 7) / 8;
+  int stride = 1;
+  while (stride < bytes) stride *= 2;
+  return stride;
 }
 
 void validate(const Params& p) {

@@ -461,7 +461,7 @@ TEST(Timing, LoneFragmentLatency) {
   EXPECT_EQ(r.fragments, 1);
   EXPECT_EQ(r.triangles, 1);
   EXPECT_EQ(r.memory_requests, 1);
-  EXPECT_EQ(r.memory_bytes, 3);
+  EXPECT_EQ(r.memory_bytes, 4);  // one 20-bit texel at a 4-byte stride
   // The texel arrives exactly M after the request: no memory stall; no
   // set-up stall beyond L1's 4 cycles (L2 in = 4, offer 0: 4).
   EXPECT_EQ(stage(r, "a2").memory_stall, 0);
@@ -516,7 +516,7 @@ TEST(Timing, BackToBackFragmentsOfOneTriangle) {
   EXPECT_DOUBLE_EQ(stage(r, "a1").utilization, 500.0 / 546.0);
   // Each item is popped the cycle it is done: peak occupancy 1.
   EXPECT_EQ(stage(r, "a1").peak_occupancy, 1);
-  EXPECT_EQ(r.memory_bytes, 3 * kN);
+  EXPECT_EQ(r.memory_bytes, 4 * kN);
   expect_codes(h, p, r);
 }
 
@@ -687,14 +687,15 @@ TEST(Timing, A2FifoDepthHidesMemoryLatency) {
 }
 
 TEST(Timing, MemoryBandwidthSetsTheFetchInterval) {
-  // A 3-byte texel through a port of W bytes per cycle occupies it ceil(3/W)
-  // cycles: start[k] = 21 + ceil(3/W) k once the port is the bottleneck
-  // (the A2 FIFO of 24 and A1 absorb the difference), the texel arrives
-  // 20 later, and sink = 46 + ceil(3/W) k. cycles = 47 + ceil(3/W)(N - 1).
+  // A 4-byte texel (20 bits at a power-of-two stride) through a port of W
+  // bytes per cycle occupies it ceil(4/W) cycles: start[k] = 21 + ceil(4/W) k
+  // once the port is the bottleneck (the A2 FIFO of 24 and A1 absorb the
+  // difference), the texel arrives 20 later, and sink = 46 + ceil(4/W) k.
+  // cycles = 47 + ceil(4/W)(N - 1).
   constexpr int kN = 300;
   for (int w : {1, 2, 3, 4}) {
     SCOPED_TRACE("memory_bytes_per_cycle " + std::to_string(w));
-    const Cycle interval = (3 + w - 1) / w;
+    const Cycle interval = (4 + w - 1) / w;
     model::Params p = defaults();
     p.microarchitecture.memory_bytes_per_cycle = w;
     const SyntheticStream h = one_triangle(p, kN);
@@ -705,7 +706,7 @@ TEST(Timing, MemoryBandwidthSetsTheFetchInterval) {
       ASSERT_EQ(s.sink, 46 + interval * k) << k;
     }
     EXPECT_EQ(r.cycles, 47 + interval * (kN - 1));
-    EXPECT_EQ(r.memory_bytes, 3 * kN);
+    EXPECT_EQ(r.memory_bytes, 4 * kN);
     EXPECT_EQ(r.memory_requests, kN);
     expect_matches_reference(r, reference(h, p, true));
   }
@@ -721,7 +722,7 @@ model::Params with_cache(int bytes, int line, int ways) {
 
 TEST(Timing, CacheOneLineOneMissThenHits) {
   // 256-byte cache, 32-byte lines, 2 ways (4 sets), hit latency 2. Every
-  // fragment reads one of texels 0..9 of row 0, addresses 0..27 (+3 bytes):
+  // fragment reads one of texels 0..7 of row 0, addresses 0..28 (+3 bytes):
   // all in line 0. Requests issue at a2 = 21 + k.
   //   k = 0 misses: the line (32 bytes, 8 port cycles) from 21, data at
   //     21 + 20 + 2 = 43 = r[0];
@@ -733,7 +734,7 @@ TEST(Timing, CacheOneLineOneMissThenHits) {
   const model::Params p = with_cache(256, 32, 2);
   constexpr int kN = 200;
   std::vector<FragmentSpec> f;
-  for (int k = 0; k < kN; ++k) f.push_back({0, k % 10, 0});
+  for (int k = 0; k < kN; ++k) f.push_back({0, k % 8, 0});
   const SyntheticStream h = synthetic_stream(p, 16, 4, f);
   const SimulationResult r = run(h, p);
   for (Cycle k = 0; k < kN; ++k) {
@@ -755,9 +756,9 @@ TEST(Timing, CacheOneLineOneMissThenHits) {
 }
 
 TEST(Timing, CacheLruEvictionInATwoWaySet) {
-  // One set of two ways (64 bytes, 32-byte lines). Texture 32 x 2, 3-byte
-  // texels: texel 0 is in line A = 0, texel 11 (address 33) in line B = 1,
-  // texel 22 (66) in line C = 2. Lines A B A C A B C B:
+  // One set of two ways (64 bytes, 32-byte lines). Texture 32 x 2, 4-byte
+  // texels: texel 0 is in line A = 0, texel 11 (address 44) in line B = 1,
+  // texel 22 (88) in line C = 2. Lines A B A C A B C B:
   //   k a2  lookup             memory start/free  data  r   sink = r + 5
   //   0 21  A miss {A}         21 / 29            43    43  48
   //   1 22  B miss {A,B}       29 / 37            51    51  56
@@ -791,13 +792,13 @@ TEST(Timing, CacheLruEvictionInATwoWaySet) {
 
 TEST(Timing, CacheSetIsLineModuloSets) {
   // Direct mapped, 4 sets of one 32-byte line (128 bytes): set = line mod 4.
-  // Texel 43 (address 129) is in line 4, set 0, like texel 0 (line 0);
-  // texel 11 (address 33) is in line 1, set 1. Lines 0 4 0: every access
+  // Texel 32 (address 128) is in line 4, set 0, like texel 0 (line 0);
+  // texel 11 (address 44) is in line 1, set 1. Lines 0 4 0: every access
   // misses (4 evicts 0); lines 0 1 0: the third hits.
   {
     const model::Params p = with_cache(128, 32, 1);
-    const SyntheticStream h = synthetic_stream(p, 32, 2, {{0, 0, 0}, {0, 11, 1}, {0, 0, 0}});
-    // Texel (11, 1) is index 43.
+    const SyntheticStream h = synthetic_stream(p, 32, 2, {{0, 0, 0}, {0, 0, 1}, {0, 0, 0}});
+    // Texel (0, 1) is index 32.
     const SimulationResult r = run(h, p);
     EXPECT_EQ(r.cache_misses, 3);
     EXPECT_EQ(r.cache_hits, 0);
@@ -813,12 +814,10 @@ TEST(Timing, CacheSetIsLineModuloSets) {
   }
 }
 
-TEST(Timing, DISABLED_CacheServesATexelThatStraddlesTwoLines) {
-  // With 3-byte texels and 32-byte lines, texel 10 occupies bytes 30..32:
-  // the end of line 0 and the start of line 1. TIMING.md section 4 allows
-  // this configuration (a line of at least one texel) and does not say how
-  // such a texel is read; the model answers the request with an error and
-  // simulate() throws. Any texture wider than 10 texels reads such texels.
+TEST(Timing, CacheServesTexelsAtEveryAddress) {
+  // Texels sit at a power-of-two stride (TIMING.md section 4), so none
+  // straddles two lines: texel 10 (bytes 40..43) lies inside line 1. With a
+  // 3-byte stride it would span bytes 30..32, across lines 0 and 1.
   const model::Params p = with_cache(256, 32, 2);
   const SyntheticStream h = synthetic_stream(p, 16, 4, {{0, 10, 0}});
   SimulationResult r;
@@ -1063,7 +1062,7 @@ TEST(Timing, RandomConfigurationsMatchTheRecurrences) {
   }
 }
 
-TEST(Timing, DISABLED_SinkBackpressureStallIsSinkMinusA3Done) {
+TEST(Timing, SinkBackpressureStallIsSinkMinusA3Done) {
   // TIMING.md section 6: "at the sink the backpressure stall is a[sink][k] -
   // (a[A3][k] + L_A3)", summed over fragments. The model counts only the
   // cycles after max(a[A3][k] + L_A3, a[sink][k-1] + 1), which leaves out
@@ -1189,7 +1188,7 @@ TEST(Timing, InvalidConfigurationsNameTheKey) {
          m.cache_ways = 2;
        },
        k + "cache_line_bytes"},
-      // A 2-byte line holds less than one 3-byte texel.
+      // A 2-byte line holds less than one 4-byte texel.
       {[](model::MicroArchParams& m) {
          m.cache_bytes = 64;
          m.cache_line_bytes = 2;

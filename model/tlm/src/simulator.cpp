@@ -8,6 +8,7 @@
 #include "bm/tlm/angle_unit_module.hpp"
 #include "bm/tlm/light_unit_module.hpp"
 #include "bm/tlm/shade_unit_module.hpp"
+#include "bm/tlm/sim_context.hpp"
 #include "bm/tlm/source_module.hpp"
 #include "bm/tlm/texel_cache_module.hpp"
 #include "bm/tlm/texel_fetch_module.hpp"
@@ -16,14 +17,6 @@
 namespace bm::tlm {
 
 namespace {
-
-// SystemC elaborates once per simulation context; a fresh context per run
-// lets one process run many simulations in sequence.
-void fresh_simulation_context() {
-  delete sc_core::sc_curr_simcontext;
-  sc_core::sc_curr_simcontext = new sc_core::sc_simcontext;
-  sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
-}
 
 struct Pipe {
   PipeContext context;

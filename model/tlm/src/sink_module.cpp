@@ -23,7 +23,7 @@ void SinkModule::b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_ti
                           static_cast<std::uint64_t>(c), m.sink_ready_probability)) {
       ++c;
     }
-    backpressure_stall_ += c - earliest;
+    backpressure_stall_ += c - t.ready;  // TIMING.md section 6
     t.stamps.sink = c;
     last_ = c;
     ++accepted_;

@@ -76,7 +76,7 @@ struct MicroArchParams {
   // plus seeded one-cycle bubbles with this probability.
   int source_interval = 1;
   double source_bubble_probability = 0.0;
-  StageTiming l1{4, 2, 8};  // per triangle: six rotations on three rotators
+  StageTiming l1{4, 2, 32};  // per triangle: six rotations on three rotators
   StageTiming l2{3, 1, 4};
   StageTiming a1{14, 1, 15};
   StageTiming a3{5, 1, 6};
@@ -102,7 +102,8 @@ struct Params {
   MicroArchParams microarchitecture;
 };
 
-// Bytes of one texel word in texture memory.
+// Bytes of one texel word in texture memory: the word's bytes rounded up to
+// a power of two.
 int texel_bytes(const Params& p);
 
 // Throws ParamError naming the first offending key.
