@@ -10,6 +10,7 @@
 #include "bm/cli/params_command.hpp"
 #include "bm/cli/precision_command.hpp"
 #include "bm/cli/render_command.hpp"
+#include "bm/cli/simulate_command.hpp"
 #include "bm/cli/tables_command.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/model/params.hpp"
@@ -48,6 +49,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* precision_cmd = add_precision_command(app, precision);
   AngularMapOptions angular_map;
   CLI::App* angular_map_cmd = add_angular_map_command(app, angular_map);
+  SimulateOptions simulate;
+  CLI::App* simulate_cmd = add_simulate_command(app, simulate);
 
   try {
     app.parse(argc, argv);
@@ -69,6 +72,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (*tables_cmd) run_tables(tables, out);
     if (*angular_map_cmd) run_angular_map(angular_map, out);
     if (*precision_cmd) run_precision(precision, out, err);
+    if (*simulate_cmd) run_simulate(simulate, out, err);
   } catch (const model::ParamError& e) {
     err << "bumpsim: error: " << one_line(e.what()) << "\n";
     return kExitUsage;

@@ -44,6 +44,26 @@ long long write_intensity_image(const std::string& path, const golden::Image& im
   return clipped;
 }
 
+void write_code_image(const std::string& option, const std::string& path,
+                      const golden::Grid<std::uint16_t>& codes, int bits) {
+  const double max_code = std::ldexp(1.0, bits) - 1.0;
+  if (image_format_of(option, path) == ImageFormat::kPfm) {
+    golden::Image image(codes.width, codes.height);
+    for (std::size_t k = 0; k < codes.data.size(); ++k) image.data[k] = codes.data[k] / max_code;
+    write_pfm(path, image);
+    return;
+  }
+  if (bits > 8) {
+    throw UsageError(option + ": an 8-bit PNG cannot hold " + std::to_string(bits) +
+                     "-bit output codes; write .pfm");
+  }
+  Gray8Image gray(codes.width, codes.height);
+  for (std::size_t k = 0; k < codes.data.size(); ++k) {
+    gray.data[k] = static_cast<std::uint8_t>(std::lround(codes.data[k] * 255.0 / max_code));
+  }
+  write_png(path, gray);
+}
+
 std::string tagged_path(const std::string& path, const std::string& tag) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');

@@ -254,7 +254,7 @@ void run_precision(const PrecisionOptions& o, std::ostream& out, std::ostream& e
   const std::string dir = o.out_dir + "/";
   write_text_atomically(dir + "precision.csv", csv(axes, points));
   write_text_atomically(dir + "precision.json",
-             report_json(o, axes, points, scenes, targets, cheapest).dump(2) + "\n");
+                        report_json(o, axes, points, scenes, targets, cheapest).dump(2) + "\n");
   std::vector<std::string> files{dir + "precision.csv", dir + "precision.json"};
   if (!axes.empty() && points.front().values.at(axes.front().key).is_number()) {
     write_svg(dir + "precision_vs_bits.svg", plot_against_bits(axes, points, targets));

@@ -16,25 +16,6 @@ namespace bm::cli {
 
 namespace {
 
-void write_codes(const std::string& path, const model::CodeImage& codes, int bits) {
-  const double max_code = std::ldexp(1.0, bits) - 1.0;
-  if (image_format_of("--out", path) == ImageFormat::kPfm) {
-    golden::Image image(codes.width, codes.height);
-    for (std::size_t k = 0; k < codes.data.size(); ++k) image.data[k] = codes.data[k] / max_code;
-    write_pfm(path, image);
-    return;
-  }
-  if (bits > 8) {
-    throw UsageError("--out: an 8-bit PNG cannot hold " + std::to_string(bits) +
-                     "-bit output codes; write .pfm");
-  }
-  Gray8Image gray(codes.width, codes.height);
-  for (std::size_t k = 0; k < codes.data.size(); ++k) {
-    gray.data[k] = static_cast<std::uint8_t>(std::lround(codes.data[k] * 255.0 / max_code));
-  }
-  write_png(path, gray);
-}
-
 void print_error_row(std::ostream& out, const std::string& name, const model::CodeError& e) {
   out << "  " << std::left << std::setw(32) << name << std::right << std::fixed
       << std::setprecision(0) << "max " << std::setw(3) << e.max_abs << " LSB, mean "
@@ -72,7 +53,7 @@ void run_render_fixed(const RenderOptions& o, std::ostream& out) {
   const golden::RenderResult angular = golden::render(job.scene, job.texture, s);
   s.method = golden::Method::kBlinn;
   const golden::RenderResult blinn = golden::render(job.scene, job.texture, s);
-  write_codes(o.out, fixed.codes, bits);
+  write_code_image("--out", o.out, fixed.codes, bits);
 
   const model::DatapathCounters& c = fixed.counters;
   out << "bumpsim render --impl fixed: " << describe(job, o) << "\n"

@@ -167,5 +167,63 @@ done
 expect_ok "help" render --help
 grep -q -- "--light-vector" "$work/stdout" || fail "render --help does not list --light-vector"
 
+# --- bumpsim simulate ----------------------------------------------------------
+sim=(simulate --size 48x48 --image "$out/s.png" --report "$out/s.json")
+printf '{"microarchitecture": {"l2_latencyy": 3}}' >"$in/sim_unknown.json"
+printf '{"microarchitecture": {"a1_latency": 0}}' >"$in/sim_zero_latency.json"
+printf '{"microarchitecture": {"a3_fifo_depth": -2}}' >"$in/sim_negative_depth.json"
+printf '{"microarchitecture": {"memory_bytes_per_cycle": 0}}' >"$in/sim_zero_rate.json"
+printf '{"microarchitecture": {"sink_ready_probability": 0}}' >"$in/sim_never_ready.json"
+printf '{"angular_unit": {"output_bits": 10}}' >"$in/sim_10bit.json"
+printf '{"microarchitecture": {"pipes": 2, "sink_ready_probability": 0.6, "a3_fifo_depth": 2}}' >"$in/sim_squeezed.json"
+mkdir -p "$work/dir.vcd"
+expect_error "simulate unknown key" 2 "microarchitecture.l2_latencyy: unknown key" -- "${sim[@]}" --config "$in/sim_unknown.json"
+expect_error "simulate zero latency" 2 "microarchitecture.a1_latency" -- "${sim[@]}" --config "$in/sim_zero_latency.json"
+expect_error "simulate negative depth" 2 "microarchitecture.a3_fifo_depth" -- "${sim[@]}" --config "$in/sim_negative_depth.json"
+expect_error "simulate zero rate" 2 "microarchitecture.memory_bytes_per_cycle" -- "${sim[@]}" --config "$in/sim_zero_rate.json"
+expect_error "simulate sink never ready" 2 "microarchitecture.sink_ready_probability" -- "${sim[@]}" --config "$in/sim_never_ready.json"
+expect_error "simulate broken config" 1 "not valid JSON" -- "${sim[@]}" --config "$in/broken.json"
+expect_error "simulate missing config" 1 "cannot open" -- "${sim[@]}" --config "$in/none.json"
+expect_error "simulate unknown mode" 2 "--mode" -- "${sim[@]}" --mode fast
+expect_error "simulate window without trace" 2 "--trace" -- "${sim[@]}" --trace-window 0:100
+expect_error "simulate trace without window" 2 "--trace-window" -- "${sim[@]}" --trace "$out/t.vcd"
+expect_error "simulate window syntax" 2 "--trace-window" -- "${sim[@]}" --trace "$out/t.vcd" --trace-window 100-200
+expect_error "simulate window negative" 2 "--trace-window" -- "${sim[@]}" --trace "$out/t.vcd" --trace-window -5:10
+expect_error "simulate window empty" 2 "A must be less than B" -- "${sim[@]}" --trace "$out/t.vcd" --trace-window 200:100
+expect_error "simulate window too long" 2 "at most 1000000" -- "${sim[@]}" --trace "$out/t.vcd" --trace-window 0:1000001
+expect_error "simulate trace extension" 2 "must end in .vcd" -- "${sim[@]}" --trace "$out/t.txt" --trace-window 0:10
+expect_error "simulate image format" 2 "must end in .png or .pfm" -- simulate --size 48x48 --image "$out/s.jpg"
+expect_error "simulate 10-bit png" 2 "cannot hold 10-bit" -- "${sim[@]}" --config "$in/sim_10bit.json"
+expect_error "simulate same file twice" 2 "name the same file" -- simulate --size 48x48 --image "$out/s.png" --report "$out/s.png"
+expect_error "simulate bad scene option" 2 "--ambient" -- "${sim[@]}" --ambient 2
+expect_error "simulate missing output dir" 1 "cannot write" -- "${sim[@]}" --trace "$out/no/such/dir/t.vcd" --trace-window 0:10
+expect_error "simulate unwritable trace" 1 "cannot write" -- "${sim[@]}" --trace "$work/dir.vcd" --trace-window 0:10
+
+rm -rf "$out" && mkdir -p "$out"
+if expect_ok "simulate" simulate --size 48x48 --image "$out/s.png" --report "$out/s.json" \
+  --trace "$out/s.vcd" --trace-window 10:200; then
+  grep -q "fragments/cycle" "$work/stdout" || fail "simulate prints no throughput"
+  grep -q "stall cycles" "$work/stdout" || fail "simulate prints no stage table"
+  [[ ! -s $work/stderr ]] || fail "a quick simulate wrote to stderr: $(cat "$work/stderr")"
+  grep -q '"cycles"' "$out/s.json" || fail "simulate report lacks cycles"
+  grep -q '"microarchitecture"' "$out/s.json" || fail "simulate report lacks the parameters"
+  grep -q 'pipe0' "$out/s.vcd" || fail "simulate trace lacks pipe0"
+  grep -q '^\$enddefinitions' "$out/s.vcd" || fail "simulate trace has no VCD header"
+  [[ -z $(find "$out" -name '*.tmp.*') ]] || fail "simulate left temporary files"
+fi
+expect_ok "render fixed for simulate" render --impl fixed --size 48x48 --ambient 0.05 --specular 0.3 \
+  --out "$out/r.png"
+cmp -s "$out/s.png" "$out/r.png" || fail "simulate --image differs from render --impl fixed"
+if expect_ok "simulate pfm squeezed" simulate --scene torus --bump noise --size 40x30 \
+  --config "$in/sim_squeezed.json" --image "$out/s.pfm" --mode loose --compare-modes; then
+  grep -q "approximate" "$work/stdout" || fail "simulate --mode loose does not say it is approximate"
+  grep -q "loose cycle error" "$work/stdout" || fail "simulate --compare-modes prints no error"
+fi
+expect_ok "render fixed pfm for simulate" render --impl fixed --scene torus --bump noise --size 40x30 \
+  --params "$in/sim_squeezed.json" --ambient 0.05 --specular 0.3 --out "$out/r.pfm"
+cmp -s "$out/s.pfm" "$out/r.pfm" || fail "simulate --image .pfm differs from render --impl fixed"
+expect_ok "simulate help" simulate --help
+grep -q -- "--trace-window" "$work/stdout" || fail "simulate --help does not list --trace-window"
+
 echo "end_to_end: $checks checks, $failures failures"
 [[ $failures -eq 0 ]]

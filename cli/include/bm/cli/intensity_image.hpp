@@ -3,6 +3,7 @@
 // PNG is 8-bit: intensities are mapped to round(255 I) and values outside
 // [0, 1] cannot be stored, so they are clipped and counted, and the caller
 // reports the count. PFM keeps the exact float values.
+#include <cstdint>
 #include <string>
 
 #include "bm/golden/grid.hpp"
@@ -16,6 +17,12 @@ ImageFormat image_format_of(const std::string& option, const std::string& path);
 
 // Returns the number of pixels clipped to fit the format (0 for PFM).
 long long write_intensity_image(const std::string& path, const golden::Image& image);
+
+// The datapath's output codes of `bits` bits: PFM as code / (2^bits - 1);
+// PNG as 8-bit, which holds codes of up to 8 bits exactly (UsageError
+// naming `option` for wider codes).
+void write_code_image(const std::string& option, const std::string& path,
+                      const golden::Grid<std::uint16_t>& codes, int bits);
 
 // "dir/name.png" -> "dir/name-<tag>.png"
 std::string tagged_path(const std::string& path, const std::string& tag);

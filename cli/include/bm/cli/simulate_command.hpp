@@ -1,0 +1,77 @@
+#pragma once
+// `bumpsim simulate`: the architects' throughput simulation. One frame of a
+// scene (set up exactly as `render --impl fixed` sets it up) runs through the
+// TLM model with a micro-architecture from a parameter file; the command
+// prints cycles, throughput, per-stage utilization, stalls by cause and FIFO
+// occupancy, memory traffic and the datapath's saturation counters, and can
+// write the same figures as JSON, the frame, and a VCD of a window of cycles.
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "bm/cli/render_command.hpp"
+#include "bm/model/params.hpp"
+#include "bm/tlm/simulator.hpp"
+#include "bm/tlm/trace.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace bm::cli {
+
+struct SimulateOptions {
+  // Simulate shades with a little ambient and specular light so that the
+  // specular tables are exercised; render's defaults have neither.
+  SimulateOptions() {
+    render.ambient = "0.05";
+    render.specular = "0.3";
+  }
+
+  RenderOptions render;  // scene, bump map, light, material and size
+  std::string config;    // parameter file; empty: the defaults
+  std::string report;    // JSON
+  std::string image;     // .png or .pfm
+  std::string trace;     // .vcd
+  std::string trace_window;
+  std::string mode = "exact";
+  bool compare_modes = false;
+};
+
+// --compare-modes: both modes' cycle counts for the same frame.
+struct ModeComparison {
+  bm::tlm::Cycle exact_cycles = 0;
+  bm::tlm::Cycle loose_cycles = 0;
+  double exact_wall_seconds = 0.0;
+  double loose_wall_seconds = 0.0;
+  // The loosely-timed mode's cycle error, (loose - exact) / exact, in percent.
+  double loose_error_percent() const;
+};
+
+// Everything the summary and the JSON report show.
+struct SimulationReport {
+  std::string setup;             // one line: scene, size, bump map, light
+  nlohmann::ordered_json scene;  // the same, as JSON
+  model::Params params;
+  bm::tlm::SimulationResult result;
+  std::optional<ModeComparison> comparison;
+};
+
+// "A:B", cycles, A < B, B - A at most bm::tlm::kMaxTraceWindowCycles;
+// UsageError otherwise.
+bm::tlm::TraceWindow parse_trace_window(const std::string& text);
+
+nlohmann::ordered_json report_json(const SimulationReport& report);
+void print_report(std::ostream& out, const SimulationReport& report);
+
+// Registers the subcommand; the caller runs run_simulate when it was chosen.
+CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& options);
+
+// Checks every option and the parameter file, simulates, and only then
+// writes the outputs (all of them or none) and prints the summary on out;
+// progress goes to err. Throws UsageError, model::ParamError, FileError or
+// golden::InputError.
+void run_simulate(const SimulateOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace bm::cli

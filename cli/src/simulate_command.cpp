@@ -1,0 +1,502 @@
+#include "bm/cli/simulate_command.hpp"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <vector>
+
+#include "bm/cli/atomic_file.hpp"
+#include "bm/cli/image_io.hpp"
+#include "bm/cli/intensity_image.hpp"
+#include "bm/cli/parallel.hpp"
+#include "bm/cli/params_file.hpp"
+#include "bm/model/host_interface.hpp"
+#include "bm/model/host_stream.hpp"
+#include "bm/model/params_json.hpp"
+
+namespace bm::cli {
+
+namespace {
+
+using bm::tlm::Cycle;
+using bm::tlm::SimulationResult;
+using bm::tlm::StageReport;
+using bm::tlm::TimingMode;
+using nlohmann::ordered_json;
+
+// Progress appears only for runs that will take a while, so the default run
+// of scripts/run prints none. Whether a run is long is judged from its rate
+// over its first 50 ms, because Progress measures time from its own
+// construction: creating it late would misstate the elapsed time, and in a
+// log it would print the tenths already done all at once.
+constexpr double kProgressJudgedAfterSeconds = 0.05;
+constexpr double kProgressForRunsOverSeconds = 2.0;
+// Progress counts thousands of fragments: a frame has up to 2^26 of them,
+// and Progress advances one unit per call.
+constexpr std::int64_t kFragmentsPerUnit = 1000;
+
+// A Progress (parallel.hpp) fed from SimulationOptions::progress, for long
+// runs only.
+class SimulationProgress {
+ public:
+  SimulationProgress(std::ostream& err, std::string what)
+      : err_(err), what_(std::move(what)), start_(std::chrono::steady_clock::now()) {}
+
+  void update(std::int64_t done, std::int64_t total) {
+    if (!progress_) {
+      if (judged_) return;
+      // The rate is measured from the first report on, so that the set-up
+      // before the first fragment does not count as simulation.
+      const auto now = std::chrono::steady_clock::now();
+      if (!first_report_) {
+        first_report_ = now;
+        first_done_ = done;
+        return;
+      }
+      const double measured = std::chrono::duration<double>(now - *first_report_).count();
+      if (measured < kProgressJudgedAfterSeconds) return;
+      judged_ = true;
+      if (done <= first_done_) return;
+      const double left =
+          measured / static_cast<double>(done - first_done_) * static_cast<double>(total - done);
+      const double elapsed = std::chrono::duration<double>(now - start_).count();
+      if (elapsed + left < kProgressForRunsOverSeconds) return;
+      progress_ = std::make_unique<Progress>(err_, what_, units(total), stderr_is_interactive(),
+                                             "k fragments");
+    }
+    const std::size_t target = done >= total ? units(total) : units_down(done);
+    while (units_done_ < target) {
+      progress_->advance();
+      ++units_done_;
+    }
+  }
+
+  void finish() {
+    if (progress_) progress_->finish();
+  }
+
+ private:
+  static std::size_t units(std::int64_t fragments) {
+    return static_cast<std::size_t>((fragments + kFragmentsPerUnit - 1) / kFragmentsPerUnit);
+  }
+  static std::size_t units_down(std::int64_t fragments) {
+    return static_cast<std::size_t>(fragments / kFragmentsPerUnit);
+  }
+
+  std::ostream& err_;
+  std::string what_;
+  std::chrono::steady_clock::time_point start_;
+  std::optional<std::chrono::steady_clock::time_point> first_report_;
+  std::int64_t first_done_ = 0;
+  bool judged_ = false;
+  std::unique_ptr<Progress> progress_;
+  std::size_t units_done_ = 0;
+};
+
+SimulationResult run_mode(const model::HostStream& host, const model::Params& p, TimingMode mode,
+                          std::ostream& err, const std::string& what) {
+  SimulationProgress progress(err, what);
+  bm::tlm::SimulationOptions options;
+  options.mode = mode;
+  options.progress = [&](std::int64_t done, std::int64_t total) { progress.update(done, total); };
+  SimulationResult r = bm::tlm::simulate(host, p, options);
+  progress.finish();
+  return r;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A run can take minutes; an output that cannot be written should say so
+// before it starts rather than after.
+void require_writable_directory(const std::string& option, const std::string& path) {
+  if (path.empty()) return;
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const std::string d = dir.empty() ? "." : dir.string();
+  if (::access(d.c_str(), W_OK | X_OK) != 0) {
+    throw FileError("'" + path + "': cannot write (" + option + "): " + std::strerror(errno));
+  }
+}
+
+// Of all memory ports, the share of cycles that moved data. Every request
+// of a run has the same size (a texel word, or a cache line with a cache),
+// and holds the port for ceil(size / memory_bytes_per_cycle) cycles.
+double memory_port_busy(const SimulationReport& r) {
+  const SimulationResult& s = r.result;
+  if (s.memory_requests == 0 || s.cycles == 0) return 0.0;
+  const std::int64_t width = r.params.microarchitecture.memory_bytes_per_cycle;
+  const std::int64_t request_bytes = s.memory_bytes / s.memory_requests;
+  const std::int64_t busy = s.memory_requests * ((request_bytes + width - 1) / width);
+  return static_cast<double>(busy) /
+         (static_cast<double>(s.cycles) * r.params.microarchitecture.pipes);
+}
+
+double ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
+
+ordered_json counters_json(const model::DatapathCounters& c) {
+  ordered_json j;
+  j["l1_saturated"] = c.l1_saturated;
+  j["l2_saturated"] = c.l2_saturated;
+  j["renorm_saturated"] = c.renorm_saturated;
+  j["a3_saturated"] = c.a3_saturated;
+  j["output_clipped"] = c.output_clipped;
+  return j;
+}
+
+ordered_json stage_json(const StageReport& s) {
+  ordered_json j;
+  j["name"] = s.name;
+  j["items"] = s.items;
+  j["utilization_percent"] = 100.0 * s.utilization;
+  j["stall_cycles"] = {{"ii", s.ii_stall},
+                       {"credit", s.credit_stall},
+                       {"setup", s.setup_stall},
+                       {"memory", s.memory_stall},
+                       {"backpressure", s.backpressure_stall}};
+  j["peak_occupancy"] = s.peak_occupancy;
+  j["fifo_depth"] = s.fifo_depth;
+  return j;
+}
+
+// The output codes as render --impl fixed writes them, so that the two files
+// are the same byte for byte: 8-bit PNG of round(255 code / (2^B - 1)), or
+// PFM of code / (2^B - 1).
+void write_trace(const std::string& path, const SimulationResult& result, const model::Params& p,
+                 bm::tlm::TraceWindow window) {
+  write_atomically(path, [&](const std::string& temp) {
+    // SystemC appends ".vcd" to the name it is given.
+    const std::string vcd = temp + ".vcd";
+    try {
+      bm::tlm::write_vcd_trace(vcd, result, p, window);
+    } catch (const std::exception& e) {
+      std::remove(vcd.c_str());
+      std::string message = e.what();
+      const std::size_t at = message.find(vcd);
+      if (at != std::string::npos) message.replace(at, vcd.size(), path);
+      throw FileError(message);
+    }
+    if (std::rename(vcd.c_str(), temp.c_str()) != 0) {
+      const int error = errno;
+      std::remove(vcd.c_str());
+      throw FileError("'" + path + "': cannot write: " + std::strerror(error));
+    }
+  });
+}
+
+std::string fixed(double v, int precision) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision) << v;
+  return s.str();
+}
+
+// Large rates read better with a unit prefix: 380.2 M, 95.1 k.
+std::string si(double v, int precision) {
+  if (v >= 1e9) return fixed(v / 1e9, precision) + " G";
+  if (v >= 1e6) return fixed(v / 1e6, precision) + " M";
+  if (v >= 1e3) return fixed(v / 1e3, precision) + " k";
+  return fixed(v, precision) + " ";
+}
+
+std::string light_json_kind(const golden::Light& l) {
+  return l.kind == golden::LightKind::kPoint ? "point" : "directional";
+}
+
+}  // namespace
+
+double ModeComparison::loose_error_percent() const {
+  return exact_cycles > 0 ? 100.0 * static_cast<double>(loose_cycles - exact_cycles) / exact_cycles
+                          : 0.0;
+}
+
+bm::tlm::TraceWindow parse_trace_window(const std::string& text) {
+  const auto bad = [&] {
+    return UsageError("--trace-window: expected A:B, cycles from A to before B, got '" + text +
+                      "'");
+  };
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos) throw bad();
+  const auto cycle = [&](const std::string& part) {
+    // Digits only: no sign, no spaces, no exponent; at most 15 of them so the
+    // value stays exact and far from overflow.
+    if (part.empty() || part.size() > 15 ||
+        part.find_first_not_of("0123456789") != std::string::npos) {
+      throw bad();
+    }
+    return static_cast<Cycle>(std::stoll(part));
+  };
+  const bm::tlm::TraceWindow w{cycle(text.substr(0, colon)), cycle(text.substr(colon + 1))};
+  if (w.begin >= w.end) {
+    throw UsageError("--trace-window: " + text + " is empty; A must be less than B");
+  }
+  if (w.end - w.begin > bm::tlm::kMaxTraceWindowCycles) {
+    throw UsageError("--trace-window: " + text + " spans " + std::to_string(w.end - w.begin) +
+                     " cycles; at most " + std::to_string(bm::tlm::kMaxTraceWindowCycles));
+  }
+  return w;
+}
+
+ordered_json report_json(const SimulationReport& r) {
+  const SimulationResult& s = r.result;
+  const model::MicroArchParams& m = r.params.microarchitecture;
+  ordered_json j;
+  j["mode"] = bm::tlm::to_string(s.mode);
+  j["approximate"] = s.mode == TimingMode::kLoose;
+  j["scene"] = r.scene;
+  j["fragments"] = s.fragments;
+  j["triangles"] = s.triangles;
+  j["pipes"] = m.pipes;
+  j["cycles"] = s.cycles;
+  j["fragments_per_cycle"] = s.fragments_per_cycle;
+  j["fragments_per_cycle_per_pipe"] = s.fragments_per_cycle / m.pipes;
+  j["clock_mhz"] = m.clock_mhz;
+  j["pixels_per_second"] = s.pixels_per_second;
+  for (const StageReport& st : s.stages) j["stages"].push_back(stage_json(st));
+  j["memory"] = {{"bytes", s.memory_bytes},
+                 {"requests", s.memory_requests},
+                 {"bytes_per_fragment", ratio(static_cast<double>(s.memory_bytes), s.fragments)},
+                 {"port_busy_percent", 100.0 * memory_port_busy(r)}};
+  if (m.cache_bytes > 0) {
+    j["cache"] = {
+        {"hits", s.cache_hits},
+        {"misses", s.cache_misses},
+        {"hit_rate_percent", 100.0 * ratio(static_cast<double>(s.cache_hits),
+                                           static_cast<double>(s.cache_hits + s.cache_misses))}};
+  } else {
+    j["cache"] = nullptr;
+  }
+  j["datapath_counters"] = counters_json(s.counters);
+  if (r.comparison) {
+    const ModeComparison& c = *r.comparison;
+    j["mode_comparison"] = {{"exact_cycles", c.exact_cycles},
+                            {"loose_cycles", c.loose_cycles},
+                            {"loose_cycle_error_percent", c.loose_error_percent()},
+                            {"exact_wall_seconds", c.exact_wall_seconds},
+                            {"loose_wall_seconds", c.loose_wall_seconds}};
+  }
+  j["wall_seconds"] = s.wall_seconds;
+  j["simulated_fragments_per_second"] = ratio(static_cast<double>(s.fragments), s.wall_seconds);
+  j["params"] = model::to_json(r.params);
+  return j;
+}
+
+void print_report(std::ostream& out, const SimulationReport& r) {
+  const SimulationResult& s = r.result;
+  const model::MicroArchParams& m = r.params.microarchitecture;
+  const bool loose = s.mode == TimingMode::kLoose;
+  out << "bumpsim simulate: " << r.setup << "\n"
+      << "  " << bm::tlm::to_string(s.mode) << " timing, " << m.pipes
+      << (m.pipes == 1 ? " pipe" : " pipes") << " at " << fixed(m.clock_mhz, 0) << " MHz\n"
+      << "  " << s.fragments << " fragments, " << s.triangles << " triangle set-ups, " << s.cycles
+      << " cycles\n"
+      << "  " << fixed(s.fragments_per_cycle, 3) << " fragments/cycle ("
+      << fixed(s.fragments_per_cycle / m.pipes, 3) << " per pipe), " << si(s.pixels_per_second, 1)
+      << "pixels/s\n";
+
+  // Stall sums grow with queues, to billions on a long frame: wide columns.
+  constexpr int kStall = 12;
+  out << "  " << std::left << std::setw(6) << "stage" << std::right << std::setw(10) << "items"
+      << std::setw(7) << "util%"
+      << "  stall cycles:" << std::setw(kStall - 2) << "II" << std::setw(kStall) << "credit"
+      << std::setw(kStall) << "setup" << std::setw(kStall) << "memory" << std::setw(kStall)
+      << "sink" << std::setw(kStall) << "peak/depth"
+      << "\n";
+  for (const StageReport& st : s.stages) {
+    const bool is_sink = st.name == "sink";
+    const auto cell = [&](bool applies, Cycle v) {
+      out << std::setw(kStall) << (applies ? std::to_string(v) : std::string("-"));
+    };
+    out << "  " << std::left << std::setw(6) << st.name << std::right << std::setw(10) << st.items
+        << std::setw(7) << fixed(100.0 * st.utilization, 1) << std::setw(13) << "";
+    cell(!is_sink, st.ii_stall);
+    cell(!is_sink, st.credit_stall);
+    cell(st.name == "l2", st.setup_stall);
+    cell(st.name == "a2", st.memory_stall);
+    cell(is_sink, st.backpressure_stall);
+    out << std::setw(kStall)
+        << (is_sink ? std::string("-")
+                    : std::to_string(st.peak_occupancy) + "/" + std::to_string(st.fifo_depth))
+        << "\n";
+  }
+
+  out << "  memory: " << s.memory_bytes << " bytes in " << s.memory_requests << " requests, "
+      << fixed(ratio(static_cast<double>(s.memory_bytes), s.fragments), 2)
+      << " bytes/fragment, port busy " << fixed(100.0 * memory_port_busy(r), 1) << "%\n";
+  if (m.cache_bytes > 0) {
+    const std::int64_t lookups = s.cache_hits + s.cache_misses;
+    out << "  cache: " << m.cache_bytes << " bytes, hit rate "
+        << fixed(100.0 * ratio(static_cast<double>(s.cache_hits), static_cast<double>(lookups)), 2)
+        << "% (" << s.cache_hits << " hits, " << s.cache_misses << " misses)\n";
+  }
+  const model::DatapathCounters& c = s.counters;
+  out << "  datapath saturations: L1 " << c.l1_saturated << ", L2 " << c.l2_saturated
+      << ", renormalize " << c.renorm_saturated << ", A3 " << c.a3_saturated
+      << "; output clipped at full scale " << c.output_clipped << "\n";
+  out << "  simulated in " << fixed(s.wall_seconds, 2) << " s, "
+      << si(ratio(static_cast<double>(s.fragments), s.wall_seconds), 1) << "fragments/s\n";
+  if (loose) {
+    out << "  note: loosely timed (FIFOs taken as infinite): the figures are approximate and "
+           "the cycles can only be undercounted\n";
+  }
+  if (r.comparison) {
+    const ModeComparison& cmp = *r.comparison;
+    out << "  modes: exact " << cmp.exact_cycles << " cycles in "
+        << fixed(cmp.exact_wall_seconds, 2) << " s, loose " << cmp.loose_cycles << " cycles in "
+        << fixed(cmp.loose_wall_seconds, 2) << " s; loose cycle error "
+        << fixed(cmp.loose_error_percent(), 3) << "%\n";
+  }
+}
+
+CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Throughput simulation: one frame through the cycle-accurate TLM model; prints cycles, "
+      "throughput, stalls by cause, FIFO occupancy and memory traffic. The scene options are "
+      "render's, but the defaults shade with --ambient 0.05 --specular 0.3.");
+  cmd->add_option("--config", o.config,
+                  "Parameter file (JSON, as --params elsewhere); its microarchitecture section "
+                  "holds latencies, FIFO depths, pipes, clock, memory, cache and sink "
+                  "backpressure. Default: the default parameters");
+  add_bump_source_options(*cmd, o.render.bump);
+  RenderOptions& r = o.render;
+  cmd->add_option("--scene", r.scene, "flat, plane, sphere or torus")
+      ->check(CLI::IsMember({"flat", "plane", "sphere", "torus"}))
+      ->capture_default_str();
+  auto* light = cmd->add_option("--light", r.light,
+                                "Direction towards a directional light, x,y,z (default upper "
+                                "left)");
+  auto* point = cmd->add_option("--point-light", r.point_light, "Position of a point light, x,y,z");
+  light->excludes(point);
+  cmd->add_option("--ambient", r.ambient, "Ambient term in [0, 1]")->capture_default_str();
+  cmd->add_option("--specular", r.specular, "Specular weight in [0, 1]")->capture_default_str();
+  cmd->add_option("--shininess", r.shininess, "Specular exponent in [1, 1024]")
+      ->capture_default_str();
+  cmd->add_option("--size", r.size,
+                  "Image size WxH, at most 8192x8192 (default 512x512; on flat the map's size)");
+  cmd->add_option("--mode", o.mode,
+                  "exact (every recurrence) or loose (no FIFO credits, temporal decoupling: "
+                  "faster, approximate)")
+      ->check(CLI::IsMember({"exact", "loose"}))
+      ->capture_default_str();
+  cmd->add_flag("--compare-modes", o.compare_modes,
+                "Also run the other mode and report the loose mode's cycle error against exact");
+  // The last --report and --image count, so that arguments to scripts/run
+  // can redirect the files it names.
+  cmd->add_option("--report", o.report, "Write the figures as JSON, with the effective parameters")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  cmd->add_option("--image", o.image,
+                  "Write the frame: .png (8-bit output codes) or .pfm (code / (2^B - 1)); the "
+                  "same bytes as render --impl fixed")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  auto* trace = cmd->add_option("--trace", o.trace,
+                                "Write a VCD (.vcd) of accept, valid, ready and occupancy per "
+                                "pipe and stage over --trace-window");
+  auto* window = cmd->add_option("--trace-window", o.trace_window,
+                                 "Cycles A:B to trace, from A to before B, at most 1000000");
+  trace->needs(window);
+  window->needs(trace);
+  return cmd;
+}
+
+void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err) {
+  // Everything that can be checked is checked before the run.
+  const TimingMode mode = o.mode == "loose" ? TimingMode::kLoose : TimingMode::kExact;
+  bm::tlm::TraceWindow window;
+  if (!o.trace.empty()) {
+    if (!ends_with(o.trace, ".vcd")) {
+      throw UsageError("--trace: '" + o.trace + "' must end in .vcd");
+    }
+    window = parse_trace_window(o.trace_window);
+  }
+  const model::Params p = load_params(o.config);
+  const int bits = p.angular_unit.output_bits;
+  if (!o.image.empty() && image_format_of("--image", o.image) == ImageFormat::kPng && bits > 8) {
+    throw UsageError("--image: an 8-bit PNG cannot hold " + std::to_string(bits) +
+                     "-bit output codes; write .pfm");
+  }
+  const std::vector<std::pair<std::string, std::string>> outputs = {
+      {"--report", o.report}, {"--image", o.image}, {"--trace", o.trace}};
+  for (std::size_t a = 0; a < outputs.size(); ++a) {
+    for (std::size_t b = a + 1; b < outputs.size(); ++b) {
+      if (!outputs[a].second.empty() && outputs[a].second == outputs[b].second) {
+        throw UsageError(outputs[a].first + " and " + outputs[b].first + " name the same file '" +
+                         outputs[a].second + "'");
+      }
+    }
+  }
+  const RenderJob job = prepare_render(o.render);
+  for (const auto& [option, path] : outputs) require_writable_directory(option, path);
+
+  // The stream refers to the texture, which therefore outlives it.
+  const model::AngularTexture texture = model::quantize_texture(job.texture.normals, p);
+  const model::HostStream host =
+      model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p);
+  SimulationReport report;
+  report.setup = describe(job, o.render);
+  const golden::Light& l = job.settings.light;
+  report.scene = {{"name", o.render.scene},
+                  {"width", job.settings.width},
+                  {"height", job.settings.height},
+                  {"bump", job.bump_description},
+                  {"light", {{"kind", light_json_kind(l)}, {"vector", {l.v.x, l.v.y, l.v.z}}}},
+                  {"ambient", job.settings.material.ambient},
+                  {"specular", job.settings.material.specular},
+                  {"shininess", job.settings.material.shininess}};
+  report.params = p;
+  report.result = run_mode(host, p, mode, err, "simulate");
+  if (o.compare_modes) {
+    const TimingMode other = mode == TimingMode::kExact ? TimingMode::kLoose : TimingMode::kExact;
+    const SimulationResult second =
+        run_mode(host, p, other, err, "simulate (" + bm::tlm::to_string(other) + ")");
+    const SimulationResult& exact = mode == TimingMode::kExact ? report.result : second;
+    const SimulationResult& loose = mode == TimingMode::kExact ? second : report.result;
+    report.comparison =
+        ModeComparison{exact.cycles, loose.cycles, exact.wall_seconds, loose.wall_seconds};
+  }
+
+  // All outputs or none: a failure on a later file removes the earlier ones.
+  std::vector<std::string> written;
+  try {
+    if (!o.image.empty()) {
+      write_code_image("--image", o.image, report.result.codes, bits);
+      written.push_back(o.image);
+    }
+    if (!o.report.empty()) {
+      write_text_atomically(o.report, report_json(report).dump(2) + "\n");
+      written.push_back(o.report);
+    }
+    if (!o.trace.empty()) {
+      write_trace(o.trace, report.result, p, window);
+      written.push_back(o.trace);
+    }
+  } catch (...) {
+    for (const std::string& path : written) std::remove(path.c_str());
+    throw;
+  }
+
+  print_report(out, report);
+  if (!o.trace.empty()) {
+    out << "  traced cycles " << window.begin << " to " << window.end - 1 << " of "
+        << report.result.cycles << "\n";
+  }
+  if (!written.empty()) {
+    out << "  wrote";
+    for (std::size_t k = 0; k < written.size(); ++k) out << (k ? ", " : " ") << written[k];
+    out << "\n";
+  }
+}
+
+}  // namespace bm::cli
