@@ -14,6 +14,7 @@ endif()
 option(BM_BUILD_TESTS "Build the unit tests" ON)
 option(BM_BUILD_BENCHMARKS "Build the Google Benchmarks" ON)
 option(BM_BUILD_TOOLCHAIN_SMOKE "Build the Verilator+SystemC smoke test" ON)
+option(BM_BUILD_RTL "Build the RTL harness and its Verilator regression" ON)
 
 # Our own code: strict warnings. Applied per target so that verilated and
 # third-party code keeps its own flags.
@@ -30,6 +31,10 @@ pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 add_subdirectory(golden)
 add_subdirectory(model)
 add_subdirectory(cli)
+if(BM_BUILD_RTL)
+  add_subdirectory(rtl)
+  add_subdirectory(tb)
+endif()
 
 if(BM_BUILD_TESTS)
   enable_testing()

@@ -19,6 +19,10 @@ bm_layer_tests(model model bm_model)
 bm_layer_tests(model_oracle model bm_model PkgConfig::SYSTEMC)
 bm_layer_tests(tlm tlm bm_tlm)
 bm_layer_tests(cli cli bm_cli_lib)
+# RTL against the datapath, one executable per parameter set (label rtl).
+if(BM_BUILD_RTL)
+  add_subdirectory(rtl)
+endif()
 
 # End-to-end tests of the bumpsim executable: exit codes, one-line errors, no
 # partial output files.

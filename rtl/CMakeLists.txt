@@ -1,0 +1,16 @@
+# The synthesizable RTL: the file lists the harness builds verilate. The
+# package comes first because every unit refers to it. lint.vlt holds the
+# only lint waivers.
+set(BM_RTL_DIR ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)
+set(BM_RTL_LINT_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/lint.vlt PARENT_SCOPE)
+set(BM_RTL_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_pkg.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_round.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_resize.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_align.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_saturate.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_cordic_vectoring.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_a1_to_angles.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_cos_lookup.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_a3_shade.sv
+    PARENT_SCOPE)

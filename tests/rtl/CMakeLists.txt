@@ -1,0 +1,50 @@
+# Bit-exact regression of the RTL units against the C++ datapath (bm_model),
+# one test executable per parameter set, because the widths are fixed when
+# the RTL is verilated. Each set is one JSON file that drives the -G values,
+# the tables (bm_rtl_tables) and the C++ reference alike:
+#   default  {}: the RTL's own defaults (bm_pkg) against params.hpp's
+#   alt      angle_bits 10, cos_addr_bits 8, cordic_iterations 10 and every
+#            other width changed; the other rounding modes; alignment rounds
+#            (interp 16 -> 14 fraction bits)
+#   wide     the exact-shift paths: no angle guard bits, inputs shifted left
+#            into the CORDIC, S > 2E + 1, a power table without interpolation
+#            (spec_addr_bits = shade_frac_bits), a cosine table addressed by
+#            every offset bit, ambient weights that round
+# Tests are named <set>.<suite>.<test> and labelled rtl.
+set(BM_RTL_TEST_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/a1_to_angles_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/a3_shade_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cos_lookup_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cordic_vectoring_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/tables_test.cpp)
+
+function(bm_rtl_test_set name shininess)
+  set(models bm_rtl_${name}_models)
+  set(config ${CMAKE_CURRENT_SOURCE_DIR}/configs/${name}.json)
+  bm_rtl_models(${models} CONFIG ${config} SHININESS ${shininess})
+  set(target bm_rtl_${name}_tests)
+  add_executable(${target} ${BM_RTL_TEST_SOURCES})
+  target_link_libraries(${target} PRIVATE ${models} bm_tb bm_model GTest::gtest_main bm_warnings)
+  target_compile_definitions(${target} PRIVATE
+    BM_RTL_PARAMS_FILE="${config}"
+    BM_RTL_SHININESS=${shininess}
+    BM_RTL_TABLE_DIR="${${models}_TABLE_DIR}")
+  gtest_discover_tests(${target} TEST_PREFIX ${name}. PROPERTIES LABELS rtl DISCOVERY_TIMEOUT 60)
+  set(${models}_TABLE_DIR ${${models}_TABLE_DIR} PARENT_SCOPE)
+endfunction()
+
+bm_rtl_test_set(default 32.0)
+bm_rtl_test_set(alt 7.5)
+bm_rtl_test_set(wide 200.0)
+
+# Every unit lint-clean with Verilator -Wall at its defaults (the builds above
+# cover the other parameter sets).
+add_test(NAME rtl.lint COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/lint)
+set_tests_properties(rtl.lint PROPERTIES LABELS rtl)
+
+# Yosys synthesis of every unit (no latches, `check` clean; prints cells,
+# flip-flops and the longest path) with the default set's tables. About 20 s,
+# so it has its own label: ctest -L synth.
+add_test(NAME synth.units
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR})
+set_tests_properties(synth.units PROPERTIES LABELS synth)
