@@ -53,6 +53,9 @@ void run_tables(const TablesOptions& o, std::ostream& out) {
                                        "CORDIC atan(2^-i) in 2^" +
                                            std::to_string(a.angle_bits + a.cordic_guard_bits) +
                                            " units of a turn")}};
+  files.push_back(
+      {"bm_gain.memh", model::readmemh({t.cordic_gain}, a.cordic_frac_bits + 2,
+                                       "CORDIC gain K, u2." + std::to_string(a.cordic_frac_bits))});
   if (!t.rsqrt.empty()) {
     files.push_back(
         {"bm_rsqrt.memh", model::readmemh(t.rsqrt, p.light_unit.renorm_entry_bits,
