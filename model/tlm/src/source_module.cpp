@@ -29,7 +29,7 @@ SourceModule::SourceModule(sc_core::sc_module_name name, PipeContext& context,
       batch_size_(batch == 0 ? 1 : batch),
       progress_(std::move(progress)) {
   SC_HAS_PROCESS(SourceModule);
-  SC_THREAD(run);
+  SC_METHOD(run);
 }
 
 void SourceModule::transport(std::vector<FragmentToken>& batch) {
@@ -53,34 +53,40 @@ void SourceModule::transport(std::vector<FragmentToken>& batch) {
 }
 
 void SourceModule::run() {
-  const std::vector<Cycle> offers =
-      offer_cycles(context_.params->microarchitecture, context_.pipe, fragments_.size());
+  // An SC_METHOD, not a thread: it runs until the quantum keeper asks for a
+  // synchronization, then returns with next_trigger() at the local time and
+  // carries on from there when SystemC time has caught up. No coroutine
+  // stacks (cheaper, and AddressSanitizer can follow it).
+  if (!started_) {
+    offers_ = offer_cycles(context_.params->microarchitecture, context_.pipe, fragments_.size());
+    batch_.reserve(batch_size_);
+    started_ = true;
+  }
+  keeper_.reset();
   const auto& host = *context_.host;
-  tlm_utils::tlm_quantumkeeper keeper;
-  keeper.reset();
-  std::vector<FragmentToken> batch;
-  batch.reserve(batch_size_);
-  int last_triangle = -1;
-  for (std::size_t k = 0; k < fragments_.size(); ++k) {
+  while (next_ < fragments_.size()) {
+    const std::size_t k = next_++;
     FragmentToken t;
     t.index = fragments_[k];
     t.pipe = context_.pipe;
     t.fragment = &host.fragments[static_cast<std::size_t>(t.index)];
-    t.first_of_triangle = t.fragment->triangle != last_triangle;
-    last_triangle = t.fragment->triangle;
-    t.stamps.offer = offers[k];
-    t.ready = offers[k];
-    batch.push_back(t);
-    if (batch.size() == batch_size_ || k + 1 == fragments_.size()) {
-      transport(batch);
-      // Temporal decoupling: run ahead of SystemC time up to a quantum.
-      keeper.set(context_.clock.at(batch.back().stamps.offer) - sc_core::sc_time_stamp());
-      if (keeper.need_sync()) keeper.sync();
-      batch.clear();
-    }
+    t.first_of_triangle = t.fragment->triangle != last_triangle_;
+    last_triangle_ = t.fragment->triangle;
+    t.stamps.offer = offers_[k];
+    t.ready = offers_[k];
+    batch_.push_back(t);
     if (progress_ && (k + 1) % 4096 == 0) progress_(static_cast<std::int64_t>(k + 1));
+    if (batch_.size() == batch_size_ || next_ == fragments_.size()) {
+      transport(batch_);
+      batch_.clear();
+      // Temporal decoupling: run ahead of SystemC time up to a quantum.
+      keeper_.set(context_.clock.at(offers_[k]) - sc_core::sc_time_stamp());
+      if (keeper_.need_sync() && next_ < fragments_.size()) {
+        next_trigger(keeper_.get_local_time());
+        return;
+      }
+    }
   }
-  keeper.sync();
   if (progress_) progress_(static_cast<std::int64_t>(fragments_.size()));
 }
 

@@ -61,21 +61,22 @@ class ReplayModule : public sc_core::sc_module {
       }
     }
     SC_HAS_PROCESS(ReplayModule);
-    SC_THREAD(run);
+    cycle_ = window_.begin;
+    SC_METHOD(run);
   }
 
   sc_core::sc_signal<bool> clk;
   sc_core::sc_signal<sc_dt::uint64> cycle;
 
  private:
+  // An SC_METHOD stepping half a period per activation (no coroutine stack):
+  // the rising half writes cycle c's signals, the falling half lowers clk.
   void run() {
-    const sc_core::sc_time half = period_ / 2.0;
-    for (Cycle c = window_.begin; c < window_.end; ++c) {
-      const sc_core::sc_time edge = period_ * static_cast<double>(c - window_.begin);
-      if (edge > sc_core::sc_time_stamp()) wait(edge - sc_core::sc_time_stamp());
-      replay_.advance(c);
+    if (rising_) {
+      if (cycle_ >= window_.end) return;
+      replay_.advance(cycle_);
       clk.write(true);
-      cycle.write(static_cast<sc_dt::uint64>(c));
+      cycle.write(static_cast<sc_dt::uint64>(cycle_));
       std::size_t w = 0;
       for (int p = 0; p < replay_.pipes(); ++p) {
         for (const StageSignals& s : replay_.signals(p)) {
@@ -86,11 +87,17 @@ class ReplayModule : public sc_core::sc_module {
           out.occupancy.write(s.occupancy);
         }
       }
-      wait(half);
+    } else {
       clk.write(false);
+      // Stop after the last falling edge, so no time step follows the window.
+      if (++cycle_ >= window_.end) return;
     }
+    rising_ = !rising_;
+    next_trigger(period_ / 2.0);
   }
 
+  bool rising_ = true;
+  Cycle cycle_ = 0;
   WaveformReplay& replay_;
   TraceWindow window_;
   sc_core::sc_time period_;

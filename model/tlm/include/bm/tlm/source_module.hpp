@@ -5,6 +5,7 @@
 // transaction in the exact mode, batches under a quantum keeper in the
 // loosely-timed mode.
 #include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
 
 #include <cstdint>
 #include <functional>
@@ -35,6 +36,13 @@ class SourceModule : public sc_core::sc_module {
   std::vector<std::int64_t> fragments_;
   std::size_t batch_size_;
   std::function<void(std::int64_t)> progress_;
+  // Where run() resumes after a synchronization.
+  bool started_ = false;
+  std::vector<Cycle> offers_;
+  std::vector<FragmentToken> batch_;
+  std::size_t next_ = 0;
+  int last_triangle_ = -1;
+  tlm_utils::tlm_quantumkeeper keeper_;
 };
 
 // Offer cycles of a pipe's first n fragments (TIMING.md section 2).
