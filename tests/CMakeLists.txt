@@ -22,6 +22,7 @@ bm_layer_tests(cli cli bm_cli_lib)
 # RTL against the datapath, one executable per parameter set (label rtl).
 if(BM_BUILD_RTL)
   add_subdirectory(rtl)
+  add_subdirectory(rtl_timing)
 endif()
 
 # End-to-end tests of the bumpsim executable: exit codes, one-line errors, no

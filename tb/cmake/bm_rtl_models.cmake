@@ -52,16 +52,40 @@ function(bm_rtl_models target)
     DEPENDS bm_rtl_tables ${config}
     COMMENT "RTL tables for ${config}"
     VERBATIM)
+  # The 1/sqrt table of renormalization, which make_tables builds only when
+  # light_unit.renormalize is not off (it is off in the test sets, and the
+  # table is the same for table and newton): the set with renormalize = table,
+  # written by `bumpsim tables`, the one writer of bm_rsqrt.memh.
+  file(READ ${config} json)
+  string(JSON light_unit ERROR_VARIABLE no_light_unit GET "${json}" light_unit)
+  if(no_light_unit)
+    string(JSON renorm_json SET "${json}" light_unit "{\"renormalize\": \"table\"}")
+  else()
+    string(JSON renorm_json SET "${json}" light_unit renormalize "\"table\"")
+  endif()
+  set(renorm_config ${CMAKE_CURRENT_BINARY_DIR}/${target}_renormalize.json)
+  file(CONFIGURE OUTPUT ${renorm_config} CONTENT "${renorm_json}\n" @ONLY)
+  add_custom_command(
+    OUTPUT ${tables}/bm_rsqrt.memh
+    COMMAND bumpsim tables --params ${renorm_config} --shininess ${ARG_SHININESS}
+            --out-dir ${tables}/renormalize
+    COMMAND ${CMAKE_COMMAND} -E copy ${tables}/renormalize/bm_rsqrt.memh ${tables}/bm_rsqrt.memh
+    DEPENDS bumpsim ${renorm_config}
+    COMMENT "RTL renormalization table for ${config}"
+    VERBATIM)
+  list(APPEND table_files ${tables}/bm_rsqrt.memh)
   add_custom_target(${target}_tables DEPENDS ${table_files})
   # Reconfigure when the parameter file changes: it decides the -G values.
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${config})
 
-  file(READ ${config} json)
   string(JSON keys LENGTH "${json}")
   set(a1_generics)
   set(a3_generics)
   set(cos_generics)
   set(cordic_generics)
+  set(l1_generics)
+  set(l2_generics)
+  set(renorm_generics)
   if(keys GREATER 0)
     foreach(key angle_bits cordic_iterations cordic_frac_bits cordic_guard_bits cordic_rounding
                 cos_addr_bits cos_entry_bits shade_frac_bits shade_rounding spec_addr_bits
@@ -73,6 +97,25 @@ function(bm_rtl_models target)
     foreach(key cordic_rounding shade_rounding output_rounding)
       _bm_rtl_rounding(${${key}} ${config} angular_unit.${key} ${key})
     endforeach()
+    foreach(key frame_bits vector_bits bary_frac_bits)
+      _bm_rtl_json_get("${json}" ${config} host ${key} ${key})
+    endforeach()
+    foreach(key vertex_bits vertex_rounding interp_rounding renorm_addr_bits renorm_entry_bits
+                renorm_rounding)
+      _bm_rtl_json_get("${json}" ${config} light_unit ${key} ${key})
+    endforeach()
+    foreach(key vertex_rounding interp_rounding renorm_rounding)
+      _bm_rtl_rounding(${${key}} ${config} light_unit.${key} ${key})
+    endforeach()
+    set(l1_generics
+        -GFrameBits=${frame_bits} -GVectorBits=${vector_bits} -GVertexBits=${vertex_bits}
+        -GVertexRounding=${vertex_rounding})
+    set(l2_generics
+        -GBaryFracBits=${bary_frac_bits} -GVertexBits=${vertex_bits} -GInterpBits=${interp_bits}
+        -GInterpRounding=${interp_rounding})
+    set(renorm_generics
+        -GInterpBits=${interp_bits} -GRenormAddrBits=${renorm_addr_bits}
+        -GRenormEntryBits=${renorm_entry_bits} -GRenormRounding=${renorm_rounding})
     set(a1_generics
         -GInBits=${interp_bits} -GAngleBits=${angle_bits}
         -GCordicIterations=${cordic_iterations} -GCordicFracBits=${cordic_frac_bits}
@@ -130,5 +173,40 @@ function(bm_rtl_models target)
     TRACE_FST
     OPT_FAST -O3
     VERILATOR_ARGS ${stream_args} ${cordic_generics} -GAtanFile=\"${tables}/bm_atan.memh\")
+  # The light unit. Its sources are added here until rtl/CMakeLists.txt lists
+  # them in BM_RTL_SOURCES (the duplicates are then dropped).
+  set(light_sources ${BM_RTL_SOURCES} ${BM_RTL_DIR}/bm_l1_rotate.sv
+                    ${BM_RTL_DIR}/bm_l2_interpolate.sv ${BM_RTL_DIR}/bm_renormalize.sv)
+  list(REMOVE_DUPLICATES light_sources)
+  verilate(${target}
+    PREFIX Vbm_l1_rotate
+    TOP_MODULE bm_l1_rotate
+    SOURCES ${BM_RTL_LINT_CONFIG} ${light_sources}
+    TRACE_FST
+    OPT_FAST -O3
+    VERILATOR_ARGS ${stream_args} ${l1_generics})
+  verilate(${target}
+    PREFIX Vbm_l2_interpolate
+    TOP_MODULE bm_l2_interpolate
+    SOURCES ${BM_RTL_LINT_CONFIG} ${light_sources}
+    TRACE_FST
+    OPT_FAST -O3
+    VERILATOR_ARGS ${stream_args} ${l2_generics})
+  # Renormalization in both modes that use the table (table, newton).
+  verilate(${target}
+    PREFIX Vbm_renormalize
+    TOP_MODULE bm_renormalize
+    SOURCES ${BM_RTL_LINT_CONFIG} ${light_sources}
+    TRACE_FST
+    OPT_FAST -O3
+    VERILATOR_ARGS ${stream_args} ${renorm_generics} -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
+  verilate(${target}
+    PREFIX Vbm_renormalize_newton
+    TOP_MODULE bm_renormalize
+    SOURCES ${BM_RTL_LINT_CONFIG} ${light_sources}
+    TRACE_FST
+    OPT_FAST -O3
+    VERILATOR_ARGS ${stream_args} ${renorm_generics} -GNewton=1'b1
+                   -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
   set(${target}_TABLE_DIR ${tables} PARENT_SCOPE)
 endfunction()

@@ -16,6 +16,9 @@ set(BM_RTL_TEST_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/a3_shade_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cos_lookup_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cordic_vectoring_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/l1_rotate_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/l2_interpolate_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/renormalize_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/tables_test.cpp)
 
 function(bm_rtl_test_set name shininess)

@@ -1,0 +1,424 @@
+// L2 (bm_l2_interpolate) against bm::model::first_weight and interpolate, bit
+// for bit: l', h' and the saturation flag for the corner weights, weights
+// summing to more than one (w0 clamps to 0), opposite vectors, full scale,
+// rounding ties, random triangles and weights, and random stalls.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <type_traits>
+#include <vector>
+
+#include "Vbm_l2_interpolate.h"
+#include "bm/model/light_unit.hpp"
+#include "bm/tb/stream_harness.hpp"
+#include "rtl_test_support.hpp"
+
+namespace bm::rtl_test {
+namespace {
+
+using model::FxVec3;
+
+// Field `index` (`bits` wide) of a flat bus: an integer port up to 64 bits,
+// or a VlWide beyond that (the layout is in bm_l2_interpolate's header).
+template <class Port>
+void put_field(Port& port, int index, int bits, std::int64_t value) {
+  const std::uint64_t v = static_cast<std::uint64_t>(value) & tb::low_bits_mask(bits);
+  const int lsb = index * bits;
+  if constexpr (std::is_integral_v<Port>) {
+    const std::uint64_t mask = tb::low_bits_mask(bits) << lsb;
+    port = static_cast<Port>((static_cast<std::uint64_t>(port) & ~mask) | (v << lsb));
+  } else {
+    for (int b = 0; b < bits; ++b) {
+      EData& word = port.at(static_cast<std::size_t>((lsb + b) / 32));
+      const EData bit = EData{1} << ((lsb + b) % 32);
+      word = ((v >> b) & 1) != 0 ? (word | bit) : (word & ~bit);
+    }
+  }
+}
+
+template <class Port>
+std::int64_t signed_field(const Port& port, int index, int bits) {
+  const int lsb = index * bits;
+  std::uint64_t v = 0;
+  if constexpr (std::is_integral_v<Port>) {
+    v = static_cast<std::uint64_t>(port) >> lsb;
+  } else {
+    for (int b = 0; b < bits; ++b) {
+      const EData word = port.at(static_cast<std::size_t>((lsb + b) / 32));
+      v |= static_cast<std::uint64_t>((word >> ((lsb + b) % 32)) & 1) << b;
+    }
+  }
+  return tb::signed_port(v, bits);
+}
+
+struct Fragment {
+  std::array<FxVec3, 3> l{};  // l'_k, h'_k from L1: s2.(V - 2)
+  std::array<FxVec3, 3> h{};
+  std::int64_t w1 = 0;  // u1.W
+  std::int64_t w2 = 0;
+};
+
+struct InterpOutput {
+  FxVec3 l;
+  FxVec3 h;
+  bool saturated = false;
+
+  bool operator==(const InterpOutput& o) const {
+    return l == o.l && h == o.h && saturated == o.saturated;
+  }
+};
+
+std::ostream& operator<<(std::ostream& os, FxVec3 v) {
+  return os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+
+std::ostream& operator<<(std::ostream& os, const InterpOutput& o) {
+  return os << "l' " << o.l << " h' " << o.h << (o.saturated ? " sat" : "");
+}
+
+std::ostream& operator<<(std::ostream& os, const Fragment& f) {
+  os << "w1 " << f.w1 << " w2 " << f.w2;
+  for (int k = 0; k < 3; ++k) os << "; l'" << k << " " << f.l[k] << " h'" << k << " " << f.h[k];
+  return os;
+}
+
+struct L2Unit {
+  using Model = Vbm_l2_interpolate;
+  using Input = Fragment;
+  using Output = InterpOutput;
+  int vertex_bits;
+  int weight_bits;
+  int interp_bits;
+
+  void drive(Model& m, const Input& f) const {
+    for (int k = 0; k < 3; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        const auto& l = f.l[static_cast<std::size_t>(k)];
+        const auto& h = f.h[static_cast<std::size_t>(k)];
+        put_field(m.light_i, 3 * k + c, vertex_bits, c == 0 ? l.x : (c == 1 ? l.y : l.z));
+        put_field(m.half_i, 3 * k + c, vertex_bits, c == 0 ? h.x : (c == 1 ? h.y : h.z));
+      }
+    }
+    tb::put_port(m.w1_i, f.w1, weight_bits);
+    tb::put_port(m.w2_i, f.w2, weight_bits);
+  }
+  Output sample(const Model& m) const {
+    Output o;
+    o.l = {signed_field(m.light_o, 0, interp_bits), signed_field(m.light_o, 1, interp_bits),
+           signed_field(m.light_o, 2, interp_bits)};
+    o.h = {signed_field(m.half_o, 0, interp_bits), signed_field(m.half_o, 1, interp_bits),
+           signed_field(m.half_o, 2, interp_bits)};
+    o.saturated = m.saturated_o != 0;
+    return o;
+  }
+  // bm_l2_interpolate's Latency.
+  int latency() const { return 3; }
+};
+
+L2Unit unit() {
+  const model::Params& p = config().params;
+  return {p.light_unit.vertex_bits, p.host.bary_frac_bits + 1, p.light_unit.interp_bits};
+}
+
+InterpOutput reference(const Fragment& f) {
+  const model::Params& p = config().params;
+  const std::array<std::int64_t, 3> w{model::first_weight(f.w1, f.w2, p), f.w1, f.w2};
+  InterpOutput o;
+  o.l = model::interpolate(f.l, w, p, &o.saturated);
+  o.h = model::interpolate(f.h, w, p, &o.saturated);
+  return o;
+}
+
+struct Coverage {
+  int saturated = 0;
+  int w0_clamped = 0;
+  int ties = 0;  // exact acc halfway between two results of the narrowing
+};
+
+// Counts the components of a fragment whose exact sum is a rounding tie.
+int ties_of(const Fragment& f) {
+  const model::Params& p = config().params;
+  const int shift = p.host.bary_frac_bits + (p.light_unit.vertex_bits - 2) -
+                    (p.light_unit.interp_bits - 2);
+  if (shift <= 0) return 0;
+  const std::int64_t mask = (std::int64_t{1} << shift) - 1;
+  const std::int64_t half = std::int64_t{1} << (shift - 1);
+  const std::array<std::int64_t, 3> w{model::first_weight(f.w1, f.w2, p), f.w1, f.w2};
+  int n = 0;
+  for (const auto* v : {&f.l, &f.h}) {
+    std::int64_t acc[3] = {0, 0, 0};
+    for (std::size_t k = 0; k < 3; ++k) {
+      acc[0] += w[k] * (*v)[k].x;
+      acc[1] += w[k] * (*v)[k].y;
+      acc[2] += w[k] * (*v)[k].z;
+    }
+    for (std::int64_t a : acc) n += (a & mask) == half ? 1 : 0;
+  }
+  return n;
+}
+
+Coverage expect_bit_exact(const std::vector<Fragment>& inputs,
+                          const tb::StreamResult<InterpOutput>& result) {
+  Coverage cov;
+  EXPECT_TRUE(result.errors.empty()) << join(result.errors);
+  EXPECT_EQ(result.outputs.size(), inputs.size());
+  if (result.outputs.size() != inputs.size()) return cov;
+  const std::int64_t one = std::int64_t{1} << config().params.host.bary_frac_bits;
+  Mismatches bad;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const InterpOutput want = reference(inputs[i]);
+    cov.saturated += want.saturated ? 1 : 0;
+    cov.w0_clamped += inputs[i].w1 + inputs[i].w2 > one ? 1 : 0;
+    cov.ties += ties_of(inputs[i]);
+    if (!(want == result.outputs[i])) {
+      std::ostringstream s;
+      s << "fragment " << i << " [" << inputs[i] << "]: rtl [" << result.outputs[i]
+        << "], model [" << want << "]";
+      bad.add(s.str());
+    }
+  }
+  EXPECT_EQ(bad.count(), 0) << bad.text();
+  return cov;
+}
+
+void expect_full_rate(const tb::StreamResult<InterpOutput>& result, std::size_t n) {
+  for (std::uint64_t l : result.latencies) ASSERT_EQ(l, 3u);
+  EXPECT_EQ(result.cycles, n + 3);
+}
+
+std::int64_t max_raw(int bits) { return (std::int64_t{1} << (bits - 1)) - 1; }
+std::int64_t min_raw(int bits) { return -(std::int64_t{1} << (bits - 1)); }
+
+// Three distinct triangles' worth of vertex values: unit axes, the format's
+// extremes, and odd small values.
+std::vector<std::array<FxVec3, 3>> probe_triangles() {
+  const int vb = config().params.light_unit.vertex_bits;
+  const std::int64_t u = std::int64_t{1} << (vb - 2);
+  const std::int64_t lo = min_raw(vb);
+  const std::int64_t hi = max_raw(vb);
+  return {{{{u, 0, 0}, {0, u, 0}, {0, 0, u}}},
+          {{{-u, 0, 0}, {0, -u, 0}, {0, 0, -u}}},
+          {{{hi, lo, hi}, {lo, hi, lo}, {hi, hi, lo}}},
+          {{{lo, lo, lo}, {lo, lo, lo}, {lo, lo, lo}}},
+          {{{hi, hi, hi}, {hi, hi, hi}, {hi, hi, hi}}},
+          {{{1, -1, 3}, {-5, 7, -9}, {u / 3, -u / 5, u / 7}}}};
+}
+
+std::vector<Fragment> directed_fragments() {
+  const model::Params& p = config().params;
+  const int W = p.host.bary_frac_bits;
+  const std::int64_t one = std::int64_t{1} << W;
+  const std::int64_t wmax = (std::int64_t{1} << (W + 1)) - 1;
+  const int vb = p.light_unit.vertex_bits;
+  const std::int64_t u = std::int64_t{1} << (vb - 2);
+  // The corners (1,0,0), (0,1,0), (0,0,1) return a vertex; the centre and
+  // the edge midpoints mix; w1 + w2 > 1 (up to both at the u1.W maximum)
+  // clamps w0 to 0 and, at full scale, saturates.
+  const std::vector<std::pair<std::int64_t, std::int64_t>> weights{
+      {0, 0},           {one, 0},         {0, one},        {one / 3, one / 3}, {one / 2, 0},
+      {0, one / 2},     {one / 2, one / 2}, {one - 1, 0},  {one, 1},          {one / 2 + 1, one / 2},
+      {one, one},       {wmax, 0},        {0, wmax},       {wmax, wmax},      {1, 1}};
+  std::vector<Fragment> out;
+  const auto triangles = probe_triangles();
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    for (const auto& [w1, w2] : weights) {
+      Fragment f;
+      f.l = triangles[t];
+      f.h = triangles[(t + 1) % triangles.size()];
+      f.w1 = w1;
+      f.w2 = w2;
+      out.push_back(f);
+    }
+  }
+  // Opposite vectors interpolate to zero: v and -v with equal weights, on
+  // each pair of vertices.
+  const std::array<FxVec3, 3> opposite_pairs[] = {
+      {{{u, -u / 2, 3}, {-u, u / 2, -3}, {max_raw(vb), 0, 0}}},
+      {{{u - 1, 1, -u}, {max_raw(vb), 0, 0}, {1 - u, -1, u}}},
+      {{{max_raw(vb), 0, 0}, {7, -u, u / 4}, {-7, u, -u / 4}}}};
+  const std::pair<std::int64_t, std::int64_t> halves[] = {
+      {one / 2, 0}, {0, one / 2}, {one / 2, one / 2}};
+  for (int k = 0; k < 3; ++k) {
+    Fragment f;
+    f.l = opposite_pairs[k];
+    f.h = opposite_pairs[(k + 1) % 3];
+    f.w1 = halves[k].first;
+    f.w2 = halves[k].second;
+    out.push_back(f);
+  }
+  // Rounding ties: acc = w v with w v = 2^(s-1) b, b odd, s the narrowing
+  // shift, is an exact half; a second weight of 1 LSB on +-1 LSB nudges it
+  // just above or below.
+  const int shift = W + (vb - 2) - (p.light_unit.interp_bits - 2);
+  if (shift > 0) {
+    const int weight_power = std::min(shift - 1, W);
+    const std::int64_t w = std::int64_t{1} << weight_power;
+    const std::int64_t scale = std::int64_t{1} << (shift - 1 - weight_power);
+    for (std::int64_t b = -9; b <= 9; b += 2) {
+      for (std::int64_t nudge : {-1, 0, 1}) {
+        const std::int64_t v = b * scale;
+        if (v < min_raw(vb) || v > max_raw(vb)) continue;
+        Fragment f;
+        // w1 on vertex 1, 1 LSB of weight on vertex 2, w0 = 1 - w1 - 1 on
+        // a zero vertex 0.
+        f.w1 = w;
+        f.w2 = 1;
+        f.l = {{{0, 0, 0}, {v, -v, v + 2 * scale}, {nudge, -nudge, 0}}};
+        f.h = {{{0, 0, 0}, {-v, v - 2 * scale, v}, {-nudge, nudge, nudge}}};
+        out.push_back(f);
+      }
+    }
+  }
+  return out;
+}
+
+std::int64_t quantize(double x, int bits) {
+  const auto q = static_cast<std::int64_t>(std::llround(std::ldexp(x, bits - 2)));
+  return std::clamp(q, min_raw(bits), max_raw(bits));
+}
+
+std::vector<Fragment> random_fragments(std::size_t n, std::uint32_t s) {
+  const model::Params& p = config().params;
+  const int W = p.host.bary_frac_bits;
+  const std::int64_t one = std::int64_t{1} << W;
+  const std::int64_t wmax = (std::int64_t{1} << (W + 1)) - 1;
+  const int vb = p.light_unit.vertex_bits;
+  std::mt19937_64 rng(s);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_int_distribution<std::int64_t> any_vertex(min_raw(vb), max_raw(vb));
+  std::uniform_int_distribution<std::int64_t> any_weight(0, wmax);
+  std::uniform_int_distribution<std::int64_t> unit_weight(0, one);
+  std::uniform_int_distribution<std::int64_t> tiny(-3, 3);
+  std::uniform_int_distribution<int> kind(0, 9);
+  const auto unit_vector = [&]() {
+    double v[3] = {g(rng), g(rng), g(rng)};
+    const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return FxVec3{quantize(v[0] / norm, vb), quantize(v[1] / norm, vb), quantize(v[2] / norm, vb)};
+  };
+  std::vector<Fragment> out;
+  out.reserve(n);
+  while (out.size() < n) {
+    Fragment f;
+    const int k = kind(rng);
+    for (int v = 0; v < 3; ++v) {
+      if (k <= 6) {
+        f.l[static_cast<std::size_t>(v)] = unit_vector();  // what L1 sends for unit inputs
+        f.h[static_cast<std::size_t>(v)] = unit_vector();
+      } else {
+        f.l[static_cast<std::size_t>(v)] = {any_vertex(rng), any_vertex(rng), any_vertex(rng)};
+        f.h[static_cast<std::size_t>(v)] = {any_vertex(rng), any_vertex(rng), any_vertex(rng)};
+      }
+    }
+    const int wk = kind(rng);
+    if (wk <= 5) {
+      // A point of the triangle: w1 + w2 <= 1.
+      f.w1 = unit_weight(rng);
+      f.w2 = std::uniform_int_distribution<std::int64_t>(0, one - f.w1)(rng);
+    } else if (wk <= 7) {
+      // Perspective division rounded outside: the sum a few LSB above one.
+      f.w1 = unit_weight(rng);
+      f.w2 = std::clamp<std::int64_t>(one - f.w1 + tiny(rng), 0, wmax);
+    } else {
+      f.w1 = any_weight(rng);
+      f.w2 = any_weight(rng);
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+TEST(RtlL2Interpolate, DirectedWeightsVectorsAndTiesBitExact) {
+  const std::vector<Fragment> inputs = directed_fragments();
+  tb::StreamHarness<L2Unit> h(unit(), stream_options(seed(51)));
+  const auto result = h.run(inputs);
+  const Coverage cov = expect_bit_exact(inputs, result);
+  EXPECT_GT(cov.saturated, 0) << "no directed case saturates";
+  EXPECT_GT(cov.w0_clamped, 0);
+  EXPECT_GE(cov.ties, 50) << "too few rounding ties";
+  expect_full_rate(result, inputs.size());
+  const auto errors = h.finish();
+  EXPECT_TRUE(errors.empty()) << join(errors);
+}
+
+TEST(RtlL2Interpolate, CornerWeightsReturnAVertexAndOppositesCancel) {
+  // Independent of the model: at a corner the result is that vertex
+  // re-expressed with I - 2 fraction bits, and v, -v with equal weights give
+  // exactly zero.
+  const model::Params& p = config().params;
+  const int W = p.host.bary_frac_bits;
+  const std::int64_t one = std::int64_t{1} << W;
+  const int vb = p.light_unit.vertex_bits;
+  const int ib = p.light_unit.interp_bits;
+  const std::int64_t u = std::int64_t{1} << (vb - 2);
+  const std::array<FxVec3, 3> tri{{{u, 0, 0}, {0, -u / 2, 0}, {0, 0, u / 4}}};
+  std::vector<Fragment> inputs;
+  for (const auto& [w1, w2] : {std::pair<std::int64_t, std::int64_t>{0, 0}, {one, 0}, {0, one}}) {
+    inputs.push_back({tri, tri, w1, w2});
+  }
+  const std::array<FxVec3, 3> opposite{{{u / 2, -u / 4, u}, {-u / 2, u / 4, -u}, {u, u, u}}};
+  inputs.push_back({opposite, opposite, one / 2, 0});
+  tb::StreamHarness<L2Unit> h(unit(), stream_options(seed(52)));
+  const auto result = h.run(inputs);
+  expect_bit_exact(inputs, result);
+  ASSERT_EQ(result.outputs.size(), inputs.size());
+  const auto realign = [&](std::int64_t c) {
+    return ib >= vb ? c * (std::int64_t{1} << (ib - vb)) : c / (std::int64_t{1} << (vb - ib));
+  };
+  for (std::size_t k = 0; k < 3; ++k) {
+    const FxVec3 want{realign(tri[k].x), realign(tri[k].y), realign(tri[k].z)};
+    EXPECT_EQ(result.outputs[k].l, want) << k;
+    EXPECT_FALSE(result.outputs[k].saturated);
+  }
+  EXPECT_EQ(result.outputs[3].l, (FxVec3{0, 0, 0}));
+  EXPECT_EQ(result.outputs[3].h, (FxVec3{0, 0, 0}));
+}
+
+TEST(RtlL2Interpolate, RandomTrianglesAndWeightsBitExact) {
+  const std::vector<Fragment> inputs = random_fragments(150000, seed(53));
+  tb::StreamHarness<L2Unit> h(unit(), stream_options(seed(54)));
+  const auto result = h.run(inputs);
+  const Coverage cov = expect_bit_exact(inputs, result);
+  EXPECT_GT(cov.saturated, 0);
+  EXPECT_GT(cov.w0_clamped, 0);
+  expect_full_rate(result, inputs.size());
+  const auto errors = h.finish();
+  EXPECT_TRUE(errors.empty()) << join(errors);
+}
+
+TEST(RtlL2Interpolate, RandomStallsKeepEveryFragmentInOrder) {
+  const std::vector<Fragment> inputs = random_fragments(30000, seed(55));
+  tb::StreamHarness<L2Unit> h(unit(), stream_options(seed(56), 0.6, 0.5, true));
+  const auto result = h.run(inputs);
+  expect_bit_exact(inputs, result);
+  for (std::uint64_t l : result.latencies) ASSERT_GE(l, 3u);
+  const auto errors = h.finish();
+  EXPECT_TRUE(errors.empty()) << join(errors);
+}
+
+TEST(RtlL2Interpolate, AssertionCatchesInputChangedWhileStalled) {
+  tb::ClockedModel<Vbm_l2_interpolate> m(seed(57));
+  auto& io = m.io();
+  io.valid_i = 0;
+  io.ready_i = 0;
+  m.reset();
+  const L2Unit u = unit();
+  u.drive(io, Fragment{});
+  io.valid_i = 1;
+  int cycles = 0;
+  for (m.settle(); io.ready_o && cycles < 100; m.settle(), ++cycles) m.tick();
+  ASSERT_FALSE(io.ready_o);
+  m.tick();  // an edge with valid_i high and ready_o low: the input must stay
+  EXPECT_FALSE(m.failed());
+  io.w2_i ^= 1;
+  m.settle();
+  m.tick();
+  m.tick();
+  EXPECT_TRUE(m.failed());
+}
+
+}  // namespace
+}  // namespace bm::rtl_test
