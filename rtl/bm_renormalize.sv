@@ -305,7 +305,7 @@ module bm_renormalize #(
       bm_round #(
         .InWidth(WideWidth),
         .Shift  (E + 2),
-        .Mode   (RenormRounding == 2 ? 1 : RenormRounding)
+        .Mode   (RenormRounding)
       ) u_round (
         .value_i(shifted),
         .value_o(rounded)

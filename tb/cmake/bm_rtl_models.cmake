@@ -2,8 +2,9 @@
 #
 # Verilates the RTL units for one parameter set into the static library
 # <target>, with the tables for that set written at build time into
-# <binary dir>/<target>_tables by bm_rtl_tables (the shared generator).
-# Sets <target>_TABLE_DIR in the caller's scope.
+# <binary dir>/<target>_tables by bm_rtl_tables (the shared generator), and
+# bm_rsqrt.memh by `bumpsim tables` (see below). Sets <target>_TABLE_DIR in
+# the caller's scope.
 #
 # The parameter file is the one source of the configuration: bm_rtl_tables and
 # the C++ reference read it as a parameter set, and this function turns the

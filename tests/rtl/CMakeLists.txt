@@ -5,11 +5,16 @@
 #   default  {}: the RTL's own defaults (bm_pkg) against params.hpp's
 #   alt      angle_bits 10, cos_addr_bits 8, cordic_iterations 10 and every
 #            other width changed; the other rounding modes; alignment rounds
-#            (interp 16 -> 14 fraction bits)
+#            (interp 16 -> 14 fraction bits); odd light-unit widths (frame 14,
+#            vector 13, vertex 15, barycentrics u1.12), L1 round_half_up, L2
+#            truncate, renormalization round_half_up with a 48-entry table
 #   wide     the exact-shift paths: no angle guard bits, inputs shifted left
 #            into the CORDIC, S > 2E + 1, a power table without interpolation
 #            (spec_addr_bits = shade_frac_bits), a cosine table addressed by
-#            every offset bit, ambient weights that round
+#            every offset bit, ambient weights that round; the light unit at
+#            its widest (24-bit frames, vectors, vertices and barycentrics),
+#            L1 truncate, L2 round_half_up, renormalization truncate with
+#            6-bit entry fractions (results shifted left when s > e)
 # Tests are named <set>.<suite>.<test> and labelled rtl.
 set(BM_RTL_TEST_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/a1_to_angles_test.cpp

@@ -97,8 +97,8 @@ std::ostream& operator<<(std::ostream& os, const RotateOutput& o) {
 
 std::ostream& operator<<(std::ostream& os, const Triangle& t) {
   for (int k = 0; k < 3; ++k) {
-    os << (k ? "; " : "") << "t " << t[k].frame.t << " b " << t[k].frame.b << " n "
-       << t[k].frame.n << " l " << t[k].l << " h " << t[k].h;
+    os << (k ? "; " : "") << "t " << t[k].frame.t << " b " << t[k].frame.b << " n " << t[k].frame.n
+       << " l " << t[k].l << " h " << t[k].h;
   }
   return os;
 }
@@ -158,8 +158,8 @@ struct Coverage {
 // Counts the rows of a triangle whose exact dot product is a rounding tie.
 int ties_of(const Triangle& tri) {
   const model::Params& p = config().params;
-  const int shift = (p.host.frame_bits - 2) + (p.host.vector_bits - 2) -
-                    (p.light_unit.vertex_bits - 2);
+  const int shift =
+      (p.host.frame_bits - 2) + (p.host.vector_bits - 2) - (p.light_unit.vertex_bits - 2);
   if (shift <= 0) return 0;
   const std::int64_t mask = (std::int64_t{1} << shift) - 1;
   const std::int64_t half = std::int64_t{1} << (shift - 1);
@@ -236,9 +236,12 @@ std::vector<FxVec3> probe_vectors() {
   const std::int64_t u = one(vb);
   const std::int64_t lo = min_raw(vb);
   const std::int64_t hi = max_raw(vb);
-  return {{u, 0, 0},  {0, u, 0},       {0, 0, u},      {-u, 0, 0},      {lo, 0, 0},
-          {hi, lo, 1}, {lo, lo, lo},    {hi, hi, hi},   {1, -1, 3},      {u / 2 + 1, -u / 3, 7},
-          {0, 0, 0},  {u - 1, 1 - u, u + 1}};
+  return {{u, 0, 0},    {0, u, 0},
+          {0, 0, u},    {-u, 0, 0},
+          {lo, 0, 0},   {hi, lo, 1},
+          {lo, lo, lo}, {hi, hi, hi},
+          {1, -1, 3},   {u / 2 + 1, -u / 3, 7},
+          {0, 0, 0},    {u - 1, 1 - u, u + 1}};
 }
 
 std::vector<Triangle> directed_triangles() {

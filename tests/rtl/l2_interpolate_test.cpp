@@ -142,8 +142,8 @@ struct Coverage {
 // Counts the components of a fragment whose exact sum is a rounding tie.
 int ties_of(const Fragment& f) {
   const model::Params& p = config().params;
-  const int shift = p.host.bary_frac_bits + (p.light_unit.vertex_bits - 2) -
-                    (p.light_unit.interp_bits - 2);
+  const int shift =
+      p.host.bary_frac_bits + (p.light_unit.vertex_bits - 2) - (p.light_unit.interp_bits - 2);
   if (shift <= 0) return 0;
   const std::int64_t mask = (std::int64_t{1} << shift) - 1;
   const std::int64_t half = std::int64_t{1} << (shift - 1);
@@ -176,8 +176,8 @@ Coverage expect_bit_exact(const std::vector<Fragment>& inputs,
     cov.ties += ties_of(inputs[i]);
     if (!(want == result.outputs[i])) {
       std::ostringstream s;
-      s << "fragment " << i << " [" << inputs[i] << "]: rtl [" << result.outputs[i]
-        << "], model [" << want << "]";
+      s << "fragment " << i << " [" << inputs[i] << "]: rtl [" << result.outputs[i] << "], model ["
+        << want << "]";
       bad.add(s.str());
     }
   }
@@ -219,9 +219,9 @@ std::vector<Fragment> directed_fragments() {
   // the edge midpoints mix; w1 + w2 > 1 (up to both at the u1.W maximum)
   // clamps w0 to 0 and, at full scale, saturates.
   const std::vector<std::pair<std::int64_t, std::int64_t>> weights{
-      {0, 0},           {one, 0},         {0, one},        {one / 3, one / 3}, {one / 2, 0},
-      {0, one / 2},     {one / 2, one / 2}, {one - 1, 0},  {one, 1},          {one / 2 + 1, one / 2},
-      {one, one},       {wmax, 0},        {0, wmax},       {wmax, wmax},      {1, 1}};
+      {0, 0},       {one, 0},           {0, one},     {one / 3, one / 3}, {one / 2, 0},
+      {0, one / 2}, {one / 2, one / 2}, {one - 1, 0}, {one, 1},           {one / 2 + 1, one / 2},
+      {one, one},   {wmax, 0},          {0, wmax},    {wmax, wmax},       {1, 1}};
   std::vector<Fragment> out;
   const auto triangles = probe_triangles();
   for (std::size_t t = 0; t < triangles.size(); ++t) {

@@ -201,9 +201,13 @@ std::vector<LightPair> directed_pairs() {
   const std::int64_t u = std::int64_t{1} << (ib - 2);
   const std::int64_t lo = min_raw(ib);
   const std::int64_t hi = max_raw(ib);
-  std::vector<FxVec3> vs{{0, 0, 0},    {u, 0, 0},    {0, -u, 0},   {0, 0, u},    {lo, 0, 0},
-                         {lo, lo, lo}, {hi, hi, hi}, {hi, lo, hi}, {1, 0, 0},    {0, 0, -1},
-                         {1, 1, 1},    {-1, 1, -1},  {u, u, 0},    {u / 2, u / 2, u / 2}};
+  std::vector<FxVec3> vs{{0, 0, 0},    {u, 0, 0},
+                         {0, -u, 0},   {0, 0, u},
+                         {lo, 0, 0},   {lo, lo, lo},
+                         {hi, hi, hi}, {hi, lo, hi},
+                         {1, 0, 0},    {0, 0, -1},
+                         {1, 1, 1},    {-1, 1, -1},
+                         {u, u, 0},    {u / 2, u / 2, u / 2}};
   // Every normalization shift: lengths 2^k and 2^k + 1 LSB along each axis.
   for (int k = 0; k < ib - 1; ++k) {
     const std::int64_t p = std::int64_t{1} << k;
