@@ -88,5 +88,6 @@ target_include_directories(bm_rtl_timing_tests PRIVATE ${generated} ${CMAKE_CURR
 # libsystemc needs).
 target_link_libraries(bm_rtl_timing_tests PRIVATE ${models} bm_tb bm_tlm GTest::gtest_main
                                                   bm_warnings)
-gtest_discover_tests(bm_rtl_timing_tests TEST_PREFIX timing. PROPERTIES LABELS rtl
-                     DISCOVERY_TIMEOUT 60)
+# NO_PRETTY_VALUES: the test names already spell the shape (L3_Ii1_D4).
+gtest_discover_tests(bm_rtl_timing_tests TEST_PREFIX timing. NO_PRETTY_VALUES
+                     PROPERTIES LABELS rtl DISCOVERY_TIMEOUT 60)

@@ -13,7 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <ostream>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,14 +40,16 @@ std::string shape_name(const Shape& s) {
   return "L" + std::to_string(s.latency) + "_Ii" + std::to_string(s.ii) + "_D" +
          std::to_string(s.depth);
 }
+// For gtest's messages ("where GetParam() = ...").
+void PrintTo(const Shape& s, std::ostream* os) { *os << shape_name(s); }
 
 #define BM_STAGE_SHAPE(L, I, D) Shape{L, I, D},
 const std::vector<Shape> kShapes = {BM_CREDIT_STAGE_SHAPES(BM_STAGE_SHAPE)};
 #undef BM_STAGE_SHAPE
 
 std::unique_ptr<StreamPorts> make_stage(const Shape& s, std::uint32_t x_seed) {
-#define BM_STAGE_MAKE(L, I, D)                                                \
-  if (s.latency == (L) && s.ii == (I) && s.depth == (D)) {                    \
+#define BM_STAGE_MAKE(L, I, D)                                                             \
+  if (s.latency == (L) && s.ii == (I) && s.depth == (D)) {                                 \
     return std::make_unique<VerilatedStream<Vbm_credit_stage_L##L##_I##I##_D##D>>(x_seed); \
   }
   BM_CREDIT_STAGE_SHAPES(BM_STAGE_MAKE)
@@ -103,8 +110,8 @@ void check_timing(const Shape& sh, const Stimulus& s, const StreamRecord& r, boo
     const Cycle want = timer.accept(s.available[k]);
     if (r.accept[k] != want) {
       bad.add("a[" + std::to_string(k) + "] = " + std::to_string(r.accept[k]) +
-              ", the recurrence gives " + std::to_string(want) + " (in = " +
-              std::to_string(s.available[k]) + ")");
+              ", the recurrence gives " + std::to_string(want) +
+              " (in = " + std::to_string(s.available[k]) + ")");
     }
     timer.arrived(timer.done(want));
     if (k == r.pop.size()) break;
@@ -113,8 +120,8 @@ void check_timing(const Shape& sh, const Stimulus& s, const StreamRecord& r, boo
   // p[k]: the first ready cycle once the item is at the head.
   for (std::size_t k = 0; k < r.pop.size() && k < r.accept.size(); ++k) {
     if (r.pop[k] < r.accept[k] + latency) {
-      bad.add("p[" + std::to_string(k) + "] = " + std::to_string(r.pop[k]) + " < a + L = " +
-              std::to_string(r.accept[k] + latency));
+      bad.add("p[" + std::to_string(k) + "] = " + std::to_string(r.pop[k]) +
+              " < a + L = " + std::to_string(r.accept[k] + latency));
     }
     Cycle want = std::max(r.accept[k] + latency, k > 0 ? r.pop[k - 1] + 1 : Cycle{0});
     while (want < r.cycles && !s.ready(want)) ++want;
@@ -127,8 +134,7 @@ void check_timing(const Shape& sh, const Stimulus& s, const StreamRecord& r, boo
   std::size_t head = 0;  // items popped before cycle c
   for (std::size_t c = 0; c < r.valid.size(); ++c) {
     while (head < r.pop.size() && r.pop[head] < static_cast<Cycle>(c)) ++head;
-    const bool want =
-        head < r.accept.size() && r.accept[head] + latency <= static_cast<Cycle>(c);
+    const bool want = head < r.accept.size() && r.accept[head] + latency <= static_cast<Cycle>(c);
     if (r.valid[c] != want) {
       bad.add("valid_o = " + std::to_string(r.valid[c]) + " on cycle " + std::to_string(c) +
               ", expected " + std::to_string(want));
@@ -207,7 +213,7 @@ TEST_P(CreditStage, RandomArrivalsAndBackpressure) {
       SCOPED_TRACE("arrivals " + std::to_string(static_cast<int>(how)) + ", ready " +
                    std::to_string(ready));
       Stimulus s;
-      s.available = arrivals(sh, 400, 3, how, seed(100 + salt));
+      s.available = arrivals(sh, 1500, 3, how, seed(100 + salt));
       s.ready = ready_pattern(seed(200 + salt), ready);
       s.tag_base = 0x1000u * static_cast<std::uint32_t>(salt);
       run_checked(s);
@@ -228,7 +234,8 @@ TEST_P(CreditStage, BlockedSinkHoldsExactlyDepthItems) {
   s.ready = [t](Cycle c) { return c >= t; };
   const StreamRecord r = run_checked(s);
   ASSERT_EQ(r.accept.size(), n);
-  const auto before = std::count_if(r.accept.begin(), r.accept.end(), [t](Cycle a) { return a < t; });
+  const auto before =
+      std::count_if(r.accept.begin(), r.accept.end(), [t](Cycle a) { return a < t; });
   EXPECT_EQ(before, sh.depth);
   const std::size_t d = static_cast<std::size_t>(sh.depth);
   EXPECT_EQ(r.accept[d - 1], Cycle{sh.depth - 1} * sh.ii);
@@ -248,11 +255,11 @@ TEST_P(CreditStage, ResetInTheMiddleOfAStream) {
   const Cycle cut = 3 * span + 20;
   const std::uint64_t refusing = seed(302);
   Stimulus full_fifo;
-  full_fifo.available = arrivals(sh, 4 * static_cast<std::size_t>(sh.depth) + 200, 0,
-                                 Arrivals::kDense, seed(301));
+  full_fifo.available =
+      arrivals(sh, 4 * static_cast<std::size_t>(sh.depth) + 200, 0, Arrivals::kDense, seed(301));
   full_fifo.ready = [refusing, cut, span](Cycle c) {
-    return c < cut - span && tlm::pattern_event(refusing, tlm::sink_stream(0),
-                                                static_cast<std::uint64_t>(c), 0.5);
+    return c < cut - span &&
+           tlm::pattern_event(refusing, tlm::sink_stream(0), static_cast<std::uint64_t>(c), 0.5);
   };
   full_fifo.tag_base = 0x10000u;
   Stimulus in_line;

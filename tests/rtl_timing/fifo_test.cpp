@@ -8,8 +8,12 @@
 // checks that ready_o ignores valid_i and valid_o/data_o ignore ready_i.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <deque>
+#include <memory>
+#include <ostream>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,15 +32,16 @@ struct FifoShape {
 std::string shape_name(const FifoShape& s) {
   return "W" + std::to_string(s.width) + "_D" + std::to_string(s.depth);
 }
+void PrintTo(const FifoShape& s, std::ostream* os) { *os << shape_name(s); }
 
 #define BM_FIFO_SHAPE(W, D) FifoShape{W, D},
 const std::vector<FifoShape> kFifoShapes = {BM_FIFO_SHAPES(BM_FIFO_SHAPE)};
 #undef BM_FIFO_SHAPE
 
 std::unique_ptr<StreamPorts> make_fifo(const FifoShape& s, std::uint32_t x_seed) {
-#define BM_FIFO_MAKE(W, D)                                                        \
-  if (s.width == (W) && s.depth == (D)) {                                         \
-    return std::make_unique<VerilatedStream<Vbm_fifo_W##W##_D##D>>(x_seed);     \
+#define BM_FIFO_MAKE(W, D)                                                  \
+  if (s.width == (W) && s.depth == (D)) {                                   \
+    return std::make_unique<VerilatedStream<Vbm_fifo_W##W##_D##D>>(x_seed); \
   }
   BM_FIFO_SHAPES(BM_FIFO_MAKE)
 #undef BM_FIFO_MAKE

@@ -101,7 +101,7 @@ class VerilatedStream final : public StreamPorts {
 struct Stimulus {
   std::vector<Cycle> available;  // in[k], nondecreasing
   std::function<bool(Cycle)> ready;
-  std::uint32_t tag_base = 0;  // item k carries tag_base + k
+  std::uint32_t tag_base = 0;             // item k carries tag_base + k
   std::uint32_t data_mask = 0xffffffffu;  // the unit's data width
   std::uint32_t tag(std::size_t k) const {
     return (tag_base + static_cast<std::uint32_t>(k)) & data_mask;
@@ -109,12 +109,12 @@ struct Stimulus {
 };
 
 struct StreamRecord {
-  std::vector<Cycle> accept;          // a[k]
-  std::vector<Cycle> pop;             // p[k]
-  std::vector<std::uint32_t> data;    // data_o at each pop, in pop order
-  std::vector<bool> valid;            // valid_o on every cycle
-  std::vector<int> count;             // count_o on every cycle (bm_fifo only)
-  std::vector<std::string> errors;    // protocol violations, first few
+  std::vector<Cycle> accept;        // a[k]
+  std::vector<Cycle> pop;           // p[k]
+  std::vector<std::uint32_t> data;  // data_o at each pop, in pop order
+  std::vector<bool> valid;          // valid_o on every cycle
+  std::vector<int> count;           // count_o on every cycle (bm_fifo only)
+  std::vector<std::string> errors;  // protocol violations, first few
   Cycle cycles = 0;
   bool operator==(const StreamRecord& o) const {
     return accept == o.accept && pop == o.pop && data == o.data && valid == o.valid &&
