@@ -171,8 +171,9 @@ TEST(SceneTiming, DefaultConfigurationSustainsOneFragmentPerCyclePerPipe) {
     const SimulationResult r = run(w->host, p, TimingMode::kExact);
     EXPECT_GE(r.fragments_per_cycle, 0.99);
     EXPECT_EQ(r.stages.back().backpressure_stall, 0);
-    // cycles >= fragments + the lone-fragment latency (46 at M = 20).
-    EXPECT_GE(r.cycles, r.fragments + 26 + latency);
+    // cycles >= fragments + the lone-fragment latency, 4 + 3 + 27 + M + 5
+    // (59 at M = 20).
+    EXPECT_GE(r.cycles, r.fragments + 39 + latency);
   }
 }
 
@@ -222,8 +223,8 @@ TEST(SceneTiming, LooseIsWithinTwoPercentOfExact) {
   // 512). The sphere is the hardest: most of its triangles near the poles
   // hold one or two fragments, so L1 (II 2) paces the pipe, and the exact
   // mode's L1 FIFO of 32 set-ups bounds how far L1 runs ahead, which the
-  // loose mode ignores (0.8% fewer cycles there; 3.3% at 96 x 96, 6% with an
-  // 8-deep L1 FIFO).
+  // loose mode ignores (no fewer cycles at 512 x 512 with the default FIFOs;
+  // 3.3% fewer at 96 x 96, 6% there with an 8-deep L1 FIFO).
   const model::Params p;
   for (const auto& w : standard_workloads(p)) expect_loose_within_two_percent(*w, p);
   expect_loose_within_two_percent(*default_scene(p), p);

@@ -2,14 +2,15 @@
 // recurrences of TIMING.md: closed forms derived by hand for simple cases,
 // and an independent evaluation of the equations for random configurations.
 //
-// Default micro-architecture (params.hpp): L1 {L 4, II 2, D 8}, L2 {3, 1, 4},
-// A1 {14, 1, 15}, A3 {5, 1, 6}, a2_fifo_depth 24, memory latency M = 20,
-// 4 bytes per cycle, no cache, texels of ceil((10 + 10) / 8) = 3 bytes.
+// Default micro-architecture (params.hpp): L1 {L 4, II 2, D 32}, L2 {3, 1, 4},
+// A1 {27, 1, 28}, A3 {5, 1, 6}, a2_fifo_depth 24, memory latency M = 20,
+// 4 bytes per cycle, no cache, texels of ceil((10 + 10) / 8) = 3 bytes stored
+// at a 4-byte stride.
 // For a lone fragment offered at 0 (TIMING.md sections 3-5):
 //   L1 accepts its triangle at 0, the set-up leaves at 0 + 4 = 4;
-//   L2 accepts at max(o, 4) = 4, A1 at 4 + 3 = 7, A2 at 7 + 14 = 21;
-//   the texel arrives at 21 + 20 = 41 = r; A3 accepts at 41; the sink at
-//   41 + 5 = 46. Latency 4 + 3 + 14 + 20 + 5 = 46.
+//   L2 accepts at max(o, 4) = 4, A1 at 4 + 3 = 7, A2 at 7 + 27 = 34;
+//   the texel arrives at 34 + 20 = 54 = r; A3 accepts at 54; the sink at
+//   54 + 5 = 59. Latency 4 + 3 + 27 + 20 + 5 = 59.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,7 +31,7 @@
 namespace bm::tlm {
 namespace {
 
-constexpr Cycle kLatency = 46;  // L_L1 + L_L2 + L_A1 + M + L_A3 at the defaults
+constexpr Cycle kLatency = 59;  // L_L1 + L_L2 + L_A1 + M + L_A3 at the defaults
 constexpr int kImageSize = 256;
 
 // ---------------------------------------------------------------------------
@@ -445,19 +446,19 @@ TEST(Timing, LoneFragmentLatency) {
   const SyntheticStream h = one_triangle(p, 1);
   const SimulationResult r = run(h, p);
   ASSERT_EQ(r.records.stamps.size(), 1u);
-  // The stamps of the file comment: 0, 0, 4, 7, 21, 41, 41, 46.
+  // The stamps of the file comment: 0, 0, 4, 7, 34, 54, 54, 59.
   const StageStamps& s = r.records.stamps[0];
   EXPECT_EQ(s.offer, 0);
   EXPECT_EQ(s.l1, 0);
   EXPECT_EQ(s.l2, 4);
   EXPECT_EQ(s.a1, 7);
-  EXPECT_EQ(s.a2, 21);
-  EXPECT_EQ(s.a2_response, 41);
-  EXPECT_EQ(s.a3, 41);
-  EXPECT_EQ(s.sink, 46);
+  EXPECT_EQ(s.a2, 34);
+  EXPECT_EQ(s.a2_response, 54);
+  EXPECT_EQ(s.a3, 54);
+  EXPECT_EQ(s.sink, 59);
   EXPECT_EQ(s.sink - s.offer, kLatency);
   // cycles = 1 + the last sink accept.
-  EXPECT_EQ(r.cycles, 47);
+  EXPECT_EQ(r.cycles, 60);
   EXPECT_EQ(r.fragments, 1);
   EXPECT_EQ(r.triangles, 1);
   EXPECT_EQ(r.memory_requests, 1);
@@ -485,9 +486,9 @@ TEST(Timing, LatencyFollowsEveryStageParameter) {
 TEST(Timing, BackToBackFragmentsOfOneTriangle) {
   // o[k] = k. L2 waits for the set-up until 4, then takes one per cycle:
   // l2[k] = max(k, 4, l2[k-1] + 1) = 4 + k. Every FIFO has D >= L + 1 (L2 4
-  // for 3, A1 15 for 14, A3 6 for 5, A2 24 for a 20-cycle round trip), so
-  // nothing stalls downstream: a1 = 7 + k, a2 = 21 + k, r = a3 = 41 + k,
-  // sink = 46 + k. The last sink accept is latency + N - 1, cycles latency + N.
+  // for 3, A1 28 for 27, A3 6 for 5, A2 24 for a 20-cycle round trip), so
+  // nothing stalls downstream: a1 = 7 + k, a2 = 34 + k, r = a3 = 54 + k,
+  // sink = 59 + k. The last sink accept is latency + N - 1, cycles latency + N.
   const model::Params p = defaults();
   constexpr int kN = 500;
   const SyntheticStream h = one_triangle(p, kN);
@@ -498,10 +499,10 @@ TEST(Timing, BackToBackFragmentsOfOneTriangle) {
     ASSERT_EQ(s.l1, k == 0 ? 0 : -1);
     ASSERT_EQ(s.l2, 4 + k);
     ASSERT_EQ(s.a1, 7 + k);
-    ASSERT_EQ(s.a2, 21 + k);
-    ASSERT_EQ(s.a2_response, 41 + k);
-    ASSERT_EQ(s.a3, 41 + k);
-    ASSERT_EQ(s.sink, 46 + k);
+    ASSERT_EQ(s.a2, 34 + k);
+    ASSERT_EQ(s.a2_response, 54 + k);
+    ASSERT_EQ(s.a3, 54 + k);
+    ASSERT_EQ(s.sink, 59 + k);
   }
   EXPECT_EQ(r.records.stamps.back().sink, kLatency + kN - 1);
   EXPECT_EQ(r.cycles, kLatency + kN);
@@ -512,22 +513,24 @@ TEST(Timing, BackToBackFragmentsOfOneTriangle) {
   EXPECT_EQ(stage(r, "sink").backpressure_stall, 0);
   // l2 in = max(k, 4): fragments 0..3 wait 4, 3, 2, 1 for the set-up.
   EXPECT_EQ(stage(r, "l2").setup_stall, 10);
-  // Utilization of A1 = 500 x 1 / 546.
-  EXPECT_DOUBLE_EQ(stage(r, "a1").utilization, 500.0 / 546.0);
-  // Each item is popped the cycle it is done: peak occupancy 1.
+  // Utilization of A1 = 500 x 1 / 559.
+  EXPECT_DOUBLE_EQ(stage(r, "a1").utilization, 500.0 / 559.0);
+  // Each item is popped the cycle it is done, so it is in the FIFO on that
+  // cycle alone: peak occupancy 1.
   EXPECT_EQ(stage(r, "a1").peak_occupancy, 1);
   EXPECT_EQ(r.memory_bytes, 4 * kN);
   expect_codes(h, p, r);
 }
 
 TEST(Timing, ShallowA1FifoCapsThroughput) {
-  // a1_fifo_depth D = 5 < L + 1 = 15. A2 pops each A1 item when it is done,
-  // p[A1][k] = a1[k] + 14, so a1[k] >= a1[k-5] + 15: five accepts on
+  // a1_fifo_depth D = 5 < L + 1 = 28. A2 pops each A1 item when it is done,
+  // p[A1][k] = a1[k] + 27, so a1[k] >= a1[k-5] + 28: five accepts on
   // consecutive cycles, then a wait. Upstream keeps up (the fifth of each
-  // group, k = 5q + 4, reaches A1 at l2 + 3 = a1[5q] + 1 + 3, just in time),
-  // so for k = 5q + j: a1 = 7 + 15q + j, five per 15 cycles = D / (L + 1).
-  // Downstream nothing stalls: a2 = a1 + 14, r = a3 = a2 + 20, sink = a3 + 5.
-  // N = 100: the last, k = 99 = 5 x 19 + 4, leaves at 46 + 285 + 4 = 335.
+  // group, k = 5q + 4, waits in L2 for the credit of k - 4 = 5q, l2 =
+  // a1[5q] + 1, and reaches A1 at l2 + 3 = a1[5q] + 4, just in time), so for
+  // k = 5q + j: a1 = 7 + 28q + j, five per 28 cycles = D / (L + 1).
+  // Downstream nothing stalls: a2 = a1 + 27, r = a3 = a2 + 20, sink = a3 + 5.
+  // N = 100: the last, k = 99 = 5 x 19 + 4, leaves at 59 + 532 + 4 = 595.
   model::Params p = defaults();
   p.microarchitecture.a1.fifo_depth = 5;
   constexpr int kN = 100;
@@ -535,14 +538,14 @@ TEST(Timing, ShallowA1FifoCapsThroughput) {
   const SimulationResult r = run(h, p);
   for (Cycle k = 0; k < kN; ++k) {
     const StageStamps& s = r.records.stamps[static_cast<std::size_t>(k)];
-    const Cycle a1 = 7 + 15 * (k / 5) + k % 5;
+    const Cycle a1 = 7 + 28 * (k / 5) + k % 5;
     ASSERT_EQ(s.a1, a1) << k;
-    ASSERT_EQ(s.a2, a1 + 14) << k;
-    ASSERT_EQ(s.a2_response, a1 + 34) << k;
-    ASSERT_EQ(s.a3, a1 + 34) << k;
-    ASSERT_EQ(s.sink, a1 + 39) << k;
+    ASSERT_EQ(s.a2, a1 + 27) << k;
+    ASSERT_EQ(s.a2_response, a1 + 47) << k;
+    ASSERT_EQ(s.a3, a1 + 47) << k;
+    ASSERT_EQ(s.sink, a1 + 52) << k;
   }
-  EXPECT_EQ(r.cycles, 336);
+  EXPECT_EQ(r.cycles, 596);
   EXPECT_GT(stage(r, "a1").credit_stall, 0);
   // The five credits are taken by items still in A1's pipeline; the output
   // FIFO itself never holds more than one (A2 pops each on arrival).
@@ -554,18 +557,18 @@ TEST(Timing, ShallowA1FifoCapsThroughput) {
 TEST(Timing, A3FifoOfOneSerializesOnTheSink) {
   // a3_fifo_depth 1 < L + 1 = 6: a3[k] >= sink[k-1] + 1, and with the sink
   // always ready sink[k] = a3[k] + 5, so one fragment per 6 cycles:
-  // a3[k] = 41 + 6k (its texel, at r <= 41 + 6k, is never late), sink =
-  // 46 + 6k. N = 50: the last leaves at 46 + 294 = 340, cycles 341.
+  // a3[k] = 54 + 6k (its texel, at r <= 54 + 6k, is never late), sink =
+  // 59 + 6k. N = 50: the last leaves at 59 + 294 = 353, cycles 354.
   model::Params p = defaults();
   p.microarchitecture.a3.fifo_depth = 1;
   constexpr int kN = 50;
   const SyntheticStream h = one_triangle(p, kN);
   const SimulationResult r = run(h, p);
   for (Cycle k = 0; k < kN; ++k) {
-    ASSERT_EQ(r.records.stamps[static_cast<std::size_t>(k)].a3, 41 + 6 * k) << k;
-    ASSERT_EQ(r.records.stamps[static_cast<std::size_t>(k)].sink, 46 + 6 * k) << k;
+    ASSERT_EQ(r.records.stamps[static_cast<std::size_t>(k)].a3, 54 + 6 * k) << k;
+    ASSERT_EQ(r.records.stamps[static_cast<std::size_t>(k)].sink, 59 + 6 * k) << k;
   }
-  EXPECT_EQ(r.cycles, 341);
+  EXPECT_EQ(r.cycles, 354);
   expect_matches_reference(r, reference(h, p, true));
 }
 
@@ -573,7 +576,7 @@ TEST(Timing, A3FifoOfOneWithSlowSink) {
   // a3_fifo_depth 1 and a sink ready with probability 0.5 (seed 3): as
   // above a3[k] = sink[k-1] + 1 (the texels are early), and the sink takes
   // the first ready cycle from a3[k] + 5 on:
-  //   sink[0] = first ready c >= 46, sink[k] = first ready c >= sink[k-1] + 6.
+  //   sink[0] = first ready c >= 59, sink[k] = first ready c >= sink[k-1] + 6.
   model::Params p = defaults();
   p.microarchitecture.a3.fifo_depth = 1;
   p.microarchitecture.sink_ready_probability = 0.5;
@@ -585,7 +588,7 @@ TEST(Timing, A3FifoOfOneWithSlowSink) {
     while (!pattern_event(3, sink_stream(0), static_cast<std::uint64_t>(c), 0.5)) ++c;
     return c;
   };
-  Cycle sink = first_ready(46);
+  Cycle sink = first_ready(59);
   for (std::size_t k = 0; k < kN; ++k) {
     if (k > 0) sink = first_ready(sink + 6);
     ASSERT_EQ(r.records.stamps[k].sink, sink) << k;
@@ -599,9 +602,9 @@ TEST(Timing, A3FifoOfOneWithSlowSink) {
 
 TEST(Timing, SinkBackpressureWithDeepFifos) {
   // Sink ready with probability 0.5, seed 7, every FIFO deeper than the
-  // frame (4096): nothing backs up, a3[k] = 41 + k as in
+  // frame (4096): nothing backs up, a3[k] = 54 + k as in
   // BackToBackFragmentsOfOneTriangle, and the sink takes
-  //   sink[k] = first ready c >= max(46 + k, sink[k-1] + 1).
+  //   sink[k] = first ready c >= max(59 + k, sink[k-1] + 1).
   model::Params p = defaults();
   auto& m = p.microarchitecture;
   m.sink_ready_probability = 0.5;
@@ -612,10 +615,10 @@ TEST(Timing, SinkBackpressureWithDeepFifos) {
   const SimulationResult r = run(h, p);
   Cycle sink = -1;
   for (std::size_t k = 0; k < kN; ++k) {
-    Cycle c = std::max(46 + static_cast<Cycle>(k), sink + 1);
+    Cycle c = std::max(59 + static_cast<Cycle>(k), sink + 1);
     while (!pattern_event(7, sink_stream(0), static_cast<std::uint64_t>(c), 0.5)) ++c;
     sink = c;
-    ASSERT_EQ(r.records.stamps[k].a3, 41 + static_cast<Cycle>(k)) << k;
+    ASSERT_EQ(r.records.stamps[k].a3, 54 + static_cast<Cycle>(k)) << k;
     ASSERT_EQ(r.records.stamps[k].sink, sink) << k;
   }
   EXPECT_EQ(r.cycles, sink + 1);
@@ -645,14 +648,15 @@ TEST(Timing, SinkBackpressureWithDefaultFifos) {
 }
 
 // A2 accept of fragment k with a2_fifo_depth D and memory latency M = 20,
-// fragments back to back (a1 done at 21 + k). A3 pops each fragment when its
+// fragments back to back (a1 done at 34 + k). A3 pops each fragment when its
 // texel arrives, p[A2][k] = a2[k] + 20, so a2[k] >= a2[k-D] + 21: for D <= 21,
 // D requests on consecutive cycles per M + 1 = 21 cycles,
-//   a2[k] = 21 + 21 floor(k / D) + k mod D;
+//   a2[k] = 34 + 21 floor(k / D) + k mod D;
 // for D >= M + 1 the interval (one per cycle) already implies the credit,
-// a2[k] = 21 + k.
+// a2[k] = 34 + k. (A1, D = L + 1 = 28, keeps up: a2 rises by at least one
+// per fragment, so A1's credit a2[k-28] + 1 plus its 27 cycles is <= a2[k].)
 Cycle a2_accept(Cycle k, Cycle depth) {
-  return depth >= 21 ? 21 + k : 21 + 21 * (k / depth) + k % depth;
+  return depth >= 21 ? 34 + k : 34 + 21 * (k / depth) + k % depth;
 }
 
 TEST(Timing, A2FifoDepthHidesMemoryLatency) {
@@ -672,8 +676,8 @@ TEST(Timing, A2FifoDepthHidesMemoryLatency) {
     }
     EXPECT_EQ(r.cycles, a2_accept(kN - 1, depth) + 26);
     if (depth == 1) {
-      // One fragment per M + 1 = 21 cycles: 21 + 21 x 419 + 26 = 8846.
-      EXPECT_EQ(r.cycles, 8846);
+      // One fragment per M + 1 = 21 cycles: 34 + 21 x 419 + 26 = 8859.
+      EXPECT_EQ(r.cycles, 8859);
     }
     if (depth >= 21) {
       // One per cycle after the fill: latency + N.
@@ -688,10 +692,10 @@ TEST(Timing, A2FifoDepthHidesMemoryLatency) {
 
 TEST(Timing, MemoryBandwidthSetsTheFetchInterval) {
   // A 4-byte texel (20 bits at a power-of-two stride) through a port of W
-  // bytes per cycle occupies it ceil(4/W) cycles: start[k] = 21 + ceil(4/W) k
+  // bytes per cycle occupies it ceil(4/W) cycles: start[k] = 34 + ceil(4/W) k
   // once the port is the bottleneck (the A2 FIFO of 24 and A1 absorb the
-  // difference), the texel arrives 20 later, and sink = 46 + ceil(4/W) k.
-  // cycles = 47 + ceil(4/W)(N - 1).
+  // difference), the texel arrives 20 later, and sink = 59 + ceil(4/W) k.
+  // cycles = 60 + ceil(4/W)(N - 1).
   constexpr int kN = 300;
   for (int w : {1, 2, 3, 4}) {
     SCOPED_TRACE("memory_bytes_per_cycle " + std::to_string(w));
@@ -702,10 +706,10 @@ TEST(Timing, MemoryBandwidthSetsTheFetchInterval) {
     const SimulationResult r = run(h, p);
     for (Cycle k = 0; k < kN; ++k) {
       const StageStamps& s = r.records.stamps[static_cast<std::size_t>(k)];
-      ASSERT_EQ(s.a2_response, 41 + interval * k) << k;
-      ASSERT_EQ(s.sink, 46 + interval * k) << k;
+      ASSERT_EQ(s.a2_response, 54 + interval * k) << k;
+      ASSERT_EQ(s.sink, 59 + interval * k) << k;
     }
-    EXPECT_EQ(r.cycles, 47 + interval * (kN - 1));
+    EXPECT_EQ(r.cycles, 60 + interval * (kN - 1));
     EXPECT_EQ(r.memory_bytes, 4 * kN);
     EXPECT_EQ(r.memory_requests, kN);
     expect_matches_reference(r, reference(h, p, true));
@@ -723,13 +727,13 @@ model::Params with_cache(int bytes, int line, int ways) {
 TEST(Timing, CacheOneLineOneMissThenHits) {
   // 256-byte cache, 32-byte lines, 2 ways (4 sets), hit latency 2. Every
   // fragment reads one of texels 0..7 of row 0, addresses 0..28 (+3 bytes):
-  // all in line 0. Requests issue at a2 = 21 + k.
-  //   k = 0 misses: the line (32 bytes, 8 port cycles) from 21, data at
-  //     21 + 20 + 2 = 43 = r[0];
-  //   k >= 1 hit: data at a2 + 2 = 23 + k, but responses stay in order,
-  //     r[k] = max(23 + k, r[k-1] + 1) = 43 + k.
-  // A3 accepts at r (A2's credit a3[k-24] + 1 = 20 + k never binds), the
-  // sink at 48 + k; cycles 48 + N. Memory stall per fragment r - (a2 + 2) =
+  // all in line 0. Requests issue at a2 = 34 + k.
+  //   k = 0 misses: the line (32 bytes, 8 port cycles) from 34, data at
+  //     34 + 20 + 2 = 56 = r[0];
+  //   k >= 1 hit: data at a2 + 2 = 36 + k, but responses stay in order,
+  //     r[k] = max(36 + k, r[k-1] + 1) = 56 + k.
+  // A3 accepts at r (A2's credit a3[k-24] + 1 = 33 + k never binds), the
+  // sink at 61 + k; cycles 61 + N. Memory stall per fragment r - (a2 + 2) =
   // 20.
   const model::Params p = with_cache(256, 32, 2);
   constexpr int kN = 200;
@@ -739,11 +743,11 @@ TEST(Timing, CacheOneLineOneMissThenHits) {
   const SimulationResult r = run(h, p);
   for (Cycle k = 0; k < kN; ++k) {
     const StageStamps& s = r.records.stamps[static_cast<std::size_t>(k)];
-    ASSERT_EQ(s.a2, 21 + k) << k;
-    ASSERT_EQ(s.a2_response, 43 + k) << k;
-    ASSERT_EQ(s.sink, 48 + k) << k;
+    ASSERT_EQ(s.a2, 34 + k) << k;
+    ASSERT_EQ(s.a2_response, 56 + k) << k;
+    ASSERT_EQ(s.sink, 61 + k) << k;
   }
-  EXPECT_EQ(r.cycles, 48 + kN);
+  EXPECT_EQ(r.cycles, 61 + kN);
   EXPECT_EQ(r.cache_misses, 1);
   EXPECT_EQ(r.cache_hits, kN - 1);
   EXPECT_DOUBLE_EQ(static_cast<double>(r.cache_hits) / (r.cache_hits + r.cache_misses),
@@ -760,16 +764,16 @@ TEST(Timing, CacheLruEvictionInATwoWaySet) {
   // texels: texel 0 is in line A = 0, texel 11 (address 44) in line B = 1,
   // texel 22 (88) in line C = 2. Lines A B A C A B C B:
   //   k a2  lookup             memory start/free  data  r   sink = r + 5
-  //   0 21  A miss {A}         21 / 29            43    43  48
-  //   1 22  B miss {A,B}       29 / 37            51    51  56
-  //   2 23  A hit (B now LRU)                     25    52  57
-  //   3 24  C miss, evicts B   37 / 45            59    59  64
-  //   4 25  A hit (C LRU)                         27    60  65
-  //   5 26  B miss, evicts C   45 / 53            67    67  72
-  //   6 27  C miss, evicts A   53 / 61            75    75  80
-  //   7 28  B hit                                 30    76  81
+  //   0 34  A miss {A}         34 / 42            56    56  61
+  //   1 35  B miss {A,B}       42 / 50            64    64  69
+  //   2 36  A hit (B now LRU)                     38    65  70
+  //   3 37  C miss, evicts B   50 / 58            72    72  77
+  //   4 38  A hit (C LRU)                         40    73  78
+  //   5 39  B miss, evicts C   58 / 66            80    80  85
+  //   6 40  C miss, evicts A   66 / 74            88    88  93
+  //   7 41  B hit                                 43    89  94
   // (a miss: data = start + 20 + 2; a hit: a2 + 2; r[k] = max(data,
-  // r[k-1] + 1).) Five misses, three hits, 5 x 32 bytes; cycles 82. First-in
+  // r[k-1] + 1).) Five misses, three hits, 5 x 32 bytes; cycles 95. First-in
   // first-out replacement would evict A at k = 3 and miss at k = 4.
   const model::Params p = with_cache(64, 32, 2);
   const int a = 0, b = 11, c = 22;
@@ -777,16 +781,16 @@ TEST(Timing, CacheLruEvictionInATwoWaySet) {
                                        {0, a, 0}, {0, b, 0}, {0, c, 0}, {0, b, 0}};
   const SyntheticStream h = synthetic_stream(p, 32, 2, f);
   const SimulationResult r = run(h, p);
-  const std::vector<Cycle> response = {43, 51, 52, 59, 60, 67, 75, 76};
+  const std::vector<Cycle> response = {56, 64, 65, 72, 73, 80, 88, 89};
   for (std::size_t k = 0; k < f.size(); ++k) {
-    EXPECT_EQ(r.records.stamps[k].a2, 21 + static_cast<Cycle>(k)) << k;
+    EXPECT_EQ(r.records.stamps[k].a2, 34 + static_cast<Cycle>(k)) << k;
     EXPECT_EQ(r.records.stamps[k].a2_response, response[k]) << k;
     EXPECT_EQ(r.records.stamps[k].sink, response[k] + 5) << k;
   }
   EXPECT_EQ(r.cache_misses, 5);
   EXPECT_EQ(r.cache_hits, 3);
   EXPECT_EQ(r.memory_bytes, 160);
-  EXPECT_EQ(r.cycles, 82);
+  EXPECT_EQ(r.cycles, 95);
   expect_codes(h, p, r);
 }
 
@@ -827,10 +831,10 @@ TEST(Timing, CacheServesTexelsAtEveryAddress) {
 
 TEST(Timing, OneFragmentTrianglesAtL1IiTwo) {
   // Every fragment its own triangle, offered at k. L1 (II 2) accepts
-  // triangle k at max(k, l1[k-1] + 2) = 2k (its FIFO of 8 has credits: the
-  // pop of triangle k - 8 is l2[k-8] = 2k - 12); the set-up leaves at
-  // 2k + 4, so l2 = 2k + 4, a1 = 2k + 7, a2 = 2k + 21, r = a3 = 2k + 41,
-  // sink = 2k + 46: one fragment per 2 cycles, cycles 2(N - 1) + 47.
+  // triangle k at max(k, l1[k-1] + 2) = 2k (its FIFO of 32 has credits: the
+  // pop of triangle k - 32 is l2[k-32] = 2k - 60); the set-up leaves at
+  // 2k + 4, so l2 = 2k + 4, a1 = 2k + 7, a2 = 2k + 34, r = a3 = 2k + 54,
+  // sink = 2k + 59: one fragment per 2 cycles, cycles 2(N - 1) + 60.
   // L1 holds triangle k 2k - k = k cycles for its interval (sum N(N-1)/2),
   // and L2 waits 2k + 4 - k = k + 4 for the set-up (sum N(N-1)/2 + 4N).
   const model::Params p = defaults();
@@ -843,19 +847,19 @@ TEST(Timing, OneFragmentTrianglesAtL1IiTwo) {
     ASSERT_EQ(s.l1, 2 * k);
     ASSERT_EQ(s.l2, 2 * k + 4);
     ASSERT_EQ(s.a1, 2 * k + 7);
-    ASSERT_EQ(s.a2, 2 * k + 21);
-    ASSERT_EQ(s.a3, 2 * k + 41);
-    ASSERT_EQ(s.sink, 2 * k + 46);
+    ASSERT_EQ(s.a2, 2 * k + 34);
+    ASSERT_EQ(s.a3, 2 * k + 54);
+    ASSERT_EQ(s.sink, 2 * k + 59);
   }
-  EXPECT_EQ(r.cycles, 2 * (kN - 1) + 47);
+  EXPECT_EQ(r.cycles, 2 * (kN - 1) + 60);
   EXPECT_EQ(r.triangles, kN);
   EXPECT_EQ(stage(r, "l1").items, kN);
   EXPECT_EQ(stage(r, "l1").ii_stall, kN * (kN - 1) / 2);
   EXPECT_EQ(stage(r, "l1").credit_stall, 0);
   EXPECT_EQ(stage(r, "l2").setup_stall, kN * (kN - 1) / 2 + 4 * kN);
   EXPECT_EQ(stage(r, "l2").ii_stall, 0);
-  // L1 utilization: 100 triangles x II 2 / 245 cycles.
-  EXPECT_DOUBLE_EQ(stage(r, "l1").utilization, 200.0 / 245.0);
+  // L1 utilization: 100 triangles x II 2 / 258 cycles.
+  EXPECT_DOUBLE_EQ(stage(r, "l1").utilization, 200.0 / 258.0);
   expect_codes(h, p, r);
 }
 
@@ -863,7 +867,7 @@ TEST(Timing, L1FifoOfOneWaitsForTheSetUpToLeave) {
   // One-fragment triangles with l1_fifo_depth 1: triangle k's set-up leaves
   // the FIFO when L2 accepts its fragment, l2[k] = l1[k] + 4, so
   // l1[k] >= l2[k-1] + 1 = l1[k-1] + 5: one triangle per L + 1 = 5 cycles,
-  // l1 = 5k, sink = 5k + 46.
+  // l1 = 5k, sink = 5k + 59.
   model::Params p = defaults();
   p.microarchitecture.l1.fifo_depth = 1;
   constexpr int kN = 60;
@@ -871,17 +875,17 @@ TEST(Timing, L1FifoOfOneWaitsForTheSetUpToLeave) {
   const SimulationResult r = run(h, p);
   for (Cycle k = 0; k < kN; ++k) {
     ASSERT_EQ(r.records.stamps[static_cast<std::size_t>(k)].l1, 5 * k);
-    ASSERT_EQ(r.records.stamps[static_cast<std::size_t>(k)].sink, 5 * k + 46);
+    ASSERT_EQ(r.records.stamps[static_cast<std::size_t>(k)].sink, 5 * k + 59);
   }
-  EXPECT_EQ(r.cycles, 5 * (kN - 1) + 47);
+  EXPECT_EQ(r.cycles, 5 * (kN - 1) + 60);
   expect_matches_reference(r, reference(h, p, true));
 }
 
 TEST(Timing, SourceIntervalTwo) {
   // o[k] = 2k. L2: l2[k] = max(2k, 4, l2[k-1] + 1) = max(4 + k, 2k): the
   // set-up delays fragments 0..3, then the source sets the pace. Downstream
-  // is never the bottleneck: sink = l2 + 42. N = 200: the last leaves at
-  // 398 + 42 = 440, cycles 441 = 2N + 41.
+  // is never the bottleneck: sink = l2 + 3 + 27 + 20 + 5 = l2 + 55. N = 200:
+  // the last leaves at 398 + 55 = 453, cycles 454 = 2N + 54.
   model::Params p = defaults();
   p.microarchitecture.source_interval = 2;
   constexpr int kN = 200;
@@ -891,17 +895,18 @@ TEST(Timing, SourceIntervalTwo) {
     const StageStamps& s = r.records.stamps[static_cast<std::size_t>(k)];
     ASSERT_EQ(s.offer, 2 * k);
     ASSERT_EQ(s.l2, std::max(4 + k, 2 * k));
-    ASSERT_EQ(s.sink, std::max(4 + k, 2 * k) + 42);
+    ASSERT_EQ(s.sink, std::max(4 + k, 2 * k) + 55);
   }
-  EXPECT_EQ(r.cycles, 2 * kN + 41);
-  EXPECT_NEAR(r.fragments_per_cycle, 0.5, 0.05);
+  EXPECT_EQ(r.cycles, 2 * kN + 54);
+  // 200 / 454: one per two cycles once the pipeline is full.
+  EXPECT_DOUBLE_EQ(r.fragments_per_cycle, 200.0 / 454.0);
 }
 
 TEST(Timing, SourceBubblesFollowOfferCycles) {
   // Bubbles with probability 0.3, seed 5. Each pipe draws its own on stream
   // 2 x pipe: o[0] = b(0), o[n] = o[n-1] + 1 + b(n). A pipe's fragments form
   // one triangle run (set-up at o[0] + 4), so l2[n] = max(o[n], o[0] + 4,
-  // l2[n-1] + 1) and, nothing downstream stalling, sink = l2 + 42.
+  // l2[n-1] + 1) and, nothing downstream stalling, sink = l2 + 55.
   for (int pipes : {1, 2}) {
     SCOPED_TRACE("pipes " + std::to_string(pipes));
     model::Params p = defaults();
@@ -925,13 +930,13 @@ TEST(Timing, SourceBubblesFollowOfferCycles) {
         ASSERT_EQ(s.offer, o) << n;
         l2 = n == 0 ? o + 4 : std::max(o, l2 + 1);
         ASSERT_EQ(s.l2, l2) << n;
-        ASSERT_EQ(s.sink, l2 + 42) << n;
+        ASSERT_EQ(s.sink, l2 + 55) << n;
       }
-      last_sink = std::max(last_sink, l2 + 42);
+      last_sink = std::max(last_sink, l2 + 55);
     }
     EXPECT_EQ(r.cycles, last_sink + 1);
-    // A mean offer interval of 1.3 cycles: about N / pipes x 1.3 + 46 cycles.
-    EXPECT_NEAR(static_cast<double>(r.cycles), kN / pipes * 1.3 + 46, 0.05 * kN / pipes);
+    // A mean offer interval of 1.3 cycles: about N / pipes x 1.3 + 59 cycles.
+    EXPECT_NEAR(static_cast<double>(r.cycles), kN / pipes * 1.3 + 59, 0.05 * kN / pipes);
   }
 }
 
@@ -941,9 +946,9 @@ TEST(Timing, ThroughputScalesWithPipes) {
   // fragments per triangle, and its L1 (II 2) has the next set-up ready long
   // before L2 needs it (l1 of a run starting at n is n, its set-up leaves at
   // n + 4 = the L2 slot of fragment n anyway). So every pipe runs as
-  // BackToBackFragmentsOfOneTriangle: offer n, sink 46 + n, and cycles =
-  // 46 + N / P: 40046, 20046, 10046 for 1, 2, 4 pipes, i.e. 0.9989, 1.9954
-  // and 3.9817 fragments per cycle, within 1% of P.
+  // BackToBackFragmentsOfOneTriangle: offer n, sink 59 + n, and cycles =
+  // 59 + N / P: 40059, 20059, 10059 for 1, 2, 4 pipes, i.e. 0.9985, 1.9941
+  // and 3.9765 fragments per cycle, within 1% of P.
   constexpr int kN = 40000;
   const model::Params base = defaults();
   const SyntheticStream h = triangles_of(base, kN, 200);
@@ -952,7 +957,7 @@ TEST(Timing, ThroughputScalesWithPipes) {
     model::Params p = base;
     p.microarchitecture.pipes = pipes;
     const SimulationResult r = run(h, p);
-    EXPECT_EQ(r.cycles, 46 + kN / pipes);
+    EXPECT_EQ(r.cycles, 59 + kN / pipes);
     EXPECT_NEAR(r.fragments_per_cycle, pipes, 0.01 * pipes);
     // Triangle set-ups: each of the 200 triangles enters every pipe.
     EXPECT_EQ(r.triangles, 200 * pipes);
@@ -960,7 +965,7 @@ TEST(Timing, ThroughputScalesWithPipes) {
       const Cycle n = static_cast<Cycle>(k) / pipes;
       const StageStamps& s = r.records.stamps[k];
       ASSERT_EQ(s.offer, n) << k;
-      ASSERT_EQ(s.sink, 46 + n) << k;
+      ASSERT_EQ(s.sink, 59 + n) << k;
       // The first fragment of a triangle in its pipe carries the L1 stamp.
       ASSERT_EQ(s.l1 >= 0, static_cast<int>(k % 200) < pipes) << k;
     }

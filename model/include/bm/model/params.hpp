@@ -78,7 +78,7 @@ struct MicroArchParams {
   double source_bubble_probability = 0.0;
   StageTiming l1{4, 2, 32};  // per triangle: six rotations on three rotators
   StageTiming l2{3, 1, 4};
-  StageTiming a1{14, 1, 15};
+  StageTiming a1{27, 1, 28};  // the RTL unit: 2 cordic_iterations + 3 cycles
   StageTiming a3{5, 1, 6};
   // A2: request issue one per clock; the texture memory answers after
   // memory_latency cycles, moving memory_bytes_per_cycle; responses in order.
