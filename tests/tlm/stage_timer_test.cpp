@@ -1,6 +1,7 @@
 // StageTimer alone: the recurrence of TIMING.md section 3,
 //   a[k] = max(in[k], a[k-1] + II, p[k-D] + 1),
-// with the item in the output FIFO from a[k] + L until its pop p[k].
+// with item k in the output FIFO on the cycles a[k] + L <= c <= p[k] (its pop
+// cycle included), and the peak occupancy the most items there on one cycle.
 #include "bm/tlm/stage_timer.hpp"
 
 #include <gtest/gtest.h>
@@ -59,8 +60,8 @@ TEST(StageTimer, BackToBackAtIiOne) {
   EXPECT_EQ(t.stats().items, 20);
   EXPECT_EQ(t.stats().ii_stall, 0);
   EXPECT_EQ(t.stats().credit_stall, 0);
-  // Each item leaves on the cycle it arrives; at item k's arrival (k + 3)
-  // item k - 1 has left (at k + 2): one item at a time.
+  // Each item is in the FIFO on one cycle only, k + 3, the cycle it arrives
+  // and is popped; item k - 1 was there on k + 2: one item at a time.
   EXPECT_EQ(t.stats().peak_occupancy, 1);
 }
 
@@ -105,9 +106,10 @@ TEST(StageTimer, CreditStallWhenPopsAreLate) {
   EXPECT_EQ(a, (std::vector<Cycle>{0, 1, 11, 14, 17, 20}));
   EXPECT_EQ(t.stats().ii_stall, 33);
   EXPECT_EQ(t.stats().credit_stall, 15);
-  // Done at 2, 3, 13, 16, 19, 22; popped at 10, 13, 16, 19, 22, 25. When item
-  // 1 arrives (3), item 0 is still there (until 10): the FIFO is full, two
-  // items. Later each arrival coincides with the previous item's pop.
+  // Done at 2, 3, 13, 16, 19, 22; popped at 10, 13, 16, 19, 22, 25. On cycle
+  // 3 items 0 (2..10) and 1 (3..13) are there: the FIFO is full, two items.
+  // Later each arrival coincides with the previous item's pop, which still
+  // counts on its pop cycle: two again (item 1 and 2 on 13, ...), never more.
   EXPECT_EQ(t.stats().peak_occupancy, 2);
 }
 
@@ -116,8 +118,9 @@ TEST(StageTimer, PeakOccupancyReachesDepth) {
   // accepted at 0..3 and arrive at 1..4; item 4 waits for p[0] + 1 = 21.
   // When item 3 arrives (4), items 0..2 are still there (popped 20, 21, 22):
   // four items, the whole FIFO. Items 4..7 are accepted at 21..24 (credits of
-  // items 0..3, popped at 20..23) and arrive at 22..25, when each finds only
-  // the item before it (popped one cycle later): two. The peak is four.
+  // items 0..3, popped at 20..23) and arrive at 22..25, when each finds the
+  // two before it (on 22: item 2, popped that cycle, and item 3, popped on
+  // 23): three. The peak is four.
   StageTimer t({1, 1, 4}, true);
   const auto a =
       run(t, iota_cycles(8), [](std::size_t k, Cycle) { return 20 + static_cast<Cycle>(k); });
@@ -127,6 +130,55 @@ TEST(StageTimer, PeakOccupancyReachesDepth) {
   // held by the interval to 22..24 (from 5..7: 17 each) and not beyond.
   EXPECT_EQ(t.stats().credit_stall, 17);
   EXPECT_EQ(t.stats().ii_stall, 3 * 17);
+}
+
+TEST(StageTimer, ItemsPoppedOnArrivalOccupyOneEntry) {
+  // L = 1, II = 1, D = 2, in[k] = k, the next stage accepting each item on
+  // the cycle it arrives: p[k] = a[k] + 1. a[k] = max(k, a[k-1] + 1, p[k-2] +
+  // 1 = a[k-2] + 2) = k, so item k is in the FIFO on cycle k + 1 alone (from
+  // a + L = k + 1 to p = k + 1): occupancy 1 on every cycle from 1 on.
+  StageTimer t({1, 1, 2}, true);
+  const auto a = run(t, iota_cycles(10), [](std::size_t, Cycle done) { return done; });
+  EXPECT_EQ(a, iota_cycles(10));
+  EXPECT_EQ(t.stats().credit_stall, 0);
+  EXPECT_EQ(t.stats().peak_occupancy, 1);
+}
+
+TEST(StageTimer, ItemPoppedOnAnArrivalCycleStillCounts) {
+  // L = 1, II = 1, D = 2, in[k] = k, the next stage accepting one item every
+  // other cycle: p[k] = 1 + 2k (never before done[k] = a[k] + 1).
+  //   a[0] = 0                                 done 1, popped 1
+  //   a[1] = max(1, 1) = 1                     done 2, popped 3
+  //   a[2] = max(2, 2, p[0] + 1 = 2) = 2       done 3, popped 5
+  //   a[3] = max(3, 3, p[1] + 1 = 4) = 4       done 5, popped 7   credit 1
+  //   a[4] = max(4, 5, p[2] + 1 = 6) = 6       done 7, popped 9   ii 1, credit 1
+  //   a[5] = max(5, 7, p[3] + 1 = 8) = 8       done 9, popped 11  ii 2, credit 1
+  // Item k is in the FIFO on done[k] <= c <= p[k]: item 1 on 2..3, item 2 on
+  // 3..5, item 3 on 5..7, item 4 on 7..9, item 5 on 9..11. On cycle 3 items 1
+  // and 2 are both there (item 1 leaves at the edge that ends cycle 3), on 5
+  // items 2 and 3, and so on: peak 2. Not counting an item on its pop cycle
+  // would give 1.
+  StageTimer t({1, 1, 2}, true);
+  const auto a =
+      run(t, iota_cycles(6), [](std::size_t k, Cycle) { return 1 + 2 * static_cast<Cycle>(k); });
+  EXPECT_EQ(a, (std::vector<Cycle>{0, 1, 2, 4, 6, 8}));
+  EXPECT_EQ(t.stats().ii_stall, 3);
+  EXPECT_EQ(t.stats().credit_stall, 3);
+  EXPECT_EQ(t.stats().peak_occupancy, 2);
+}
+
+TEST(StageTimer, ArrivalOnTheLastItemsPopCycle) {
+  // L = 1, D = 2: item 0 accepted at 0 (done 1) is popped late, on 5; item 1,
+  // available at 4, is accepted at once (k < D, no credit term), arrives on 5
+  // and is popped on 5. Cycle 5 holds both: peak 2.
+  StageTimer t({1, 1, 2}, true);
+  EXPECT_EQ(t.accept(0), 0);
+  t.arrived(1);
+  t.popped(5);
+  EXPECT_EQ(t.accept(4), 4);
+  t.arrived(5);
+  t.popped(5);
+  EXPECT_EQ(t.stats().peak_occupancy, 2);
 }
 
 TEST(StageTimer, LooseIgnoresPops) {

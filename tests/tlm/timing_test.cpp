@@ -193,14 +193,14 @@ Cycle accept(Cycle in, Cycle by_ii, Cycle by_credit, RefStage& s) {
   return a;
 }
 
-// The most items in a FIFO at once, items in order with in-order pops: an
-// item counts from its arrival until the cycle it is popped, and on its
-// arrival cycle even if popped then (it passes through the FIFO).
+// The most items in a FIFO on one cycle (TIMING.md section 3): item k counts
+// on the cycles done[k] <= c <= pop[k], its pop cycle included. Arrivals and
+// pops are in order, so the count peaks on an arrival cycle.
 int peak_occupancy(const std::vector<Cycle>& done, const std::vector<Cycle>& pop) {
   int peak = 0;
-  std::size_t gone = 0;  // items popped by the current arrival
+  std::size_t gone = 0;  // items popped before the current arrival's cycle
   for (std::size_t n = 0; n < done.size(); ++n) {
-    while (gone < n && pop[gone] <= done[n]) ++gone;
+    while (gone < n && pop[gone] < done[n]) ++gone;
     peak = std::max(peak, static_cast<int>(n - gone) + 1);
   }
   return peak;

@@ -34,9 +34,11 @@ Cycle StageTimer::accept(Cycle in) {
 }
 
 void StageTimer::arrived(Cycle done) {
-  // Occupancy peaks when an item arrives in the FIFO: it and every earlier
-  // item not yet popped by then.
-  while (!later_pops_.empty() && later_pops_.front() <= done) later_pops_.pop_front();
+  // Occupancy (TIMING.md section 3) counts item k on the cycles done[k] <=
+  // c <= p[k], so it peaks on a cycle an item arrives: that item and every
+  // earlier one not popped before it. An item popped on this very cycle is
+  // still in the FIFO; only pops strictly before `done` have left.
+  while (!later_pops_.empty() && later_pops_.front() < done) later_pops_.pop_front();
   stats_.peak_occupancy = std::max(stats_.peak_occupancy, static_cast<int>(later_pops_.size()) + 1);
 }
 

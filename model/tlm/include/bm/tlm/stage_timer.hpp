@@ -18,7 +18,7 @@ struct StageStats {
   std::int64_t items = 0;
   Cycle ii_stall = 0;      // cycles the initiation interval held items
   Cycle credit_stall = 0;  // cycles a full FIFO held items beyond that
-  int peak_occupancy = 0;  // most items done and not yet popped at once (exact mode)
+  int peak_occupancy = 0;  // most items in the FIFO on one cycle, pop cycle included (exact mode)
 };
 
 class StageTimer {
@@ -45,7 +45,7 @@ class StageTimer {
   // Pop cycles of the last fifo_depth items, a ring indexed by item number.
   std::vector<Cycle> pops_;
   std::int64_t popped_ = 0;
-  // Pop cycles later than the newest done cycle: the items still in the
+  // Pop cycles not before the newest done cycle: the items still in the
   // FIFO when the newest item arrives there (pops are in order).
   std::deque<Cycle> later_pops_;
   StageStats stats_;

@@ -10,10 +10,10 @@
 // latency; the response cycle r[k] at A2) and pop cycle p[k] (the next
 // stage's accept; at L1 the L2 accept of the triangle's last fragment):
 //   accept    = some a[k] == c
-//   occupancy = #{k : d[k] <= c <= p[k]}; an item still counts on the cycle
-//               it is popped, so a downstream accept always sees valid = 1
-//               (the reported peak occupancy does not count an item popped
-//               on the cycle the newest one arrives, so it can be one less)
+//   occupancy = #{k : d[k] <= c <= p[k]} (TIMING.md section 3); an item
+//               still counts on the cycle it is popped, so a downstream
+//               accept always sees valid = 1; the reported peak occupancy
+//               is the maximum of this over all cycles of the run
 //   valid     = occupancy > 0
 //   ready     = c >= a[last] + II (a[last]: the last accept before c) and,
 //               in the exact mode, fewer than D items accepted before c and
