@@ -13,33 +13,9 @@ TexelCacheModule::TexelCacheModule(sc_core::sc_module_name name, const PipeConte
       context_(context),
       line_bytes_(context.params->microarchitecture.cache_line_bytes),
       ways_(context.params->microarchitecture.cache_ways),
-      sets_(static_cast<std::uint64_t>(context.params->microarchitecture.cache_bytes) /
-            static_cast<std::uint64_t>(line_bytes_ * ways_)),
-      tags_(sets_ * static_cast<std::uint64_t>(ways_)),
+      tags_(context.params->microarchitecture.cache_bytes, line_bytes_, ways_),
       lines_(static_cast<std::size_t>(context.params->microarchitecture.cache_bytes)) {
   in.register_b_transport(this, &TexelCacheModule::b_transport);
-}
-
-int TexelCacheModule::lookup(std::uint64_t line, bool& hit) {
-  const std::uint64_t set = line % sets_;
-  const std::uint64_t tag = line / sets_;
-  Way* ways = &tags_[set * static_cast<std::uint64_t>(ways_)];
-  ++clock_;
-  int victim = 0;
-  for (int w = 0; w < ways_; ++w) {
-    if (ways[w].valid && ways[w].tag == tag) {
-      ways[w].last_use = clock_;
-      hit = true;
-      return w;
-    }
-    // Invalid ways first, then the least recently used.
-    if (!ways[w].valid || (ways[victim].valid && ways[w].last_use < ways[victim].last_use)) {
-      victim = w;
-    }
-  }
-  ways[victim] = {true, tag, clock_};
-  hit = false;
-  return victim;
 }
 
 void TexelCacheModule::b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay) {
@@ -54,16 +30,12 @@ void TexelCacheModule::b_transport(::tlm::tlm_generic_payload& payload, sc_core:
   }
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   const Cycle issue = context_.clock.cycle_of(now + delay);
-  bool hit = false;
-  const int way = lookup(line, hit);
-  unsigned char* data = &lines_[((line % sets_) * static_cast<std::uint64_t>(ways_) +
-                                 static_cast<std::uint64_t>(way)) *
+  const CacheTags::Lookup where = tags_.lookup(address);
+  unsigned char* data = &lines_[(where.set * static_cast<std::uint64_t>(ways_) +
+                                 static_cast<std::uint64_t>(where.way)) *
                                 static_cast<std::uint64_t>(line_bytes_)];
   Cycle ready = issue;
-  if (hit) {
-    ++hits_;
-  } else {
-    ++misses_;
+  if (!where.hit) {
     fill_.set_command(::tlm::TLM_READ_COMMAND);
     fill_.set_address(line * static_cast<std::uint64_t>(line_bytes_));
     fill_.set_data_ptr(data);

@@ -26,7 +26,9 @@ TextureMemoryModule::TextureMemoryModule(sc_core::sc_module_name name, const Pip
     : sc_core::sc_module(name),
       socket("socket"),
       context_(context),
-      bytes_(texture_bytes(*context.host->texture, *context.params)) {
+      bytes_(texture_bytes(*context.host->texture, *context.params)),
+      port_(context.params->microarchitecture.memory_latency,
+            context.params->microarchitecture.memory_bytes_per_cycle) {
   socket.register_b_transport(this, &TextureMemoryModule::b_transport);
 }
 
@@ -43,6 +45,10 @@ void TextureMemoryModule::b_transport(::tlm::tlm_generic_payload& payload,
   }
   const std::uint64_t address = payload.get_address();
   const unsigned length = payload.get_data_length();
+  if (length == 0) {
+    payload.set_response_status(::tlm::TLM_GENERIC_ERROR_RESPONSE);
+    return;
+  }
   // A cache line read may run past the last texel: those bytes read as zero.
   if (address >= bytes_.size()) {
     payload.set_response_status(::tlm::TLM_ADDRESS_ERROR_RESPONSE);
@@ -52,15 +58,9 @@ void TextureMemoryModule::b_transport(::tlm::tlm_generic_payload& payload,
   std::memset(payload.get_data_ptr(), 0, length);
   std::memcpy(payload.get_data_ptr(), bytes_.data() + address, available);
 
-  const model::MicroArchParams& m = context_.params->microarchitecture;
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   const Cycle issue = context_.clock.cycle_of(now + delay);
-  const Cycle start = std::max(issue, free_);
-  free_ = start +
-          (static_cast<Cycle>(length) + m.memory_bytes_per_cycle - 1) / m.memory_bytes_per_cycle;
-  delay = context_.clock.at(start + m.memory_latency) - now;
-  bytes_read_ += length;
-  ++requests_;
+  delay = context_.clock.at(port_.serve(issue, static_cast<int>(length))) - now;
   payload.set_response_status(::tlm::TLM_OK_RESPONSE);
 }
 

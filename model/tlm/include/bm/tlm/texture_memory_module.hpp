@@ -1,8 +1,9 @@
 #pragma once
 // The texture memory of one pipe: a TLM-2.0 target holding the bump texture
 // words, answering reads in order after `memory_latency` cycles, with a port
-// that moves `memory_bytes_per_cycle` (TIMING.md section 4). A loosely-timed
-// target: it adds to the annotated delay and never waits.
+// that moves `memory_bytes_per_cycle` (TIMING.md section 4; the arithmetic is
+// MemoryPort's). A loosely-timed target: it adds to the annotated delay and
+// never waits.
 #include <tlm_utils/simple_target_socket.h>
 
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <tlm>
 #include <vector>
 
+#include "bm/tlm/memory_timing.hpp"
 #include "bm/tlm/pipe_context.hpp"
 
 namespace bm::tlm {
@@ -20,17 +22,15 @@ class TextureMemoryModule : public sc_core::sc_module {
 
   TextureMemoryModule(sc_core::sc_module_name name, const PipeContext& context);
 
-  std::int64_t bytes_read() const { return bytes_read_; }
-  std::int64_t requests() const { return requests_; }
+  std::int64_t bytes_read() const { return port_.bytes_read(); }
+  std::int64_t requests() const { return port_.requests(); }
 
  private:
   void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
 
   const PipeContext& context_;
   std::vector<unsigned char> bytes_;
-  Cycle free_ = 0;  // first cycle the port is free
-  std::int64_t bytes_read_ = 0;
-  std::int64_t requests_ = 0;
+  MemoryPort port_;
 };
 
 // The texture as texture-memory bytes: one little-endian word per texel,
