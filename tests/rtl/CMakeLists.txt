@@ -23,6 +23,7 @@ set(BM_RTL_TEST_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/cordic_vectoring_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/l1_rotate_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/l2_interpolate_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/ports_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/renormalize_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/tables_test.cpp)
 

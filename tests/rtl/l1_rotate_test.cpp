@@ -9,7 +9,6 @@
 #include <cmath>
 #include <random>
 #include <sstream>
-#include <type_traits>
 #include <vector>
 
 #include "Vbm_l1_rotate.h"
@@ -25,50 +24,17 @@ using model::FxFrame;
 using model::FxVec3;
 using model::VertexWord;
 
-// Field `index` (`bits` wide) of a flat bus: an integer port up to 64 bits,
-// or a VlWide beyond that. The bus layouts are in bm_l1_rotate's header.
-template <class Port>
-void put_field(Port& port, int index, int bits, std::int64_t value) {
-  const std::uint64_t v = static_cast<std::uint64_t>(value) & tb::low_bits_mask(bits);
-  const int lsb = index * bits;
-  if constexpr (std::is_integral_v<Port>) {
-    const std::uint64_t mask = tb::low_bits_mask(bits) << lsb;
-    port = static_cast<Port>((static_cast<std::uint64_t>(port) & ~mask) | (v << lsb));
-  } else {
-    for (int b = 0; b < bits; ++b) {
-      EData& word = port.at(static_cast<std::size_t>((lsb + b) / 32));
-      const EData bit = EData{1} << ((lsb + b) % 32);
-      word = ((v >> b) & 1) != 0 ? (word | bit) : (word & ~bit);
-    }
-  }
-}
-
-template <class Port>
-std::int64_t signed_field(const Port& port, int index, int bits) {
-  const int lsb = index * bits;
-  std::uint64_t v = 0;
-  if constexpr (std::is_integral_v<Port>) {
-    v = static_cast<std::uint64_t>(port) >> lsb;
-  } else {
-    for (int b = 0; b < bits; ++b) {
-      const EData word = port.at(static_cast<std::size_t>((lsb + b) / 32));
-      v |= static_cast<std::uint64_t>((word >> ((lsb + b) % 32)) & 1) << b;
-    }
-  }
-  return tb::signed_port(v, bits);
-}
-
 template <class Port>
 void put_vector(Port& port, int vertex, int bits, FxVec3 v) {
-  put_field(port, 3 * vertex, bits, v.x);
-  put_field(port, 3 * vertex + 1, bits, v.y);
-  put_field(port, 3 * vertex + 2, bits, v.z);
+  tb::put_field(port, 3 * vertex, bits, v.x);
+  tb::put_field(port, 3 * vertex + 1, bits, v.y);
+  tb::put_field(port, 3 * vertex + 2, bits, v.z);
 }
 
 template <class Port>
 FxVec3 vector_field(const Port& port, int vertex, int bits) {
-  return {signed_field(port, 3 * vertex, bits), signed_field(port, 3 * vertex + 1, bits),
-          signed_field(port, 3 * vertex + 2, bits)};
+  return {tb::signed_field(port, 3 * vertex, bits), tb::signed_field(port, 3 * vertex + 1, bits),
+          tb::signed_field(port, 3 * vertex + 2, bits)};
 }
 
 using Triangle = std::array<VertexWord, 3>;
@@ -473,7 +439,7 @@ TEST(RtlL1Rotate, AssertionCatchesInputChangedWhileStalled) {
   ASSERT_FALSE(io.ready_o);
   m.tick();  // an edge with valid_i high and ready_o low: the input must stay
   EXPECT_FALSE(m.failed());
-  put_field(io.half_i, 8, u.vector_bits, 1);
+  tb::put_field(io.half_i, 8, u.vector_bits, 1);
   m.settle();
   m.tick();
   m.tick();

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <random>
 #include <sstream>
-#include <type_traits>
 #include <vector>
 
 #include "Vbm_l2_interpolate.h"
@@ -21,39 +20,6 @@ namespace bm::rtl_test {
 namespace {
 
 using model::FxVec3;
-
-// Field `index` (`bits` wide) of a flat bus: an integer port up to 64 bits,
-// or a VlWide beyond that (the layout is in bm_l2_interpolate's header).
-template <class Port>
-void put_field(Port& port, int index, int bits, std::int64_t value) {
-  const std::uint64_t v = static_cast<std::uint64_t>(value) & tb::low_bits_mask(bits);
-  const int lsb = index * bits;
-  if constexpr (std::is_integral_v<Port>) {
-    const std::uint64_t mask = tb::low_bits_mask(bits) << lsb;
-    port = static_cast<Port>((static_cast<std::uint64_t>(port) & ~mask) | (v << lsb));
-  } else {
-    for (int b = 0; b < bits; ++b) {
-      EData& word = port.at(static_cast<std::size_t>((lsb + b) / 32));
-      const EData bit = EData{1} << ((lsb + b) % 32);
-      word = ((v >> b) & 1) != 0 ? (word | bit) : (word & ~bit);
-    }
-  }
-}
-
-template <class Port>
-std::int64_t signed_field(const Port& port, int index, int bits) {
-  const int lsb = index * bits;
-  std::uint64_t v = 0;
-  if constexpr (std::is_integral_v<Port>) {
-    v = static_cast<std::uint64_t>(port) >> lsb;
-  } else {
-    for (int b = 0; b < bits; ++b) {
-      const EData word = port.at(static_cast<std::size_t>((lsb + b) / 32));
-      v |= static_cast<std::uint64_t>((word >> ((lsb + b) % 32)) & 1) << b;
-    }
-  }
-  return tb::signed_port(v, bits);
-}
 
 struct Fragment {
   std::array<FxVec3, 3> l{};  // l'_k, h'_k from L1: s2.(V - 2)
@@ -99,8 +65,8 @@ struct L2Unit {
       for (int c = 0; c < 3; ++c) {
         const auto& l = f.l[static_cast<std::size_t>(k)];
         const auto& h = f.h[static_cast<std::size_t>(k)];
-        put_field(m.light_i, 3 * k + c, vertex_bits, c == 0 ? l.x : (c == 1 ? l.y : l.z));
-        put_field(m.half_i, 3 * k + c, vertex_bits, c == 0 ? h.x : (c == 1 ? h.y : h.z));
+        tb::put_field(m.light_i, 3 * k + c, vertex_bits, c == 0 ? l.x : (c == 1 ? l.y : l.z));
+        tb::put_field(m.half_i, 3 * k + c, vertex_bits, c == 0 ? h.x : (c == 1 ? h.y : h.z));
       }
     }
     tb::put_port(m.w1_i, f.w1, weight_bits);
@@ -108,10 +74,10 @@ struct L2Unit {
   }
   Output sample(const Model& m) const {
     Output o;
-    o.l = {signed_field(m.light_o, 0, interp_bits), signed_field(m.light_o, 1, interp_bits),
-           signed_field(m.light_o, 2, interp_bits)};
-    o.h = {signed_field(m.half_o, 0, interp_bits), signed_field(m.half_o, 1, interp_bits),
-           signed_field(m.half_o, 2, interp_bits)};
+    o.l = {tb::signed_field(m.light_o, 0, interp_bits), tb::signed_field(m.light_o, 1, interp_bits),
+           tb::signed_field(m.light_o, 2, interp_bits)};
+    o.h = {tb::signed_field(m.half_o, 0, interp_bits), tb::signed_field(m.half_o, 1, interp_bits),
+           tb::signed_field(m.half_o, 2, interp_bits)};
     o.saturated = m.saturated_o != 0;
     return o;
   }

@@ -11,7 +11,6 @@
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <type_traits>
 #include <vector>
 
 #include "Vbm_renormalize.h"
@@ -25,39 +24,6 @@ namespace {
 
 using model::FxVec3;
 using model::Renormalize;
-
-// Field `index` (`bits` wide) of a flat bus: an integer port up to 64 bits,
-// or a VlWide beyond that (the layout is in bm_renormalize's header).
-template <class Port>
-void put_field(Port& port, int index, int bits, std::int64_t value) {
-  const std::uint64_t v = static_cast<std::uint64_t>(value) & tb::low_bits_mask(bits);
-  const int lsb = index * bits;
-  if constexpr (std::is_integral_v<Port>) {
-    const std::uint64_t mask = tb::low_bits_mask(bits) << lsb;
-    port = static_cast<Port>((static_cast<std::uint64_t>(port) & ~mask) | (v << lsb));
-  } else {
-    for (int b = 0; b < bits; ++b) {
-      EData& word = port.at(static_cast<std::size_t>((lsb + b) / 32));
-      const EData bit = EData{1} << ((lsb + b) % 32);
-      word = ((v >> b) & 1) != 0 ? (word | bit) : (word & ~bit);
-    }
-  }
-}
-
-template <class Port>
-std::int64_t signed_field(const Port& port, int index, int bits) {
-  const int lsb = index * bits;
-  std::uint64_t v = 0;
-  if constexpr (std::is_integral_v<Port>) {
-    v = static_cast<std::uint64_t>(port) >> lsb;
-  } else {
-    for (int b = 0; b < bits; ++b) {
-      const EData word = port.at(static_cast<std::size_t>((lsb + b) / 32));
-      v |= static_cast<std::uint64_t>((word >> ((lsb + b) % 32)) & 1) << b;
-    }
-  }
-  return tb::signed_port(v, bits);
-}
 
 // The test set with renormalization switched on, and its tables.
 struct RenormSet {
@@ -110,17 +76,17 @@ struct RenormUnit {
 
   void drive(Model& m, const Input& v) const {
     for (const auto& [port, vec] : {std::pair{&m.light_i, v.l}, std::pair{&m.half_i, v.h}}) {
-      put_field(*port, 0, interp_bits, vec.x);
-      put_field(*port, 1, interp_bits, vec.y);
-      put_field(*port, 2, interp_bits, vec.z);
+      tb::put_field(*port, 0, interp_bits, vec.x);
+      tb::put_field(*port, 1, interp_bits, vec.y);
+      tb::put_field(*port, 2, interp_bits, vec.z);
     }
   }
   Output sample(const Model& m) const {
     Output o;
-    o.l = {signed_field(m.light_o, 0, interp_bits), signed_field(m.light_o, 1, interp_bits),
-           signed_field(m.light_o, 2, interp_bits)};
-    o.h = {signed_field(m.half_o, 0, interp_bits), signed_field(m.half_o, 1, interp_bits),
-           signed_field(m.half_o, 2, interp_bits)};
+    o.l = {tb::signed_field(m.light_o, 0, interp_bits), tb::signed_field(m.light_o, 1, interp_bits),
+           tb::signed_field(m.light_o, 2, interp_bits)};
+    o.h = {tb::signed_field(m.half_o, 0, interp_bits), tb::signed_field(m.half_o, 1, interp_bits),
+           tb::signed_field(m.half_o, 2, interp_bits)};
     o.saturated = m.saturated_o != 0;
     return o;
   }
@@ -380,7 +346,7 @@ TEST(RtlRenormalize, AssertionCatchesInputChangedWhileStalled) {
   ASSERT_FALSE(io.ready_o);
   m.tick();  // an edge with valid_i high and ready_o low: the input must stay
   EXPECT_FALSE(m.failed());
-  put_field(io.half_i, 2, u.interp_bits, 1);
+  tb::put_field(io.half_i, 2, u.interp_bits, 1);
   m.settle();
   m.tick();
   m.tick();
