@@ -204,26 +204,15 @@ TEST(RtlA1ToAngles, SinkStallsDoNotCostThroughputOnceReleased) {
 TEST(RtlA1ToAngles, AssertionCatchesInputChangedWhileStalled) {
   // The handshake assertions are live in the verilated model (--assert): an
   // upstream that changes its data while the unit is not ready is reported.
-  tb::ClockedModel<Vbm_a1_to_angles> m(seed(18));
-  auto& io = m.io();
-  io.valid_i = 0;
-  io.ready_i = 0;
-  m.reset();
   const A1Unit u = unit();
-  u.drive(io, {1, 2, 3});
-  io.valid_i = 1;
-  int cycles = 0;
-  for (m.settle(); io.ready_o && cycles < 1000; m.settle(), ++cycles) {
-    m.tick();  // fills the pipeline: the sink never takes
-  }
-  ASSERT_FALSE(io.ready_o) << "a stalled sink never stalled the unit";
-  m.tick();  // an edge with valid_i high and ready_o low: {1, 2, 3} must stay
-  EXPECT_FALSE(m.failed());
-  u.drive(io, {4, 5, 6});
-  m.settle();
-  m.tick();
-  m.tick();
-  EXPECT_TRUE(m.failed());
+  const auto offer = [&](Vbm_a1_to_angles& io) { u.drive(io, {1, 2, 3}); };
+  const auto change = [&](Vbm_a1_to_angles& io) { u.drive(io, {4, 5, 6}); };
+  // The whole pipeline fills before the unit stops taking.
+  const tb::StalledChange r =
+      tb::change_input_while_stalled<Vbm_a1_to_angles>(seed(18), offer, change, 1000);
+  ASSERT_TRUE(r.stalled) << "a stalled sink never stalled the unit";
+  EXPECT_TRUE(r.quiet_while_held);
+  EXPECT_TRUE(r.caught);
 }
 
 }  // namespace

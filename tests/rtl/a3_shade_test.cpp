@@ -255,24 +255,13 @@ TEST(RtlA3Shade, RandomStallsKeepEveryFragmentInOrder) {
 TEST(RtlA3Shade, AssertionCatchesInputChangedWhileStalled) {
   // The handshake assertions are live (--assert): a coefficient that changes
   // while the unit is stalled is reported.
-  tb::ClockedModel<Vbm_a3_shade> m(seed(26));
-  auto& io = m.io();
-  io.valid_i = 0;
-  io.ready_i = 0;
-  m.reset();
   const A3Unit u = unit();
-  u.drive(io, ShadeInput{});
-  io.valid_i = 1;
-  int cycles = 0;
-  for (m.settle(); io.ready_o && cycles < 100; m.settle(), ++cycles) m.tick();
-  ASSERT_FALSE(io.ready_o);
-  m.tick();  // an edge with valid_i high and ready_o low: the input must stay
-  EXPECT_FALSE(m.failed());
-  io.ambient_i ^= 1;
-  m.settle();
-  m.tick();
-  m.tick();
-  EXPECT_TRUE(m.failed());
+  const tb::StalledChange r = tb::change_input_while_stalled<Vbm_a3_shade>(
+      seed(26), [&](Vbm_a3_shade& io) { u.drive(io, ShadeInput{}); },
+      [](Vbm_a3_shade& io) { io.ambient_i ^= 1; });
+  ASSERT_TRUE(r.stalled);
+  EXPECT_TRUE(r.quiet_while_held);
+  EXPECT_TRUE(r.caught);
 }
 
 }  // namespace

@@ -426,24 +426,13 @@ TEST(RtlL1Rotate, RandomStallsKeepEveryTriangleInOrder) {
 }
 
 TEST(RtlL1Rotate, AssertionCatchesInputChangedWhileStalled) {
-  tb::ClockedModel<Vbm_l1_rotate> m(seed(47));
-  auto& io = m.io();
-  io.valid_i = 0;
-  io.ready_i = 0;
-  m.reset();
   const L1Unit u = unit();
-  u.drive(io, Triangle{});
-  io.valid_i = 1;
-  int cycles = 0;
-  for (m.settle(); io.ready_o && cycles < 100; m.settle(), ++cycles) m.tick();
-  ASSERT_FALSE(io.ready_o);
-  m.tick();  // an edge with valid_i high and ready_o low: the input must stay
-  EXPECT_FALSE(m.failed());
-  tb::put_field(io.half_i, 8, u.vector_bits, 1);
-  m.settle();
-  m.tick();
-  m.tick();
-  EXPECT_TRUE(m.failed());
+  const tb::StalledChange r = tb::change_input_while_stalled<Vbm_l1_rotate>(
+      seed(47), [&](Vbm_l1_rotate& io) { u.drive(io, Triangle{}); },
+      [&](Vbm_l1_rotate& io) { tb::put_field(io.half_i, 8, u.vector_bits, 1); });
+  ASSERT_TRUE(r.stalled);
+  EXPECT_TRUE(r.quiet_while_held);
+  EXPECT_TRUE(r.caught);
 }
 
 }  // namespace

@@ -366,24 +366,13 @@ TEST(RtlL2Interpolate, RandomStallsKeepEveryFragmentInOrder) {
 }
 
 TEST(RtlL2Interpolate, AssertionCatchesInputChangedWhileStalled) {
-  tb::ClockedModel<Vbm_l2_interpolate> m(seed(57));
-  auto& io = m.io();
-  io.valid_i = 0;
-  io.ready_i = 0;
-  m.reset();
   const L2Unit u = unit();
-  u.drive(io, Fragment{});
-  io.valid_i = 1;
-  int cycles = 0;
-  for (m.settle(); io.ready_o && cycles < 100; m.settle(), ++cycles) m.tick();
-  ASSERT_FALSE(io.ready_o);
-  m.tick();  // an edge with valid_i high and ready_o low: the input must stay
-  EXPECT_FALSE(m.failed());
-  io.w2_i ^= 1;
-  m.settle();
-  m.tick();
-  m.tick();
-  EXPECT_TRUE(m.failed());
+  const tb::StalledChange r = tb::change_input_while_stalled<Vbm_l2_interpolate>(
+      seed(57), [&](Vbm_l2_interpolate& io) { u.drive(io, Fragment{}); },
+      [](Vbm_l2_interpolate& io) { io.w2_i ^= 1; });
+  ASSERT_TRUE(r.stalled);
+  EXPECT_TRUE(r.quiet_while_held);
+  EXPECT_TRUE(r.caught);
 }
 
 }  // namespace

@@ -333,24 +333,13 @@ TEST(RtlRenormalize, UnitLengthAfterRenormalization) {
 }
 
 TEST(RtlRenormalize, AssertionCatchesInputChangedWhileStalled) {
-  tb::ClockedModel<Vbm_renormalize> m(seed(74));
-  auto& io = m.io();
-  io.valid_i = 0;
-  io.ready_i = 0;
-  m.reset();
   const TableUnit u = unit<TableUnit>();
-  u.drive(io, LightPair{});
-  io.valid_i = 1;
-  int cycles = 0;
-  for (m.settle(); io.ready_o && cycles < 100; m.settle(), ++cycles) m.tick();
-  ASSERT_FALSE(io.ready_o);
-  m.tick();  // an edge with valid_i high and ready_o low: the input must stay
-  EXPECT_FALSE(m.failed());
-  tb::put_field(io.half_i, 2, u.interp_bits, 1);
-  m.settle();
-  m.tick();
-  m.tick();
-  EXPECT_TRUE(m.failed());
+  const tb::StalledChange r = tb::change_input_while_stalled<Vbm_renormalize>(
+      seed(74), [&](Vbm_renormalize& io) { u.drive(io, LightPair{}); },
+      [&](Vbm_renormalize& io) { tb::put_field(io.half_i, 2, u.interp_bits, 1); });
+  ASSERT_TRUE(r.stalled);
+  EXPECT_TRUE(r.quiet_while_held);
+  EXPECT_TRUE(r.caught);
 }
 
 }  // namespace

@@ -167,4 +167,40 @@ class StreamHarness {
   std::mt19937_64 rng_;
 };
 
+// An upstream that breaks the handshake rule, for checking that the unit's
+// assertions catch it: the unit is built and reset, `offer(io)` drives an
+// item's data with valid_i high while the sink never takes, until the unit
+// stops taking (ready_o low); one edge passes in that state, which is legal,
+// then `change(io)` alters the held data and two more edges pass.
+struct StalledChange {
+  bool stalled = false;           // ready_o fell within max_cycles
+  bool quiet_while_held = false;  // no assertion fired while the data was held
+  bool caught = false;            // an assertion fired after the change
+};
+
+template <class Model, class Offer, class Change>
+StalledChange change_input_while_stalled(std::uint32_t seed, Offer offer, Change change,
+                                         int max_cycles = 100) {
+  StalledChange r;
+  ClockedModel<Model> m(seed);
+  Model& io = m.io();
+  io.valid_i = 0;
+  io.ready_i = 0;
+  m.reset();
+  offer(io);
+  io.valid_i = 1;
+  int cycles = 0;
+  for (m.settle(); io.ready_o && cycles < max_cycles; m.settle(), ++cycles) m.tick();
+  r.stalled = !io.ready_o;
+  if (!r.stalled) return r;
+  m.tick();
+  r.quiet_while_held = !m.failed();
+  change(io);
+  m.settle();
+  m.tick();
+  m.tick();
+  r.caught = m.failed();
+  return r;
+}
+
 }  // namespace bm::tb
