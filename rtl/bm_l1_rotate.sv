@@ -23,9 +23,9 @@
 // saturated_o[k] is set when a component of l'_k or h'_k saturated: the
 // model's l1_saturated counter counts vertices, so it adds these three bits.
 //
-// Parameters: the defaults are the parameter set's (params.hpp: host.frame_bits,
-// host.vector_bits, light_unit.vertex_bits, light_unit.vertex_rounding);
-// other sets are passed with -G.
+// Parameters: the defaults are bm_pkg's, which are the parameter set's
+// (params.hpp: host.frame_bits, host.vector_bits, light_unit.vertex_bits,
+// light_unit.vertex_rounding); other sets are passed with -G.
 //
 // Relation to the TLM model: microarchitecture.l1 is a scheduling figure
 // ({latency 4, ii 2} by default: six rotations on three rotators). This unit
@@ -35,10 +35,10 @@
 // Handshake: as bm_a3_shade. The whole pipeline advances when its output
 // register is empty or being taken: ready_o = ready_i | ~valid_o.
 module bm_l1_rotate #(
-  parameter int unsigned FrameBits      = 16,  // host.frame_bits
-  parameter int unsigned VectorBits     = 16,  // host.vector_bits
-  parameter int unsigned VertexBits     = 16,  // light_unit.vertex_bits
-  parameter int unsigned VertexRounding = bm_pkg::RoundConvergent,  // light_unit.vertex_rounding
+  parameter int unsigned FrameBits      = bm_pkg::DefaultFrameBits,
+  parameter int unsigned VectorBits     = bm_pkg::DefaultVectorBits,
+  parameter int unsigned VertexBits     = bm_pkg::DefaultVertexBits,
+  parameter int unsigned VertexRounding = bm_pkg::DefaultVertexRounding,
   parameter int unsigned UserWidth      = 1
 ) (
   input  logic                      clk_i,
@@ -59,7 +59,7 @@ module bm_l1_rotate #(
   output logic [UserWidth-1:0]      user_o
 );
 
-  localparam int unsigned Latency = 2;
+  localparam int unsigned Latency = bm_pkg::L1Latency;
 
   localparam int unsigned ProductWidth = FrameBits + VectorBits;
   localparam int unsigned SumWidth     = FrameBits + VectorBits + 2;

@@ -25,13 +25,17 @@
 // The angle domain (`interpolate_angles`) is not implemented here; see
 // rtl/README.md.
 //
+// Parameters: the defaults are bm_pkg's, which are the parameter set's
+// (params.hpp: host.bary_frac_bits, light_unit.vertex_bits, interp_bits,
+// interp_rounding); other sets are passed with -G.
+//
 // Handshake: as bm_a3_shade. The whole pipeline advances when its output
 // register is empty or being taken: ready_o = ready_i | ~valid_o.
 module bm_l2_interpolate #(
-  parameter int unsigned BaryFracBits   = 16,  // host.bary_frac_bits
-  parameter int unsigned VertexBits     = 16,  // light_unit.vertex_bits
-  parameter int unsigned InterpBits     = bm_pkg::DefaultInterpBits,  // light_unit.interp_bits
-  parameter int unsigned InterpRounding = bm_pkg::RoundConvergent,    // light_unit.interp_rounding
+  parameter int unsigned BaryFracBits   = bm_pkg::DefaultBaryFracBits,
+  parameter int unsigned VertexBits     = bm_pkg::DefaultVertexBits,
+  parameter int unsigned InterpBits     = bm_pkg::DefaultInterpBits,
+  parameter int unsigned InterpRounding = bm_pkg::DefaultInterpRounding,
   parameter int unsigned UserWidth      = 1
 ) (
   input  logic                      clk_i,
@@ -51,7 +55,7 @@ module bm_l2_interpolate #(
   output logic [UserWidth-1:0]      user_o
 );
 
-  localparam int unsigned Latency = 3;
+  localparam int unsigned Latency = bm_pkg::L2Latency;
 
   localparam int unsigned W          = BaryFracBits;
   localparam int unsigned WeightBits = W + 1;  // u1.W

@@ -13,9 +13,18 @@ package bm_pkg;
   localparam int unsigned RoundConvergent = 2;  // nearest, ties to even, SC_RND_CONV
 
   // host
+  localparam int unsigned DefaultFrameBits    = 16;     // host.frame_bits (F)
+  localparam int unsigned DefaultVectorBits   = 16;     // host.vector_bits (Vb)
+  localparam int unsigned DefaultBaryFracBits = 16;     // host.bary_frac_bits (W)
   localparam int unsigned DefaultCoefFracBits = 10;     // host.coef_frac_bits (Q)
   // light_unit
-  localparam int unsigned DefaultInterpBits = 18;       // light_unit.interp_bits: A1 input s2.16
+  localparam int unsigned DefaultVertexBits      = 16;  // light_unit.vertex_bits (V)
+  localparam int unsigned DefaultVertexRounding  = RoundConvergent;  // light_unit.vertex_rounding
+  localparam int unsigned DefaultInterpBits      = 18;  // light_unit.interp_bits: A1 input s2.16
+  localparam int unsigned DefaultInterpRounding  = RoundConvergent;  // light_unit.interp_rounding
+  localparam int unsigned DefaultRenormAddrBits  = 8;   // light_unit.renorm_addr_bits (a)
+  localparam int unsigned DefaultRenormEntryBits = 16;  // light_unit.renorm_entry_bits: u2.14
+  localparam int unsigned DefaultRenormRounding  = RoundConvergent;  // light_unit.renorm_rounding
   // angular_unit
   localparam int unsigned DefaultAngleBits       = 12;  // A
   localparam int unsigned DefaultCordicIterations = 12; // n
@@ -32,6 +41,14 @@ package bm_pkg;
   localparam int unsigned DefaultOutputRounding  = RoundHalfUp;
 
   // Fixed latencies (cycles from acceptance to valid output without stalls).
+  // L1: the exact dot products, then their narrowing and saturation.
+  localparam int unsigned L1Latency = 2;
+  // L2: the weights, the exact weighted sums, then narrowing and saturation.
+  localparam int unsigned L2Latency = 3;
+  // Renormalization: |v|^2, table read, the exact products v y, narrowing;
+  // Newton adds its three steps (y^2, m y^2, the correction).
+  localparam int unsigned RenormTableLatency  = 4;
+  localparam int unsigned RenormNewtonLatency = RenormTableLatency + 3;
   // A1 is one register stage for alignment and the half-turn pre-rotation, one
   // per phi CORDIC iteration, one for the K multiply and the quarter-turn
   // pre-rotation, one per theta CORDIC iteration, and one for the final

@@ -35,13 +35,17 @@
 // component of l' or h' saturated (the model's renorm_saturated counts
 // fragments). RsqrtFile is the generator's bm_rsqrt.memh for this set.
 //
+// Parameters: the widths and rounding default to bm_pkg's, which are the
+// parameter set's (params.hpp: light_unit.interp_bits, renorm_addr_bits,
+// renorm_entry_bits, renorm_rounding); other sets are passed with -G.
+//
 // Handshake: as bm_a3_shade. The whole pipeline advances when its output
 // register is empty or being taken: ready_o = ready_i | ~valid_o.
 module bm_renormalize #(
-  parameter int unsigned InterpBits      = bm_pkg::DefaultInterpBits,  // light_unit.interp_bits
-  parameter int unsigned RenormAddrBits  = 8,   // light_unit.renorm_addr_bits
-  parameter int unsigned RenormEntryBits = 16,  // light_unit.renorm_entry_bits
-  parameter int unsigned RenormRounding  = bm_pkg::RoundConvergent,  // light_unit.renorm_rounding
+  parameter int unsigned InterpBits      = bm_pkg::DefaultInterpBits,
+  parameter int unsigned RenormAddrBits  = bm_pkg::DefaultRenormAddrBits,
+  parameter int unsigned RenormEntryBits = bm_pkg::DefaultRenormEntryBits,
+  parameter int unsigned RenormRounding  = bm_pkg::DefaultRenormRounding,
   parameter bit          Newton          = 1'b0,  // light_unit.renormalize: table (0), newton (1)
   parameter int unsigned UserWidth       = 1,
   parameter              RsqrtFile       = "bm_rsqrt.memh"
@@ -66,8 +70,8 @@ module bm_renormalize #(
   localparam int unsigned A       = RenormAddrBits;
   localparam int unsigned Er      = RenormEntryBits;
   localparam int unsigned E       = Er - 2;
-  localparam int unsigned Refine  = Newton ? 3 : 0;
-  localparam int unsigned Latency = 4 + Refine;
+  localparam int unsigned Latency = Newton ? bm_pkg::RenormNewtonLatency
+                                           : bm_pkg::RenormTableLatency;
 
   localparam int unsigned Entries   = 3 * (1 << (A - 2));
   localparam int unsigned QWidth    = 2 * I;            // u4.2f
