@@ -2,8 +2,9 @@
 #
 # Verilates the RTL units for one parameter set into the static library
 # <target>, with the tables for that set written at build time into
-# <binary dir>/<target>_tables by bm_rtl_tables (the shared generator), and
-# bm_rsqrt.memh by `bumpsim tables` (see below). Sets <target>_TABLE_DIR in
+# <binary dir>/<target>_tables by bm_rtl_tables (the shared generator; it
+# writes bm_rsqrt.memh even when the set leaves renormalization off, since the
+# renormalization unit is tested in every set). Sets <target>_TABLE_DIR in
 # the caller's scope.
 #
 # The parameter file is the one source of the configuration: bm_rtl_tables and
@@ -46,39 +47,18 @@ function(bm_rtl_models target)
   get_filename_component(config ${ARG_CONFIG} ABSOLUTE)
   set(tables ${CMAKE_CURRENT_BINARY_DIR}/${target}_tables)
   set(table_files ${tables}/bm_cos.memh ${tables}/bm_spec.memh ${tables}/bm_atan.memh
-                  ${tables}/bm_gain.memh)
+                  ${tables}/bm_gain.memh ${tables}/bm_rsqrt.memh)
   add_custom_command(
     OUTPUT ${table_files}
     COMMAND bm_rtl_tables --params ${config} --shininess ${ARG_SHININESS} --out-dir ${tables}
     DEPENDS bm_rtl_tables ${config}
     COMMENT "RTL tables for ${config}"
     VERBATIM)
-  # The 1/sqrt table of renormalization, which make_tables builds only when
-  # light_unit.renormalize is not off (it is off in the test sets, and the
-  # table is the same for table and newton): the set with renormalize = table,
-  # written by `bumpsim tables`, the one writer of bm_rsqrt.memh.
-  file(READ ${config} json)
-  string(JSON light_unit ERROR_VARIABLE no_light_unit GET "${json}" light_unit)
-  if(no_light_unit)
-    string(JSON renorm_json SET "${json}" light_unit "{\"renormalize\": \"table\"}")
-  else()
-    string(JSON renorm_json SET "${json}" light_unit renormalize "\"table\"")
-  endif()
-  set(renorm_config ${CMAKE_CURRENT_BINARY_DIR}/${target}_renormalize.json)
-  file(CONFIGURE OUTPUT ${renorm_config} CONTENT "${renorm_json}\n" @ONLY)
-  add_custom_command(
-    OUTPUT ${tables}/bm_rsqrt.memh
-    COMMAND bumpsim tables --params ${renorm_config} --shininess ${ARG_SHININESS}
-            --out-dir ${tables}/renormalize
-    COMMAND ${CMAKE_COMMAND} -E copy ${tables}/renormalize/bm_rsqrt.memh ${tables}/bm_rsqrt.memh
-    DEPENDS bumpsim ${renorm_config}
-    COMMENT "RTL renormalization table for ${config}"
-    VERBATIM)
-  list(APPEND table_files ${tables}/bm_rsqrt.memh)
   add_custom_target(${target}_tables DEPENDS ${table_files})
   # Reconfigure when the parameter file changes: it decides the -G values.
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${config})
 
+  file(READ ${config} json)
   string(JSON keys LENGTH "${json}")
   set(a1_generics)
   set(a3_generics)

@@ -3,7 +3,12 @@
 // and the one file format (bm::model::readmemh) that `bumpsim tables` uses;
 // this tool exists so the RTL build needs only bm_model, and it adds the CORDIC
 // gain K_raw as a one-entry file (bm_gain.memh), which the RTL reads as a ROM
-// so that no constant has to be copied by hand.
+// so that no constant has to be copied by hand. It writes the 1/sqrt table of
+// renormalization (bm_rsqrt.memh) for every set, also one with
+// light_unit.renormalize off, because the RTL unit is built and tested
+// regardless; its entries depend only on the renorm widths (the same for
+// table and newton), so the file is the one `bumpsim tables` writes for the
+// set with renormalize = table.
 //
 //   bm_rtl_tables --out-dir DIR [--params FILE.json] [--shininess S]
 #include <cstdlib>
@@ -60,7 +65,13 @@ int run(int argc, char** argv) {
     p = bm::model::params_from_json(nlohmann::json::parse(in));
   }
   bm::model::validate(p);
-  const bm::model::Tables t = bm::model::make_tables(p, shininess);
+  // make_tables builds the 1/sqrt table only when renormalization is on; the
+  // other tables do not depend on it.
+  bm::model::Params with_rsqrt = p;
+  if (with_rsqrt.light_unit.renormalize == bm::model::Renormalize::kOff) {
+    with_rsqrt.light_unit.renormalize = bm::model::Renormalize::kTable;
+  }
+  const bm::model::Tables t = bm::model::make_tables(with_rsqrt, shininess);
   const bm::model::AngularUnitParams& a = p.angular_unit;
   const int atan_bits = a.angle_bits + a.cordic_guard_bits;
 
@@ -82,6 +93,10 @@ int run(int argc, char** argv) {
   write_file(dir / "bm_gain.memh",
              bm::model::readmemh({t.cordic_gain}, a.cordic_frac_bits + 2,
                                  "CORDIC gain K, u2." + std::to_string(a.cordic_frac_bits)));
+  const int rsqrt_bits = p.light_unit.renorm_entry_bits;
+  write_file(dir / "bm_rsqrt.memh",
+             bm::model::readmemh(t.rsqrt, rsqrt_bits,
+                                 "1/sqrt(m), m in [1/4, 1), u2." + std::to_string(rsqrt_bits - 2)));
   return 0;
 }
 
