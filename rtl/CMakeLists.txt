@@ -13,4 +13,9 @@ set(BM_RTL_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_a1_to_angles.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_cos_lookup.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_a3_shade.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_l1_rotate.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_l2_interpolate.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_renormalize.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_fifo.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_credit_stage.sv
     PARENT_SCOPE)

@@ -154,22 +154,17 @@ function(bm_rtl_models target)
     TRACE_FST
     OPT_FAST -O3
     VERILATOR_ARGS ${stream_args} ${cordic_generics} -GAtanFile=\"${tables}/bm_atan.memh\")
-  # The light unit. Its sources are added here until rtl/CMakeLists.txt lists
-  # them in BM_RTL_SOURCES (the duplicates are then dropped).
-  set(light_sources ${BM_RTL_SOURCES} ${BM_RTL_DIR}/bm_l1_rotate.sv
-                    ${BM_RTL_DIR}/bm_l2_interpolate.sv ${BM_RTL_DIR}/bm_renormalize.sv)
-  list(REMOVE_DUPLICATES light_sources)
   verilate(${target}
     PREFIX Vbm_l1_rotate
     TOP_MODULE bm_l1_rotate
-    SOURCES ${BM_RTL_LINT_CONFIG} ${light_sources}
+    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
     TRACE_FST
     OPT_FAST -O3
     VERILATOR_ARGS ${stream_args} ${l1_generics})
   verilate(${target}
     PREFIX Vbm_l2_interpolate
     TOP_MODULE bm_l2_interpolate
-    SOURCES ${BM_RTL_LINT_CONFIG} ${light_sources}
+    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
     TRACE_FST
     OPT_FAST -O3
     VERILATOR_ARGS ${stream_args} ${l2_generics})
@@ -177,14 +172,14 @@ function(bm_rtl_models target)
   verilate(${target}
     PREFIX Vbm_renormalize
     TOP_MODULE bm_renormalize
-    SOURCES ${BM_RTL_LINT_CONFIG} ${light_sources}
+    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
     TRACE_FST
     OPT_FAST -O3
     VERILATOR_ARGS ${stream_args} ${renorm_generics} -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
   verilate(${target}
     PREFIX Vbm_renormalize_newton
     TOP_MODULE bm_renormalize
-    SOURCES ${BM_RTL_LINT_CONFIG} ${light_sources}
+    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
     TRACE_FST
     OPT_FAST -O3
     VERILATOR_ARGS ${stream_args} ${renorm_generics} -GNewton=1'b1
