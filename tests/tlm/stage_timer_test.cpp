@@ -202,6 +202,23 @@ TEST(StageTimer, LooseAcceptsBeforeAnyPop) {
   EXPECT_EQ(t.accept(0), 10);
 }
 
+TEST(StageTimer, LoosePeakCountsOnceThePopsComeBack) {
+  // Loosely timed, a batch of five is accepted and arrives before any pop is
+  // known: L = 1, in[k] = k, so a[k] = k and item k arrives on k + 1; the
+  // pops come back afterwards, p[k] = 3 + 2k. Item k is in the FIFO on k + 1
+  // <= c <= 3 + 2k: on cycle 5 items 1 (2..5), 2 (3..7), 3 (4..9) and 4
+  // (5..11), item 0 having left after 3: four, the peak (cycle 4 has items
+  // 1..3, later cycles lose one item every two cycles).
+  StageTimer t({1, 1, 2}, false);
+  for (Cycle k = 0; k < 5; ++k) {
+    const Cycle a = t.accept(k);
+    ASSERT_EQ(a, k);
+    t.arrived(t.done(a));
+  }
+  for (Cycle k = 0; k < 5; ++k) t.popped(3 + 2 * k);
+  EXPECT_EQ(t.stats().peak_occupancy, 4);
+}
+
 TEST(StageTimer, ExactRefusesAnAcceptBeforeThePreviousPop) {
   // With credits, item k's credit term needs p[k - D]; the caller must
   // report every pop before the next accept.

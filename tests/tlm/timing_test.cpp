@@ -417,7 +417,7 @@ void expect_matches_reference(const SimulationResult& r, const Reference& ref) {
 
 // The stall split, utilization and peak occupancy of TIMING.md section 6,
 // except the sink's backpressure stall (SinkBackpressureStallIsSinkMinusA3Done).
-void expect_statistics_match(const SimulationResult& r, const Reference& ref, bool exact) {
+void expect_statistics_match(const SimulationResult& r, const Reference& ref) {
   const std::pair<const char*, const RefStage*> stages[] = {{"l1", &ref.l1}, {"l2", &ref.l2},
                                                             {"a1", &ref.a1}, {"a2", &ref.a2},
                                                             {"a3", &ref.a3}, {"sink", &ref.sink}};
@@ -430,7 +430,8 @@ void expect_statistics_match(const SimulationResult& r, const Reference& ref, bo
     EXPECT_EQ(got.setup_stall, want->setup_stall);
     EXPECT_EQ(got.memory_stall, want->memory_stall);
     EXPECT_NEAR(got.utilization, want->utilization, 1e-12);
-    if (exact && std::string(name) != "sink") {
+    // Loosely timed too: the occupancy of the loose stamps.
+    if (std::string(name) != "sink") {
       EXPECT_EQ(got.peak_occupancy, want->peak);
     }
   }
@@ -638,7 +639,7 @@ TEST(Timing, SinkBackpressureWithDefaultFifos) {
   const SimulationResult r = run(h, p);
   const Reference ref = reference(h, p, true);
   expect_matches_reference(r, ref);
-  expect_statistics_match(r, ref, true);
+  expect_statistics_match(r, ref);
   EXPECT_GT(stage(r, "a3").credit_stall, 0);
   EXPECT_EQ(stage(r, "a3").peak_occupancy, 6);
   // The loosely-timed mode drops the credits: the deep-FIFO stamps.
@@ -1054,13 +1055,13 @@ TEST(Timing, RandomConfigurationsMatchTheRecurrences) {
     const SimulationResult exact = run(c.h, c.p);
     const Reference ref = reference(c.h, c.p, true);
     expect_matches_reference(exact, ref);
-    expect_statistics_match(exact, ref, true);
+    expect_statistics_match(exact, ref);
     expect_codes(c.h, c.p, exact);
     // Loosely timed: the same recurrences without the credit terms.
     const SimulationResult loose = run(c.h, c.p, TimingMode::kLoose);
     const Reference loose_ref = reference(c.h, c.p, false);
     expect_matches_reference(loose, loose_ref);
-    expect_statistics_match(loose, loose_ref, false);
+    expect_statistics_match(loose, loose_ref);
     expect_codes(c.h, c.p, loose);
     EXPECT_LE(loose.cycles, exact.cycles);
     if (HasFailure()) break;

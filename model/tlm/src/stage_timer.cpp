@@ -34,18 +34,34 @@ Cycle StageTimer::accept(Cycle in) {
 }
 
 void StageTimer::arrived(Cycle done) {
-  // Occupancy (TIMING.md section 3) counts item k on the cycles done[k] <=
-  // c <= p[k], so it peaks on a cycle an item arrives: that item and every
-  // earlier one not popped before it. An item popped on this very cycle is
-  // still in the FIFO; only pops strictly before `done` have left.
-  while (!later_pops_.empty() && later_pops_.front() < done) later_pops_.pop_front();
-  stats_.peak_occupancy = std::max(stats_.peak_occupancy, static_cast<int>(later_pops_.size()) + 1);
+  pending_arrivals_.push_back(done);
+  count_arrivals();
 }
 
 void StageTimer::popped(Cycle p) {
   pops_[static_cast<std::size_t>(popped_ % timing_.fifo_depth)] = p;
   ++popped_;
   later_pops_.push_back(p);
+  count_arrivals();
+}
+
+void StageTimer::count_arrivals() {
+  // Occupancy (TIMING.md section 3) counts item k on the cycles done[k] <=
+  // c <= p[k], so it peaks on a cycle an item arrives: that item and every
+  // earlier one not popped before it. An item popped on this very cycle is
+  // still in the FIFO; only pops strictly before `done` have left. Item n's
+  // count needs the pops of items 0..n-1: in the exact mode they are known
+  // when it arrives, loosely timed they come back with the batch.
+  while (!pending_arrivals_.empty() && popped_ >= counted_) {
+    const Cycle done = pending_arrivals_.front();
+    while (gone_ < counted_ && later_pops_.front() < done) {
+      later_pops_.pop_front();
+      ++gone_;
+    }
+    stats_.peak_occupancy = std::max(stats_.peak_occupancy, static_cast<int>(counted_ - gone_) + 1);
+    pending_arrivals_.pop_front();
+    ++counted_;
+  }
 }
 
 }  // namespace bm::tlm

@@ -36,7 +36,7 @@ struct StageReport {
   Cycle setup_stall = 0;         // l2: waiting for the triangle set-up
   Cycle memory_stall = 0;        // a2: texels later than the unloaded latency
   Cycle backpressure_stall = 0;  // sink: the ready pattern
-  int peak_occupancy = 0;        // output FIFO, exact mode
+  int peak_occupancy = 0;        // output FIFO (TIMING.md section 3)
   int fifo_depth = 0;
 };
 

@@ -2,8 +2,10 @@
 // The timing recurrence of one fixed-latency stage with an output FIFO and
 // credit flow control (TIMING.md section 3):
 //   a[k] = max(in[k], a[k-1] + II, p[k-D] + 1)
-// Items arrive in order; after item k is accepted the caller reports its pop
-// cycle p[k] (the next stage's accept) before offering item k+1.
+// Items arrive in order; after item k is accepted the caller reports its FIFO
+// arrival and then its pop cycle p[k] (the next stage's accept), which with
+// credits must come before item k+1 is offered. Without credits (loosely
+// timed) a batch may be accepted before any of its pops is reported.
 #include <cstdint>
 #include <deque>
 #include <vector>
@@ -18,7 +20,7 @@ struct StageStats {
   std::int64_t items = 0;
   Cycle ii_stall = 0;      // cycles the initiation interval held items
   Cycle credit_stall = 0;  // cycles a full FIFO held items beyond that
-  int peak_occupancy = 0;  // most items in the FIFO on one cycle, pop cycle included (exact mode)
+  int peak_occupancy = 0;  // most items in the FIFO on one cycle, pop cycle included
 };
 
 class StageTimer {
@@ -38,6 +40,9 @@ class StageTimer {
   const model::StageTiming& timing() const { return timing_; }
 
  private:
+  // Counts the pending arrivals whose earlier items' pops are all known.
+  void count_arrivals();
+
   model::StageTiming timing_;
   bool credits_;
   Cycle last_accept_ = 0;
@@ -45,9 +50,14 @@ class StageTimer {
   // Pop cycles of the last fifo_depth items, a ring indexed by item number.
   std::vector<Cycle> pops_;
   std::int64_t popped_ = 0;
-  // Pop cycles not before the newest done cycle: the items still in the
-  // FIFO when the newest item arrives there (pops are in order).
+  // For the peak occupancy: the pops of items gone_ .. popped_ - 1, where
+  // items before gone_ had left by the last counted arrival (pops are in
+  // order), and the done cycles of arrivals counted_, counted_ + 1, ... not
+  // yet counted because an earlier item's pop is still unknown.
   std::deque<Cycle> later_pops_;
+  std::int64_t gone_ = 0;
+  std::deque<Cycle> pending_arrivals_;
+  std::int64_t counted_ = 0;
   StageStats stats_;
 };
 
