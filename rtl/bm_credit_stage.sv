@@ -1,8 +1,11 @@
 // The timing shell of one fixed-latency stage with an output FIFO and credit
-// flow control (TIMING.md section 3): Latency L, initiation interval Ii, output
-// FIFO depth Depth (D). The shell carries data_i unchanged through an L-cycle
-// delay line, the place where a real unit computes, so it can later wrap any
-// unit that takes one item every Ii cycles and never stalls inside.
+// flow control (TIMING.md section 3): latency L, initiation interval Ii,
+// output FIFO depth Depth (D). The unit that computes sits beside the shell:
+// the shell says when the unit takes its input (issue_o, the accept) and
+// receives the unit's result L cycles later (done_valid_i, done_data_i). The
+// unit must take one item every Ii cycles and never stall inside; a pipeline
+// with its ready_i tied high does (every bumpsim unit is one), and so does
+// bm_delay_line (bm_delay_stage is the shell around one).
 //
 // Cycles. "Item k is accepted on cycle a[k]" means valid_i and ready_o are
 // both high during cycle a[k], so the transfer happens at the clock edge that
@@ -19,23 +22,20 @@
 //     p[s][k] = a[s+1][k]). With an always-ready downstream, one item per
 //     Ii cycles, and D >= L + 1, items leave L cycles after they enter.
 //
-// Structure. The delay line has L registers, the last of which (the tail)
-// holds the item on cycle a + L, as a unit with L register stages and a
-// registered output would. The output comes from the FIFO's head when the
-// FIFO holds anything, else from the tail; a tail item not taken on its
-// first cycle moves into the FIFO at the end of it, and stays at the output
-// unchanged. The FIFO has D entries. Credits bound the items accepted and not
-// popped to D, and every item in the delay line or the FIFO is one of them,
-// so the FIFO never overflows and the delay line never stops: the unit inside
-// is never back-pressured. valid_o, data_o and ready_o come from registers
-// only (through one multiplexer for data_o), never from valid_i or ready_i.
+// Structure. The unit's last register (the tail) holds the item on cycle
+// a + L. The output comes from the FIFO's head when the FIFO holds anything,
+// else from the tail; a tail item not taken on its first cycle moves into the
+// FIFO at the end of it, and stays at the output unchanged. The FIFO has D
+// entries. Credits bound the items accepted and not popped to D, and every
+// item in the unit or the FIFO is one of them, so the FIFO never overflows
+// and the unit never stops: it is never back-pressured. valid_o, data_o and
+// ready_o come from registers only (through one multiplexer for data_o),
+// never from valid_i or ready_i.
 //
-// Delay-line data registers and FIFO entries have no reset: the valid bits
-// and the FIFO count say which hold items. Reset drops every item in flight
-// and every credit.
+// Reset drops every item in flight and every credit.
 module bm_credit_stage #(
   parameter int unsigned Width   = 8,
-  parameter int unsigned Latency = 1,  // L >= 1
+  parameter int unsigned Latency = 1,  // L >= 1, the unit's; checked by the assertions
   parameter int unsigned Ii      = 1,  // >= 1
   parameter int unsigned Depth   = 2   // D >= 1; D >= L + 1 for one item per cycle
 ) (
@@ -43,7 +43,9 @@ module bm_credit_stage #(
   input  logic             rst_ni,
   input  logic             valid_i,
   output logic             ready_o,
-  input  logic [Width-1:0] data_i,
+  output logic             issue_o,       // the unit takes its input this cycle
+  input  logic             done_valid_i,  // the unit's result, L cycles after issue_o
+  input  logic [Width-1:0] done_data_i,
   output logic             valid_o,
   input  logic             ready_i,
   output logic [Width-1:0] data_o
@@ -55,6 +57,7 @@ module bm_credit_stage #(
   logic accept, pop;
   assign accept = valid_i & ready_o;
   assign pop    = valid_o & ready_i;
+  assign issue_o = accept;
 
   // ---------------------------------------------------------------- credits
   // Items accepted and not yet popped, as of the start of this cycle.
@@ -102,40 +105,10 @@ module bm_credit_stage #(
     assign interval_free = 1'b1;
   end
 
-  // ---------------------------------------------------------------- delay line
-  // Register i (generate block g_line[i]) holds the item accepted i + 1
-  // cycles ago; the line shifts every cycle. One register per block, as in
-  // bm_fifo and for the same reasons (Yosys and packed 2-D arrays, Verilator
-  // and assertions on wide vectors).
-  logic [Latency-1:0] line_valid;  // the valid bits, for the assertions
-
-  for (genvar i = 0; i < Latency; i++) begin : g_line
-    logic             valid_d, valid_q;
-    logic [Width-1:0] data_d, data_q;
-    if (i == 0) begin : g_from_input
-      assign valid_d = accept;
-      assign data_d  = data_i;
-    end else begin : g_from_line
-      assign valid_d = g_line[i-1].valid_q;
-      assign data_d  = g_line[i-1].data_q;
-    end
-    always_ff @(posedge clk_i or negedge rst_ni) begin
-      if (!rst_ni) begin
-        valid_q <= 1'b0;
-      end else begin
-        valid_q <= valid_d;
-      end
-    end
-    always_ff @(posedge clk_i) begin
-      data_q <= data_d;
-    end
-    assign line_valid[i] = valid_q;
-  end
-
   logic             tail_valid;
   logic [Width-1:0] tail_data;
-  assign tail_valid = g_line[Latency-1].valid_q;
-  assign tail_data  = g_line[Latency-1].data_q;
+  assign tail_valid = done_valid_i;
+  assign tail_data  = done_data_i;
 
   // ---------------------------------------------------------------- output FIFO
   // The tail item parks in the FIFO unless it leaves directly: the FIFO is
@@ -168,17 +141,33 @@ module bm_credit_stage #(
       valid_o && !ready_i |=> valid_o && $stable(data_o))
     else $error("bm_credit_stage: output changed while stalled");
   assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_i && !ready_o |=> valid_i && $stable(data_i))
-    else $error("bm_credit_stage: input changed while stalled");
+      valid_i && !ready_o |=> valid_i)
+    else $error("bm_credit_stage: valid_i dropped while stalled");
   assert property (@(posedge clk_i) disable iff (!rst_ni) in_flight_q <= DepthCount)
     else $error("bm_credit_stage: more than Depth credits in use");
   // The credit rule's point: a completed item always finds room.
   assert property (@(posedge clk_i) disable iff (!rst_ni) park |-> fifo_ready)
     else $error("bm_credit_stage: output FIFO overflow");
-  // Every credit in use is an item in the delay line or in the FIFO: none is
-  // lost or made up inside.
+  // The unit delivers every item exactly L cycles after its issue.
+  logic [Latency-1:0] issued_d, issued_q;
+  if (Latency == 1) begin : g_issued_one
+    assign issued_d = accept;
+  end else begin : g_issued_shift
+    assign issued_d = {issued_q[Latency-2:0], accept};
+  end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      issued_q <= '0;
+    end else begin
+      issued_q <= issued_d;
+    end
+  end
+  assert property (@(posedge clk_i) disable iff (!rst_ni) done_valid_i == issued_q[Latency-1])
+    else $error("bm_credit_stage: the unit's result is not L cycles after its issue");
+  // Every credit in use is an item in the unit or in the FIFO: none is lost
+  // or made up inside.
   assert property (@(posedge clk_i) disable iff (!rst_ni)
-      32'(in_flight_q) == $countones(line_valid) + 32'(fifo_count))
+      32'(in_flight_q) == $countones(issued_q) + 32'(fifo_count))
     else $error("bm_credit_stage: credits do not match the items inside");
 `endif
 

@@ -11,3 +11,25 @@ target_include_directories(bm_tb INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bm_tb INTERFACE bm_model)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/bm_rtl_models.cmake)
+
+# The whole pipeline (rtl/bm_top.sv), verilated for each parameter set the
+# regression runs, and the regression library on top: harness, texture
+# memory model, scoreboard, synthetic frames (bm_regress; `bumpsim regress`
+# and tests/regress use it). The power tables are for shininess 32, the
+# standard scenes' material.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/bm_rtl_pipelines.cmake)
+set(BM_RTL_PIPELINE_CONFIGS
+    default=${CMAKE_CURRENT_SOURCE_DIR}/configs/default.json
+    narrow=${CMAKE_CURRENT_SOURCE_DIR}/configs/narrow.json
+    wide=${CMAKE_CURRENT_SOURCE_DIR}/configs/wide.json
+    CACHE STRING "name=params.json for every verilated pipeline build")
+bm_rtl_pipelines(bm_rtl_pipelines SHININESS 32 CONFIGS ${BM_RTL_PIPELINE_CONFIGS})
+
+add_library(bm_regress STATIC
+    src/pipe_stimulus.cpp
+    src/texture_port.cpp
+    src/reference.cpp
+    src/scoreboard.cpp
+    src/synthetic_frames.cpp
+    src/regression.cpp)
+target_link_libraries(bm_regress PUBLIC bm_tb bm_tlm bm_rtl_pipelines PRIVATE bm_warnings)

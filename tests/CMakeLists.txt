@@ -23,6 +23,13 @@ bm_layer_tests(cli cli bm_cli_lib)
 if(BM_BUILD_RTL)
   add_subdirectory(rtl)
   add_subdirectory(rtl_timing)
+  # The whole pipeline against the datapath and the TLM model (label rtl).
+  add_executable(bm_regress_tests regress/pipeline_regression_test.cpp)
+  target_link_libraries(bm_regress_tests PRIVATE bm_regress GTest::gtest_main bm_warnings)
+  target_compile_definitions(bm_regress_tests PRIVATE
+    BM_RTL_DEFAULT_PARAMS_FILE="${PROJECT_SOURCE_DIR}/tb/configs/defaults.json")
+  gtest_discover_tests(bm_regress_tests TEST_PREFIX regress. PROPERTIES LABELS rtl
+                       DISCOVERY_TIMEOUT 60)
 endif()
 
 # End-to-end tests of the bumpsim executable: exit codes, one-line errors, no

@@ -11,6 +11,9 @@
 #include "bm/cli/precision_command.hpp"
 #include "bm/cli/render_command.hpp"
 #include "bm/cli/simulate_command.hpp"
+#ifdef BM_HAVE_RTL
+#include "bm/cli/regress_command.hpp"
+#endif
 #include "bm/cli/tables_command.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/model/params.hpp"
@@ -51,6 +54,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* angular_map_cmd = add_angular_map_command(app, angular_map);
   SimulateOptions simulate;
   CLI::App* simulate_cmd = add_simulate_command(app, simulate);
+#ifdef BM_HAVE_RTL
+  RegressOptions regress;
+  CLI::App* regress_cmd = add_regress_command(app, regress);
+#endif
 
   try {
     app.parse(argc, argv);
@@ -73,6 +80,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (*angular_map_cmd) run_angular_map(angular_map, out);
     if (*precision_cmd) run_precision(precision, out, err);
     if (*simulate_cmd) run_simulate(simulate, out, err);
+#ifdef BM_HAVE_RTL
+    if (*regress_cmd && !run_regress(regress, out, err)) return kExitFailure;
+#endif
   } catch (const model::ParamError& e) {
     err << "bumpsim: error: " << one_line(e.what()) << "\n";
     return kExitUsage;

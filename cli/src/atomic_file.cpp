@@ -5,8 +5,11 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "bm/cli/image_io.hpp"
 
 namespace bm::cli {
 
@@ -35,6 +38,15 @@ void write_text_atomically(const std::string& path, const std::string& text) {
     f.close();
     if (!f) throw std::runtime_error("'" + path + "': cannot write");
   });
+}
+
+void require_writable_directory(const std::string& option, const std::string& path) {
+  if (path.empty()) return;
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const std::string d = dir.empty() ? "." : dir.string();
+  if (::access(d.c_str(), W_OK | X_OK) != 0) {
+    throw FileError("'" + path + "': cannot write (" + option + "): " + std::strerror(errno));
+  }
 }
 
 }  // namespace bm::cli

@@ -121,17 +121,6 @@ bool ends_with(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// A run can take minutes; an output that cannot be written should say so
-// before it starts rather than after.
-void require_writable_directory(const std::string& option, const std::string& path) {
-  if (path.empty()) return;
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  const std::string d = dir.empty() ? "." : dir.string();
-  if (::access(d.c_str(), W_OK | X_OK) != 0) {
-    throw FileError("'" + path + "': cannot write (" + option + "): " + std::strerror(errno));
-  }
-}
-
 // Of all memory ports, the share of cycles that moved data. Every request
 // of a run has the same size (a texel word, or a cache line with a cache),
 // and holds the port for ceil(size / memory_bytes_per_cycle) cycles.

@@ -1,4 +1,4 @@
-// bm_credit_stage against the timing recurrence of TIMING.md section 3, cycle
+// bm_delay_stage (the shell bm_credit_stage around a delay line) against the timing recurrence of TIMING.md section 3, cycle
 // for cycle, for every verilated shape (L, II, D) of CMakeLists.txt:
 //   a[k] = max(in[k], a[k-1] + II, p[k-D] + 1)   from the TLM's StageTimer,
 //          fed the recorded in[k] and p[k];
@@ -50,11 +50,11 @@ const std::vector<Shape> kShapes = {BM_CREDIT_STAGE_SHAPES(BM_STAGE_SHAPE)};
 std::unique_ptr<StreamPorts> make_stage(const Shape& s, std::uint32_t x_seed) {
 #define BM_STAGE_MAKE(L, I, D)                                                             \
   if (s.latency == (L) && s.ii == (I) && s.depth == (D)) {                                 \
-    return std::make_unique<VerilatedStream<Vbm_credit_stage_L##L##_I##I##_D##D>>(x_seed); \
+    return std::make_unique<VerilatedStream<Vbm_delay_stage_L##L##_I##I##_D##D>>(x_seed); \
   }
   BM_CREDIT_STAGE_SHAPES(BM_STAGE_MAKE)
 #undef BM_STAGE_MAKE
-  throw std::invalid_argument("no verilated bm_credit_stage for " + shape_name(s));
+  throw std::invalid_argument("no verilated bm_delay_stage for " + shape_name(s));
 }
 
 constexpr std::uint32_t kXSeeds[] = {1, 2, 3};

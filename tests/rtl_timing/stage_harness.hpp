@@ -1,6 +1,6 @@
 #pragma once
-// Cycle-stamp harness for the timing shell bm_credit_stage (TIMING.md
-// section 3) and its output FIFO bm_fifo.
+// Cycle-stamp harness for the stage timing shell (bm_delay_stage: bm_credit_stage
+// around a delay line; TIMING.md section 3) and its output FIFO bm_fifo.
 //
 // Cycles are counted from the first cycle after reset (cycle 0). "Accepted on
 // cycle c" means valid_i and ready_o were both high while the inputs of cycle
@@ -38,7 +38,7 @@ namespace bm::rtl_timing {
 
 using Cycle = std::int64_t;
 
-// The stream ports of a Verilated bm_credit_stage or bm_fifo, whatever its
+// The stream ports of a Verilated bm_delay_stage or bm_fifo, whatever its
 // parameters (each set is its own Verilated class).
 class StreamPorts {
  public:

@@ -13,6 +13,12 @@ namespace bm::cli {
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write);
 
+// A run can take minutes; an output that cannot be written should say so
+// before it starts rather than after. FileError "'<path>': cannot write
+// (<option>): <reason>" when path's directory is not writable; nothing for
+// an empty path.
+void require_writable_directory(const std::string& option, const std::string& path);
+
 // A whole text file, atomically; std::runtime_error "'<path>': cannot write".
 void write_text_atomically(const std::string& path, const std::string& text);
 

@@ -18,6 +18,13 @@
 
 namespace bm::tb {
 
+// A waveform of cycles [first, last] written to path (FST); no path, none.
+struct TraceWindow {
+  std::string path;
+  std::uint64_t first = 0;
+  std::uint64_t last = 10000;
+};
+
 template <class Model>
 class ClockedModel {
  public:
@@ -25,14 +32,24 @@ class ClockedModel {
   // --x-initial unique, randReset(2)), so a result that depended on one would
   // change with the seed instead of passing by luck. Assertion failures are
   // recorded (failed()) rather than aborting, so a test can report them.
-  explicit ClockedModel(std::uint32_t seed) : context_(std::make_unique<VerilatedContext>()) {
+  // A waveform is written when `trace` names a path, or else when
+  // BM_RTL_TRACE does (with the window of BM_RTL_TRACE_CYCLES).
+  explicit ClockedModel(std::uint32_t seed, const TraceWindow& trace = {})
+      : context_(std::make_unique<VerilatedContext>()) {
     context_->randReset(2);
     context_->randSeed(static_cast<int>(seed & 0x7fffffffu));
     context_->fatalOnError(false);
-    const char* trace_path = std::getenv("BM_RTL_TRACE");
-    if (trace_path != nullptr) context_->traceEverOn(true);
+    const char* env_path = std::getenv("BM_RTL_TRACE");
+    const bool tracing = !trace.path.empty() || env_path != nullptr;
+    if (tracing) context_->traceEverOn(true);
     model_ = std::make_unique<Model>(context_.get(), "dut");
-    if (trace_path != nullptr) open_trace(trace_path);
+    if (!trace.path.empty()) {
+      trace_first_ = trace.first;
+      trace_last_ = trace.last;
+      open_trace(trace.path, false);
+    } else if (env_path != nullptr) {
+      open_trace(env_path, true);
+    }
     // The first eval runs the initial blocks ($readmemh) and must see the
     // clock low, or the first rising edge would go unnoticed.
     model_->clk_i = 0;
@@ -81,10 +98,11 @@ class ClockedModel {
   bool failed() const { return context_->gotError(); }
 
  private:
-  void open_trace(const std::string& path) {
+  void open_trace(const std::string& path, bool from_environment) {
     static std::atomic<int> instances{0};
-    const int n = instances++;
-    if (const char* window = std::getenv("BM_RTL_TRACE_CYCLES")) {
+    const int n = from_environment ? instances++ : 0;
+    const char* window = from_environment ? std::getenv("BM_RTL_TRACE_CYCLES") : nullptr;
+    if (window != nullptr) {
       const std::string w = window;
       const std::size_t colon = w.find(':');
       if (colon != std::string::npos) {

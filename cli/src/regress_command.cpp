@@ -1,0 +1,211 @@
+#include "bm/cli/regress_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "bm/cli/atomic_file.hpp"
+#include "bm/cli/option_values.hpp"
+#include "bm/cli/params_file.hpp"
+#include "bm/model/params_json.hpp"
+#include "bm/model/precision.hpp"
+#include "bm/tb/regression.hpp"
+#include "bm/tb/synthetic_frames.hpp"
+
+namespace bm::cli {
+
+namespace {
+
+const std::vector<std::string> kSceneNames = {"flat",    "plane",  "sphere", "torus",
+                                              "corners", "random", "all"};
+
+struct Frame {
+  std::string name;
+  model::AngularTexture texture;  // scenes; synthetic frames own theirs
+  model::HostStream host;
+  std::unique_ptr<tb::SyntheticFrame> synthetic;
+  const model::HostStream& stream() const { return synthetic ? synthetic->host : host; }
+};
+
+double probability(const std::string& option, const std::string& text) {
+  const double v = parse_number(option, text);
+  if (!(v >= 0.0 && v <= 1.0)) {
+    throw UsageError(option + ": '" + text + "' is not a probability in [0, 1]");
+  }
+  return v;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "regress",
+      "RTL regression: frames through the Verilated pipeline against the datapath's values and "
+      "the TLM model's cycles; exits 1 on any mismatch");
+  cmd->add_option("--scene", o.scenes,
+                  "flat, plane, sphere, torus (the standard scenes), corners (directed corner "
+                  "cases), random (constrained-random words) or all; repeatable (default all)")
+      ->check(CLI::IsMember(kSceneNames));
+  cmd->add_option("--size", o.size, "Image size WxH of the scenes, at most 4096x4096")
+      ->capture_default_str();
+  cmd->add_option("--params", o.params,
+                  "Parameter file; its hardware (widths, tables, latencies, depths, pipes) must "
+                  "be one the RTL was built for (default: the defaults)");
+  cmd->add_option("--seeds", o.seeds,
+                  "X seeds 1..N (registers without reset start random); their results must "
+                  "agree")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--backpressure", o.backpressure,
+                  "Probability in [0, 1] that the sink is not ready on a cycle (default: the "
+                  "parameter set's)");
+  cmd->add_option("--bubbles", o.bubbles,
+                  "Probability in [0, 1] of a one-cycle source bubble before a fragment");
+  cmd->add_option("--pattern-seed", o.pattern_seed,
+                  "Seed of the source and sink patterns (microarchitecture.seed)")
+      ->check(CLI::Range(0, 1 << 24));
+  cmd->add_option("--random-triangles", o.random_triangles, "Triangles of the random frame")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--reset-at", o.reset_at,
+                  "Reset the pipeline on this cycle of a first pass, then run the whole frame")
+      ->check(CLI::Range(0LL, 1LL << 40));
+  cmd->add_option("--wave-dir", o.wave_dir,
+                  "Directory for the FST waveform written around a frame's first mismatch")
+      ->capture_default_str();
+  cmd->add_option("--report", o.report, "Write the results as JSON");
+  return cmd;
+}
+
+bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) {
+  model::Params p = load_params(o.params);
+  if (!o.backpressure.empty()) {
+    p.microarchitecture.sink_ready_probability = 1.0 - probability("--backpressure", o.backpressure);
+  }
+  if (!o.bubbles.empty()) {
+    p.microarchitecture.source_bubble_probability = probability("--bubbles", o.bubbles);
+  }
+  if (o.pattern_seed >= 0) p.microarchitecture.seed = o.pattern_seed;
+  model::validate(p);
+  std::string why;
+  const tb::RtlBuild* build = tb::find_rtl_build(p, why);
+  if (build == nullptr) throw UsageError((o.params.empty() ? "defaults" : o.params) + ": " + why);
+  const Size size = parse_size("--size", o.size, 4096);
+  require_writable_directory("--report", o.report);
+
+  std::vector<std::string> names = o.scenes.empty() ? std::vector<std::string>{"all"} : o.scenes;
+  std::vector<std::string> wanted;
+  for (const std::string& n : names) {
+    if (n == "all") {
+      for (const char* s : {"flat", "plane", "sphere", "torus", "corners", "random"}) {
+        wanted.push_back(s);
+      }
+    } else {
+      wanted.push_back(n);
+    }
+  }
+
+  // Frames first, so that a bad option stops before any run.
+  std::vector<std::unique_ptr<Frame>> frames;
+  std::vector<model::StudyScene> scenes;
+  bool any_scene = false;
+  for (const std::string& n : wanted) any_scene |= n != "corners" && n != "random";
+  if (any_scene) scenes = model::standard_scenes(size.width, size.height);
+  for (const std::string& n : wanted) {
+    auto f = std::make_unique<Frame>();
+    if (n == "corners") {
+      f->name = "corners";
+      f->synthetic = tb::corner_frame(p, build->shininess);
+    } else if (n == "random") {
+      f->name = "random";
+      f->synthetic = tb::random_frame(p, build->shininess, 1, o.random_triangles);
+    } else {
+      for (const model::StudyScene& s : scenes) {
+        if (s.name.rfind(n + "/", 0) != 0) continue;
+        f->name = s.name;
+        f->texture = model::quantize_texture(s.bump.normals, p);
+        f->host = model::build_host_stream(s.scene, f->texture, s.bump.edge, s.settings, p);
+      }
+    }
+    frames.push_back(std::move(f));
+  }
+
+  out << "RTL regression: build " << build->name << ", " << p.microarchitecture.pipes
+      << " pipe(s), sink ready " << fixed(p.microarchitecture.sink_ready_probability, 3)
+      << ", source bubbles " << fixed(p.microarchitecture.source_bubble_probability, 3)
+      << ", memory latency " << p.microarchitecture.memory_latency
+      << (p.microarchitecture.cache_bytes > 0 ? ", cache" : "") << ", " << o.seeds
+      << " X seed(s)\n";
+  bool clean = true;
+  std::int64_t compared = 0, values = 0, cycles = 0;
+  nlohmann::ordered_json report;
+  report["build"] = build->name;
+  report["params"] = model::to_json(p);
+  report["frames"] = nlohmann::json::array();
+  for (const auto& f : frames) {
+    tb::RegressionOptions ro;
+    ro.x_seeds.clear();
+    for (int s = 1; s <= o.seeds; ++s) ro.x_seeds.push_back(static_cast<std::uint32_t>(s));
+    ro.reset_at = o.reset_at;
+    std::string safe = f->name;
+    for (char& c : safe) {
+      if (c == '/') c = '_';
+    }
+    ro.wave_path = o.wave_dir + "/regress_" + safe + "_mismatch.fst";
+    err << "regress: " << f->name << " (" << f->stream().fragments.size() << " fragments)\n";
+    const tb::RegressionResult r = tb::run_regression(*build, f->stream(), p, ro);
+    nlohmann::ordered_json jf;
+    jf["frame"] = f->name;
+    jf["fragments"] = r.fragments;
+    jf["seeds_agree"] = r.seeds_agree;
+    jf["seeds"] = nlohmann::json::array();
+    for (const tb::SeedResult& s : r.seeds) {
+      const double fps = s.wall_seconds > 0 ? static_cast<double>(s.board.compared) / s.wall_seconds : 0;
+      const double cps =
+          s.wall_seconds > 0 ? static_cast<double>(s.harness.cycles) / s.wall_seconds : 0;
+      out << "  " << f->name << " seed " << s.x_seed << ": " << s.board.compared
+          << " fragments compared, " << s.board.value_mismatches << " value mismatches, "
+          << s.board.cycle_mismatches << " cycle mismatches";
+      if (s.board.lost) out << ", " << s.board.lost << " lost";
+      if (s.board.extra) out << ", " << s.board.extra << " extra";
+      out << "; " << s.harness.cycles << " cycles, " << fixed(s.wall_seconds, 2) << " s ("
+          << fixed(fps / 1e3, 1) << "k fragments/s, " << fixed(cps / 1e3, 1) << "k cycles/s)\n";
+      for (const tb::Mismatch& m : s.board.first) out << "    " << tb::describe(m) << "\n";
+      for (const std::string& e : s.harness.errors) out << "    error: " << e << "\n";
+      compared += s.board.compared;
+      values += s.board.value_mismatches;
+      cycles += s.board.cycle_mismatches;
+      jf["seeds"].push_back({{"x_seed", s.x_seed},
+                             {"compared", s.board.compared},
+                             {"value_mismatches", s.board.value_mismatches},
+                             {"cycle_mismatches", s.board.cycle_mismatches},
+                             {"lost", s.board.lost},
+                             {"extra", s.board.extra},
+                             {"errors", s.harness.errors},
+                             {"cycles", s.harness.cycles},
+                             {"wall_seconds", s.wall_seconds}});
+    }
+    if (!r.seeds_agree) out << "  " << f->name << ": the X seeds gave different results\n";
+    if (!r.waveform.empty()) out << "  waveform around the first mismatch: " << r.waveform << "\n";
+    jf["clean"] = r.clean();
+    report["frames"].push_back(jf);
+    clean &= r.clean();
+  }
+  report["clean"] = clean;
+  if (!o.report.empty()) write_text_atomically(o.report, report.dump(2) + "\n");
+  out << (clean ? "PASS" : "FAIL") << ": " << compared << " fragments compared, " << values
+      << " value mismatches, " << cycles << " cycle mismatches\n";
+  return clean;
+}
+
+}  // namespace bm::cli

@@ -1,0 +1,573 @@
+// One bump-mapping pipe (design.md section 1, TIMING.md section 1):
+//
+//   triangles --> L1 rotate --setup FIFO--+
+//   fragments ----------------------------+--> L2 interpolate [+ renormalize]
+//     --> A1 to angles (l', h') --> A2 texel fetch <--> texture memory
+//     --> A3 shade --> sink
+//
+// Every stage is a fixed-latency unit with its ready_i tied high inside the
+// timing shell bm_credit_stage (TIMING.md section 3), except A2, which is its
+// own shell around the memory port (bm_a2_fetch, section 4). A stage's
+// configured latency (microarchitecture.<stage>.latency) may exceed the
+// unit's own: a delay line pads the difference, so the pipe has exactly the
+// timing the TLM model evaluates. A configured latency below the unit's is
+// an elaboration error.
+//
+// L1 takes a whole triangle (the frame and the world l, h of its three
+// vertices) per item and leaves its set-up (l', h' per vertex) in a FIFO of
+// L1Depth entries. L2 accepts a fragment only while the set-up at the head
+// of that FIFO is valid (the set-up of the fragment's triangle, because
+// triangles and fragments arrive in the same order); the fragment that has
+// last_i set pops the set-up as it enters L2 (TIMING.md:
+// p[L1][t] = a[L2][last fragment of t]). Hence frag_ready_o is L2's ready
+// and the set-up's valid, both registered.
+//
+// The pixel (x, y) rides with the fragment to the sink, for the ROP, with
+// four saturation flags: l2 (L2's interpolation), renorm, a3 (a dot product)
+// and clipped (the output code), the per-fragment events of the datapath's
+// counters. L1's per-vertex flags are not carried (the set-up is shared by
+// a triangle's fragments).
+//
+// Field order of the flat buses (Yosys 0.23 takes no unpacked-array ports):
+// as bm_l1_rotate (tangent_i ... half_i) and bm_l2_interpolate (w1_i, w2_i).
+module bm_pipe #(
+  // host
+  parameter int unsigned FrameBits        = bm_pkg::DefaultFrameBits,
+  parameter int unsigned VectorBits       = bm_pkg::DefaultVectorBits,
+  parameter int unsigned BaryFracBits     = bm_pkg::DefaultBaryFracBits,
+  parameter int unsigned CoefFracBits     = bm_pkg::DefaultCoefFracBits,
+  parameter int unsigned TexelThetaBits   = bm_pkg::DefaultTexelThetaBits,
+  parameter int unsigned TexelPhiBits     = bm_pkg::DefaultTexelPhiBits,
+  parameter int unsigned TexelBytes       = bm_pkg::DefaultTexelBytes,
+  parameter int unsigned CoordBits        = 16,
+  parameter int unsigned AddrBits         = 32,
+  // light_unit
+  parameter int unsigned VertexBits       = bm_pkg::DefaultVertexBits,
+  parameter int unsigned VertexRounding   = bm_pkg::DefaultVertexRounding,
+  parameter int unsigned InterpBits       = bm_pkg::DefaultInterpBits,
+  parameter int unsigned InterpRounding   = bm_pkg::DefaultInterpRounding,
+  parameter int unsigned Renormalize      = bm_pkg::RenormOff,
+  parameter int unsigned RenormAddrBits   = bm_pkg::DefaultRenormAddrBits,
+  parameter int unsigned RenormEntryBits  = bm_pkg::DefaultRenormEntryBits,
+  parameter int unsigned RenormRounding   = bm_pkg::DefaultRenormRounding,
+  // angular_unit
+  parameter int unsigned AngleBits        = bm_pkg::DefaultAngleBits,
+  parameter int unsigned CordicIterations = bm_pkg::DefaultCordicIterations,
+  parameter int unsigned CordicFracBits   = bm_pkg::DefaultCordicFracBits,
+  parameter int unsigned CordicGuardBits  = bm_pkg::DefaultCordicGuardBits,
+  parameter int unsigned CordicRounding   = bm_pkg::DefaultCordicRounding,
+  parameter int unsigned CosAddrBits      = bm_pkg::DefaultCosAddrBits,
+  parameter int unsigned CosEntryBits     = bm_pkg::DefaultCosEntryBits,
+  parameter int unsigned ShadeFracBits    = bm_pkg::DefaultShadeFracBits,
+  parameter int unsigned ShadeRounding    = bm_pkg::DefaultShadeRounding,
+  parameter int unsigned SpecAddrBits     = bm_pkg::DefaultSpecAddrBits,
+  parameter int unsigned SpecEntryBits    = bm_pkg::DefaultSpecEntryBits,
+  parameter int unsigned OutputBits       = bm_pkg::DefaultOutputBits,
+  parameter int unsigned OutputRounding   = bm_pkg::DefaultOutputRounding,
+  // microarchitecture
+  parameter int unsigned L1Latency        = bm_pkg::DefaultL1Latency,
+  parameter int unsigned L1Ii             = bm_pkg::DefaultL1Ii,
+  parameter int unsigned L1Depth          = bm_pkg::DefaultL1Depth,
+  parameter int unsigned L2Latency        = bm_pkg::DefaultL2StageLatency,
+  parameter int unsigned L2Ii             = bm_pkg::DefaultL2Ii,
+  parameter int unsigned L2Depth          = bm_pkg::DefaultL2Depth,
+  parameter int unsigned A1Latency        = bm_pkg::DefaultA1StageLatency,
+  parameter int unsigned A1Ii             = bm_pkg::DefaultA1Ii,
+  parameter int unsigned A1Depth          = bm_pkg::DefaultA1Depth,
+  parameter int unsigned A2Depth          = bm_pkg::DefaultA2Depth,
+  parameter int unsigned A3Latency        = bm_pkg::DefaultA3StageLatency,
+  parameter int unsigned A3Ii             = bm_pkg::DefaultA3Ii,
+  parameter int unsigned A3Depth          = bm_pkg::DefaultA3Depth,
+  // tables
+  parameter              AtanFile         = "bm_atan.memh",
+  parameter              GainFile         = "bm_gain.memh",
+  parameter              CosFile          = "bm_cos.memh",
+  parameter              SpecFile         = "bm_spec.memh",
+  parameter              RsqrtFile        = "bm_rsqrt.memh"
+) (
+  input  logic                        clk_i,
+  input  logic                        rst_ni,
+  // triangles
+  input  logic                        tri_valid_i,
+  output logic                        tri_ready_o,
+  input  logic [9*FrameBits-1:0]      tangent_i,
+  input  logic [9*FrameBits-1:0]      bitangent_i,
+  input  logic [9*FrameBits-1:0]      normal_i,
+  input  logic [9*VectorBits-1:0]     light_i,
+  input  logic [9*VectorBits-1:0]     half_i,
+  // fragments
+  input  logic                        frag_valid_i,
+  output logic                        frag_ready_o,
+  input  logic [BaryFracBits:0]       w1_i,
+  input  logic [BaryFracBits:0]       w2_i,
+  input  logic [CoordBits-1:0]        texel_i_i,
+  input  logic [CoordBits-1:0]        texel_j_i,
+  input  logic [CoordBits-1:0]        x_i,
+  input  logic [CoordBits-1:0]        y_i,
+  input  logic                        last_i,
+  // constant over a frame
+  input  logic [CoordBits-1:0]        tex_width_i,
+  input  logic [CoefFracBits:0]       ambient_i,
+  input  logic [CoefFracBits:0]       specular_i,
+  // texture memory
+  output logic                        req_valid_o,
+  input  logic                        req_ready_i,
+  output logic [AddrBits-1:0]         req_addr_o,
+  input  logic                        resp_valid_i,
+  output logic                        resp_ready_o,
+  input  logic [8*TexelBytes-1:0]     resp_data_i,
+  // shaded fragments
+  output logic                        out_valid_o,
+  input  logic                        out_ready_i,
+  output logic [OutputBits-1:0]       code_o,
+  output logic [CoordBits-1:0]        x_o,
+  output logic [CoordBits-1:0]        y_o,
+  output logic [3:0]                  flags_o   // {l2, renorm, a3, clipped}
+);
+
+  // The units' own latencies, and the padding up to the configured ones.
+  localparam int unsigned RenormUnitLatency =
+      Renormalize == bm_pkg::RenormOff   ? 0 :
+      Renormalize == bm_pkg::RenormTable ? bm_pkg::RenormTableLatency :
+                                           bm_pkg::RenormNewtonLatency;
+  localparam int unsigned L1UnitLatency = bm_pkg::L1Latency;
+  localparam int unsigned L2UnitLatency = bm_pkg::L2Latency + RenormUnitLatency;
+  localparam int unsigned A1UnitLatency = 2 * CordicIterations + bm_pkg::A1FixedStages;
+  localparam int unsigned A3UnitLatency = bm_pkg::A3Latency;
+  localparam int unsigned L1Pad = L1Latency >= L1UnitLatency ? L1Latency - L1UnitLatency : 0;
+  localparam int unsigned L2Pad = L2Latency >= L2UnitLatency ? L2Latency - L2UnitLatency : 0;
+  localparam int unsigned A1Pad = A1Latency >= A1UnitLatency ? A1Latency - A1UnitLatency : 0;
+  localparam int unsigned A3Pad = A3Latency >= A3UnitLatency ? A3Latency - A3UnitLatency : 0;
+
+  localparam int unsigned SetupWidth = 18 * VertexBits;       // l', h' of three vertices
+  localparam int unsigned PixelWidth = 2 * CoordBits;         // x, y
+  localparam int unsigned TexelWidth = 2 * CoordBits;         // texel column, row
+  localparam int unsigned VecWidth   = 3 * InterpBits;
+  localparam int unsigned L2Width    = 2 * VecWidth + 2 + TexelWidth + PixelWidth;
+  localparam int unsigned AnglesWidth = 4 * AngleBits;        // theta, phi of l' and h'
+  localparam int unsigned A1Width    = AnglesWidth + 2 + TexelWidth + PixelWidth;
+  localparam int unsigned A2UserWidth = AnglesWidth + 2 + PixelWidth;
+  localparam int unsigned A3Width    = OutputBits + 4 + PixelWidth;
+
+  // ================================================================ L1
+  logic                  l1_issue, l1_unit_valid, l1_done_valid;
+  logic [SetupWidth-1:0] l1_unit_data, l1_done_data;
+  logic                  setup_valid, setup_pop;
+  logic [SetupWidth-1:0] setup_data;
+  logic                  unused_l1_ready;
+  logic [2:0]            unused_l1_saturated;
+  logic                  unused_l1_user;
+
+  bm_credit_stage #(
+    .Width  (SetupWidth),
+    .Latency(L1Latency),
+    .Ii     (L1Ii),
+    .Depth  (L1Depth)
+  ) u_l1_stage (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .valid_i     (tri_valid_i),
+    .ready_o     (tri_ready_o),
+    .issue_o     (l1_issue),
+    .done_valid_i(l1_done_valid),
+    .done_data_i (l1_done_data),
+    .valid_o     (setup_valid),
+    .ready_i     (setup_pop),
+    .data_o      (setup_data)
+  );
+
+  bm_l1_rotate #(
+    .FrameBits     (FrameBits),
+    .VectorBits    (VectorBits),
+    .VertexBits    (VertexBits),
+    .VertexRounding(VertexRounding),
+    .UserWidth     (1)
+  ) u_l1 (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .valid_i    (l1_issue),
+    .ready_o    (unused_l1_ready),
+    .tangent_i  (tangent_i),
+    .bitangent_i(bitangent_i),
+    .normal_i   (normal_i),
+    .light_i    (light_i),
+    .half_i     (half_i),
+    .user_i     (1'b0),
+    .valid_o    (l1_unit_valid),
+    .ready_i    (1'b1),
+    .light_o    (l1_unit_data[SetupWidth-1:SetupWidth/2]),
+    .half_o     (l1_unit_data[SetupWidth/2-1:0]),
+    .saturated_o(unused_l1_saturated),
+    .user_o     (unused_l1_user)
+  );
+
+  bm_delay_line #(
+    .Width  (SetupWidth),
+    .Latency(L1Pad)
+  ) u_l1_pad (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .valid_i(l1_unit_valid),
+    .data_i (l1_unit_data),
+    .valid_o(l1_done_valid),
+    .data_o (l1_done_data)
+  );
+
+  // ================================================================ L2
+  logic                  l2_valid_in, l2_ready, l2_issue, l2_done_valid;
+  logic [L2Width-1:0]    l2_done_data;
+  logic                  l2_valid, l2_pop;
+  logic [L2Width-1:0]    l2_data;
+  logic [TexelWidth+PixelWidth-1:0] frag_user, interp_user, renorm_user;
+  logic                  interp_valid, interp_saturated;
+  logic [VecWidth-1:0]   interp_light, interp_half;
+  logic                  renorm_valid, renorm_saturated, renorm_l2_saturated;
+  logic [VecWidth-1:0]   renorm_light, renorm_half;
+  logic                  unused_interp_ready;
+
+  assign l2_valid_in  = frag_valid_i & setup_valid;
+  assign frag_ready_o = l2_ready & setup_valid;
+  assign setup_pop    = l2_issue & last_i;
+  assign frag_user    = {texel_i_i, texel_j_i, x_i, y_i};
+
+  bm_credit_stage #(
+    .Width  (L2Width),
+    .Latency(L2Latency),
+    .Ii     (L2Ii),
+    .Depth  (L2Depth)
+  ) u_l2_stage (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .valid_i     (l2_valid_in),
+    .ready_o     (l2_ready),
+    .issue_o     (l2_issue),
+    .done_valid_i(l2_done_valid),
+    .done_data_i (l2_done_data),
+    .valid_o     (l2_valid),
+    .ready_i     (l2_pop),
+    .data_o      (l2_data)
+  );
+
+  bm_l2_interpolate #(
+    .BaryFracBits  (BaryFracBits),
+    .VertexBits    (VertexBits),
+    .InterpBits    (InterpBits),
+    .InterpRounding(InterpRounding),
+    .UserWidth     (TexelWidth + PixelWidth)
+  ) u_l2 (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .valid_i    (l2_issue),
+    .ready_o    (unused_interp_ready),
+    .light_i    (setup_data[SetupWidth-1:SetupWidth/2]),
+    .half_i     (setup_data[SetupWidth/2-1:0]),
+    .w1_i       (w1_i),
+    .w2_i       (w2_i),
+    .user_i     (frag_user),
+    .valid_o    (interp_valid),
+    .ready_i    (1'b1),
+    .light_o    (interp_light),
+    .half_o     (interp_half),
+    .saturated_o(interp_saturated),
+    .user_o     (interp_user)
+  );
+
+  if (Renormalize == bm_pkg::RenormOff) begin : g_no_renormalize
+    assign renorm_valid        = interp_valid;
+    assign renorm_light        = interp_light;
+    assign renorm_half         = interp_half;
+    assign renorm_saturated    = 1'b0;
+    assign renorm_l2_saturated = interp_saturated;
+    assign renorm_user         = interp_user;
+  end else begin : g_renormalize
+    logic unused_renorm_ready;
+    bm_renormalize #(
+      .InterpBits     (InterpBits),
+      .RenormAddrBits (RenormAddrBits),
+      .RenormEntryBits(RenormEntryBits),
+      .RenormRounding (RenormRounding),
+      .Newton         (Renormalize == bm_pkg::RenormNewton),
+      .UserWidth      (1 + TexelWidth + PixelWidth),
+      .RsqrtFile      (RsqrtFile)
+    ) u_renormalize (
+      .clk_i      (clk_i),
+      .rst_ni     (rst_ni),
+      .valid_i    (interp_valid),
+      .ready_o    (unused_renorm_ready),
+      .light_i    (interp_light),
+      .half_i     (interp_half),
+      .user_i     ({interp_saturated, interp_user}),
+      .valid_o    (renorm_valid),
+      .ready_i    (1'b1),
+      .light_o    (renorm_light),
+      .half_o     (renorm_half),
+      .saturated_o(renorm_saturated),
+      .user_o     ({renorm_l2_saturated, renorm_user})
+    );
+  end
+
+  bm_delay_line #(
+    .Width  (L2Width),
+    .Latency(L2Pad)
+  ) u_l2_pad (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .valid_i(renorm_valid),
+    .data_i ({renorm_light, renorm_half, renorm_l2_saturated, renorm_saturated, renorm_user}),
+    .valid_o(l2_done_valid),
+    .data_o (l2_done_data)
+  );
+
+  // ================================================================ A1
+  logic [VecWidth-1:0]  a1_in_light, a1_in_half;
+  logic [1:0]           a1_in_flags;
+  logic [TexelWidth+PixelWidth-1:0] a1_in_user, a1_light_user;
+  logic                 a1_ready, a1_issue, a1_done_valid;
+  logic [A1Width-1:0]   a1_done_data;
+  logic                 a1_valid, a1_pop;
+  logic [A1Width-1:0]   a1_data;
+  logic                 a1_light_valid, a1_half_valid;
+  logic [AngleBits-1:0] a1_light_theta, a1_light_phi, a1_half_theta, a1_half_phi;
+  logic [1:0]           a1_light_flags;
+  logic                 unused_a1_light_ready, unused_a1_half_ready, unused_a1_half_valid;
+  logic                 unused_a1_half_user;
+
+  assign {a1_in_light, a1_in_half, a1_in_flags, a1_in_user} = l2_data;
+  assign l2_pop = l2_valid & a1_ready;
+
+  bm_credit_stage #(
+    .Width  (A1Width),
+    .Latency(A1Latency),
+    .Ii     (A1Ii),
+    .Depth  (A1Depth)
+  ) u_a1_stage (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .valid_i     (l2_valid),
+    .ready_o     (a1_ready),
+    .issue_o     (a1_issue),
+    .done_valid_i(a1_done_valid),
+    .done_data_i (a1_done_data),
+    .valid_o     (a1_valid),
+    .ready_i     (a1_pop),
+    .data_o      (a1_data)
+  );
+
+  bm_a1_to_angles #(
+    .InBits          (InterpBits),
+    .AngleBits       (AngleBits),
+    .CordicIterations(CordicIterations),
+    .CordicFracBits  (CordicFracBits),
+    .CordicGuardBits (CordicGuardBits),
+    .CordicRounding  (CordicRounding),
+    .UserWidth       (2 + TexelWidth + PixelWidth),
+    .AtanFile        (AtanFile),
+    .GainFile        (GainFile)
+  ) u_a1_light (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .valid_i(a1_issue),
+    .ready_o(unused_a1_light_ready),
+    .x_i    (a1_in_light[0*InterpBits +: InterpBits]),
+    .y_i    (a1_in_light[1*InterpBits +: InterpBits]),
+    .z_i    (a1_in_light[2*InterpBits +: InterpBits]),
+    .user_i ({a1_in_flags, a1_in_user}),
+    .valid_o(a1_light_valid),
+    .ready_i(1'b1),
+    .theta_o(a1_light_theta),
+    .phi_o  (a1_light_phi),
+    .user_o ({a1_light_flags, a1_light_user})
+  );
+
+  bm_a1_to_angles #(
+    .InBits          (InterpBits),
+    .AngleBits       (AngleBits),
+    .CordicIterations(CordicIterations),
+    .CordicFracBits  (CordicFracBits),
+    .CordicGuardBits (CordicGuardBits),
+    .CordicRounding  (CordicRounding),
+    .UserWidth       (1),
+    .AtanFile        (AtanFile),
+    .GainFile        (GainFile)
+  ) u_a1_half (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .valid_i(a1_issue),
+    .ready_o(unused_a1_half_ready),
+    .x_i    (a1_in_half[0*InterpBits +: InterpBits]),
+    .y_i    (a1_in_half[1*InterpBits +: InterpBits]),
+    .z_i    (a1_in_half[2*InterpBits +: InterpBits]),
+    .user_i (1'b0),
+    .valid_o(unused_a1_half_valid),
+    .ready_i(1'b1),
+    .theta_o(a1_half_theta),
+    .phi_o  (a1_half_phi),
+    .user_o (unused_a1_half_user)
+  );
+  assign a1_half_valid = unused_a1_half_valid;
+
+  bm_delay_line #(
+    .Width  (A1Width),
+    .Latency(A1Pad)
+  ) u_a1_pad (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .valid_i(a1_light_valid),
+    .data_i ({a1_light_theta, a1_light_phi, a1_half_theta, a1_half_phi, a1_light_flags,
+              a1_light_user}),
+    .valid_o(a1_done_valid),
+    .data_o (a1_done_data)
+  );
+
+  // ================================================================ A2
+  logic [AnglesWidth-1:0] a2_in_angles;
+  logic [1:0]             a2_in_flags;
+  logic [CoordBits-1:0]   a2_in_texel_i, a2_in_texel_j;
+  logic [PixelWidth-1:0]  a2_in_pixel;
+  logic                   a2_ready, a2_valid, a2_pop;
+  logic [AngleBits-1:0]   a2_normal_theta, a2_normal_phi;
+  logic [A2UserWidth-1:0] a2_user;
+
+  assign {a2_in_angles, a2_in_flags, a2_in_texel_i, a2_in_texel_j, a2_in_pixel} = a1_data;
+  assign a1_pop = a1_valid & a2_ready;
+
+  bm_a2_fetch #(
+    .CoordBits     (CoordBits),
+    .AddrBits      (AddrBits),
+    .TexelBytes    (TexelBytes),
+    .TexelThetaBits(TexelThetaBits),
+    .TexelPhiBits  (TexelPhiBits),
+    .AngleBits     (AngleBits),
+    .Depth         (A2Depth),
+    .UserWidth     (A2UserWidth)
+  ) u_a2 (
+    .clk_i         (clk_i),
+    .rst_ni        (rst_ni),
+    .valid_i       (a1_valid),
+    .ready_o       (a2_ready),
+    .texel_i_i     (a2_in_texel_i),
+    .texel_j_i     (a2_in_texel_j),
+    .user_i        ({a2_in_angles, a2_in_flags, a2_in_pixel}),
+    .tex_width_i   (tex_width_i),
+    .req_valid_o   (req_valid_o),
+    .req_ready_i   (req_ready_i),
+    .req_addr_o    (req_addr_o),
+    .resp_valid_i  (resp_valid_i),
+    .resp_ready_o  (resp_ready_o),
+    .resp_data_i   (resp_data_i),
+    .valid_o       (a2_valid),
+    .ready_i       (a2_pop),
+    .normal_theta_o(a2_normal_theta),
+    .normal_phi_o  (a2_normal_phi),
+    .user_o        (a2_user)
+  );
+
+  // ================================================================ A3
+  logic [AngleBits-1:0]  a3_light_theta, a3_light_phi, a3_half_theta, a3_half_phi;
+  logic [1:0]            a3_in_flags, a3_unit_flags;
+  logic [PixelWidth-1:0] a3_in_pixel, a3_unit_pixel;
+  logic                  a3_ready, a3_issue, a3_done_valid;
+  logic [A3Width-1:0]    a3_done_data;
+  logic                  a3_unit_valid, a3_dot_saturated, a3_clipped;
+  logic [OutputBits-1:0] a3_code;
+  logic                  unused_a3_ready;
+  logic signed [ShadeFracBits+1:0] unused_a3_dot_l, unused_a3_dot_h;
+  logic [SpecEntryBits-1:0]        unused_a3_power;
+
+  assign {a3_light_theta, a3_light_phi, a3_half_theta, a3_half_phi, a3_in_flags, a3_in_pixel} =
+      a2_user;
+  assign a2_pop = a2_valid & a3_ready;
+
+  bm_credit_stage #(
+    .Width  (A3Width),
+    .Latency(A3Latency),
+    .Ii     (A3Ii),
+    .Depth  (A3Depth)
+  ) u_a3_stage (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .valid_i     (a2_valid),
+    .ready_o     (a3_ready),
+    .issue_o     (a3_issue),
+    .done_valid_i(a3_done_valid),
+    .done_data_i (a3_done_data),
+    .valid_o     (out_valid_o),
+    .ready_i     (out_ready_i),
+    .data_o      ({code_o, flags_o, x_o, y_o})
+  );
+
+  bm_a3_shade #(
+    .AngleBits     (AngleBits),
+    .CosAddrBits   (CosAddrBits),
+    .CosEntryBits  (CosEntryBits),
+    .ShadeFracBits (ShadeFracBits),
+    .ShadeRounding (ShadeRounding),
+    .SpecAddrBits  (SpecAddrBits),
+    .SpecEntryBits (SpecEntryBits),
+    .OutputBits    (OutputBits),
+    .OutputRounding(OutputRounding),
+    .CoefFracBits  (CoefFracBits),
+    .UserWidth     (2 + PixelWidth),
+    .ExposeTerms   (1'b0),
+    .CosFile       (CosFile),
+    .SpecFile      (SpecFile)
+  ) u_a3 (
+    .clk_i          (clk_i),
+    .rst_ni         (rst_ni),
+    .valid_i        (a3_issue),
+    .ready_o        (unused_a3_ready),
+    .normal_theta_i (a2_normal_theta),
+    .normal_phi_i   (a2_normal_phi),
+    .light_theta_i  (a3_light_theta),
+    .light_phi_i    (a3_light_phi),
+    .half_theta_i   (a3_half_theta),
+    .half_phi_i     (a3_half_phi),
+    .ambient_i      (ambient_i),
+    .specular_i     (specular_i),
+    .user_i         ({a3_in_flags, a3_in_pixel}),
+    .valid_o        (a3_unit_valid),
+    .ready_i        (1'b1),
+    .code_o         (a3_code),
+    .dot_saturated_o(a3_dot_saturated),
+    .clipped_o      (a3_clipped),
+    .dot_l_o        (unused_a3_dot_l),
+    .dot_h_o        (unused_a3_dot_h),
+    .power_o        (unused_a3_power),
+    .user_o         ({a3_unit_flags, a3_unit_pixel})
+  );
+
+  bm_delay_line #(
+    .Width  (A3Width),
+    .Latency(A3Pad)
+  ) u_a3_pad (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .valid_i(a3_unit_valid),
+    .data_i ({a3_code, a3_unit_flags, a3_dot_saturated, a3_clipped, a3_unit_pixel}),
+    .valid_o(a3_done_valid),
+    .data_o (a3_done_data)
+  );
+
+`ifndef SYNTHESIS
+  initial begin
+    if (L1Latency < L1UnitLatency || L2Latency < L2UnitLatency ||
+        A1Latency < A1UnitLatency || A3Latency < A3UnitLatency) begin
+      $fatal(1, "bm_pipe: a configured stage latency (L1 %0d, L2 %0d, A1 %0d, A3 %0d) is below ",
+             L1Latency, L2Latency, A1Latency, A3Latency,
+             "its unit's (%0d, %0d, %0d, %0d)", L1UnitLatency, L2UnitLatency, A1UnitLatency,
+             A3UnitLatency);
+    end
+  end
+  // The two A1 units run in lockstep.
+  assert property (@(posedge clk_i) disable iff (!rst_ni) a1_light_valid == a1_half_valid)
+    else $error("bm_pipe: the A1 units of l' and h' fell out of step");
+  assert property (@(posedge clk_i) disable iff (!rst_ni)
+      tri_valid_i && !tri_ready_o |=> tri_valid_i && $stable({tangent_i, bitangent_i, normal_i,
+                                                             light_i, half_i}))
+    else $error("bm_pipe: a triangle changed while stalled");
+  assert property (@(posedge clk_i) disable iff (!rst_ni)
+      frag_valid_i && !frag_ready_o |=> frag_valid_i && $stable({w1_i, w2_i, frag_user, last_i}))
+    else $error("bm_pipe: a fragment changed while stalled");
+`endif
+
+endmodule

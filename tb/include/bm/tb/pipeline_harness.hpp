@@ -1,0 +1,323 @@
+#pragma once
+// The Verilator harness of the whole pipeline (rtl/bm_top.sv, any number of
+// pipes), no --timing: it owns the clock and, cycle by cycle,
+//   - offers each pipe its triangles and fragments from the shared host
+//     stream at the shared source pattern's cycles (pipe_stimulus.hpp),
+//   - serves each pipe's texture port with the shared latency model
+//     (texture_port.hpp),
+//   - drives each sink's ready from the shared seeded pattern (TIMING.md
+//     section 7), and
+//   - hands every fragment out of a sink, with its cycle, to the scoreboard.
+// Cycle 0 is the first cycle after reset, the TLM model's cycle 0.
+//
+// Phases: the constructor builds and resets the model and sets the frame
+// constants (setup); run() streams the frame; finish() checks that the pipe
+// drained, stays quiet, and that no assertion fired.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bm/model/host_stream.hpp"
+#include "bm/model/params.hpp"
+#include "bm/tb/clocked_model.hpp"
+#include "bm/tb/pipe_stimulus.hpp"
+#include "bm/tb/ports.hpp"
+#include "bm/tb/scoreboard.hpp"
+#include "bm/tb/texture_port.hpp"
+#include "bm/tlm/patterns.hpp"
+
+namespace bm::tb {
+
+struct HarnessOptions {
+  std::uint32_t x_seed = 1;  // random values of registers without reset
+  TraceWindow trace;         // in harness cycles; no path, no waveform
+  // Reset the pipeline on this cycle of a first pass over the frame, then
+  // stream the whole frame again (which is what the scoreboard sees); -1: no.
+  Cycle reset_at = -1;
+  Cycle stall_limit = 200000;  // cycles without any sink output: a hang
+  Cycle quiet_cycles = 64;     // after the last fragment, outputs must stay low
+};
+
+struct HarnessResult {
+  Cycle cycles = 0;  // 1 + the last sink cycle
+  std::int64_t fragments = 0;
+  std::int64_t memory_requests = 0;
+  std::vector<std::string> errors;  // protocol, hang, assertion
+};
+
+// Field widths of bm_top's ports, from the parameter set it was built for.
+struct PortLayout {
+  int frame_bits, vector_bits, weight_bits, coef_bits, output_bits, word_bits;
+  static constexpr int kCoordBits = 16;
+  static constexpr int kAddrBits = 32;
+  explicit PortLayout(const model::Params& p)
+      : frame_bits(p.host.frame_bits),
+        vector_bits(p.host.vector_bits),
+        weight_bits(p.host.bary_frac_bits + 1),
+        coef_bits(p.host.coef_frac_bits + 1),
+        output_bits(p.angular_unit.output_bits),
+        word_bits(8 * model::texel_bytes(p)) {}
+};
+
+template <class Model>
+class PipelineHarness {
+ public:
+  // Every fragment out of the sinks goes to the scoreboard and, if given, to
+  // `observed` (in sink order), so runs with different X seeds can be compared.
+  PipelineHarness(const model::HostStream& host, const model::Params& p, Scoreboard& scoreboard,
+                  const HarnessOptions& o, std::vector<FragmentResult>* observed = nullptr)
+      : host_(host),
+        params_(p),
+        layout_(p),
+        options_(o),
+        scoreboard_(scoreboard),
+        observed_(observed),
+        pipes_(p.microarchitecture.pipes),
+        model_(o.x_seed, shifted(o.trace)) {
+    if (host.width > (1 << PortLayout::kCoordBits) || host.texture->width >= (1 << 16)) {
+      throw std::invalid_argument("the RTL takes pixel and texel coordinates below 65536");
+    }
+    for (int i = 0; i < pipes_; ++i) stimulus_.push_back(pipe_stimulus(host, p, i));
+    Model& io = model_.io();
+    put_bits(io.tex_width_i, 0, PortLayout::kCoordBits, host.texture->width);
+    put_bits(io.ambient_i, 0, layout_.coef_bits, host.coefficients.ambient);
+    put_bits(io.specular_i, 0, layout_.coef_bits, host.coefficients.specular);
+    idle_inputs();
+    model_.reset();
+  }
+
+  HarnessResult run() {
+    if (options_.reset_at >= 0) {
+      // A first pass, cut off by a reset wherever it stands.
+      stream(nullptr, options_.reset_at);
+      idle_inputs();
+      model_.reset();
+    }
+    result_ = {};
+    stream(&scoreboard_, -1);
+    return result_;
+  }
+
+  // The pipe must be empty and quiet: nothing more comes out, no request is
+  // issued, no response is owed, and no assertion fired.
+  HarnessResult finish() {
+    Model& io = model_.io();
+    for (Cycle c = 0; c < options_.quiet_cycles; ++c) {
+      for (int i = 0; i < pipes_; ++i) put_bits(io.out_ready_i, i, 1, 1);
+      model_.settle();
+      for (int i = 0; i < pipes_; ++i) {
+        if (unsigned_bits(io.out_valid_o, i, 1) != 0) {
+          error("pipe " + std::to_string(i) + " delivered a fragment after the frame");
+        }
+        if (unsigned_bits(io.req_valid_o, i, 1) != 0) {
+          error("pipe " + std::to_string(i) + " requested a texel after the frame");
+        }
+      }
+      model_.tick();
+    }
+    for (const TexturePort& port : ports_) {
+      if (!port.idle()) error("a texture response was still owed at the end");
+    }
+    if (model_.failed()) error("an RTL assertion failed (see the log)");
+    return result_;
+  }
+
+ private:
+  struct PipeState {
+    std::size_t next_triangle = 0;
+    std::size_t next_fragment = 0;
+    bool triangle_loaded = false;  // the head triangle's words are on the port
+    bool fragment_loaded = false;
+  };
+
+  static TraceWindow shifted(TraceWindow w) {
+    // ClockedModel counts cycles from construction; reset takes 2 edges.
+    w.first += 2;
+    w.last += 2;
+    return w;
+  }
+
+  void error(const std::string& e) {
+    if (result_.errors.size() < 16) result_.errors.push_back(e);
+  }
+
+  void idle_inputs() {
+    Model& io = model_.io();
+    for (int i = 0; i < pipes_; ++i) {
+      put_bits(io.tri_valid_i, i, 1, 0);
+      put_bits(io.frag_valid_i, i, 1, 0);
+      put_bits(io.resp_valid_i, i, 1, 0);
+      put_bits(io.req_ready_i, i, 1, 1);
+      put_bits(io.out_ready_i, i, 1, 0);
+    }
+  }
+
+  static std::int64_t component(const model::FxVec3& v, int c) {
+    return c == 0 ? v.x : (c == 1 ? v.y : v.z);
+  }
+
+  // Component c of vertex k is field 3k + c of each bus (rtl/bm_l1_rotate.sv).
+  void load_triangle(int pipe, int triangle) {
+    Model& io = model_.io();
+    const std::array<model::VertexWord, 3> v = model::triangle_words(host_, triangle);
+    const int f = layout_.frame_bits;
+    const int b = layout_.vector_bits;
+    for (int k = 0; k < 3; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        const int field = 9 * pipe + 3 * k + c;
+        put_bits(io.tangent_i, field * f, f, component(v[k].frame.t, c));
+        put_bits(io.bitangent_i, field * f, f, component(v[k].frame.b, c));
+        put_bits(io.normal_i, field * f, f, component(v[k].frame.n, c));
+        put_bits(io.light_i, field * b, b, component(v[k].l, c));
+        put_bits(io.half_i, field * b, b, component(v[k].h, c));
+      }
+    }
+  }
+
+  void load_fragment(int pipe, std::size_t position) {
+    Model& io = model_.io();
+    const PipeStimulus& s = stimulus_[static_cast<std::size_t>(pipe)];
+    const model::HostFragment& f = host_.fragments[static_cast<std::size_t>(s.fragments[position])];
+    constexpr int kC = PortLayout::kCoordBits;
+    put_bits(io.w1_i, pipe * layout_.weight_bits, layout_.weight_bits, f.word.w1);
+    put_bits(io.w2_i, pipe * layout_.weight_bits, layout_.weight_bits, f.word.w2);
+    put_bits(io.texel_i_i, pipe * kC, kC, f.word.texel_i);
+    put_bits(io.texel_j_i, pipe * kC, kC, f.word.texel_j);
+    put_bits(io.x_i, pipe * kC, kC, f.x);
+    put_bits(io.y_i, pipe * kC, kC, f.y);
+    put_bits(io.last_i, pipe, 1, s.last[position] ? 1 : 0);
+  }
+
+  // Streams the frame into `board` (none: a pass that is cut off) from cycle
+  // 0, until every fragment is out (or a hang), or until cycle `stop` when
+  // stop >= 0.
+  void stream(Scoreboard* board, Cycle stop) {
+    Model& io = model_.io();
+    const model::MicroArchParams& m = params_.microarchitecture;
+    std::vector<PipeState> state(static_cast<std::size_t>(pipes_));
+    ports_.clear();
+    for (int i = 0; i < pipes_; ++i) ports_.emplace_back(host_, params_);
+    std::int64_t expected = 0;
+    for (const PipeStimulus& s : stimulus_) expected += static_cast<std::int64_t>(s.fragments.size());
+    std::int64_t delivered = 0;
+    Cycle last_output = 0;
+    constexpr int kC = PortLayout::kCoordBits;
+    for (Cycle c = 0;; ++c) {
+      if (stop >= 0 && c >= stop) return;
+      if (stop < 0 && delivered >= expected) break;
+      if (c - last_output > options_.stall_limit) {
+        error("no fragment left the pipeline for " + std::to_string(options_.stall_limit) +
+              " cycles (cycle " + std::to_string(c) + ", " + std::to_string(delivered) + " of " +
+              std::to_string(expected) + " out)");
+        break;
+      }
+      // Inputs of cycle c.
+      for (int i = 0; i < pipes_; ++i) {
+        PipeState& st = state[static_cast<std::size_t>(i)];
+        const PipeStimulus& s = stimulus_[static_cast<std::size_t>(i)];
+        bool tri_valid = false;
+        if (st.next_triangle < s.triangles.size() &&
+            s.offers[s.triangles[st.next_triangle].first] <= c) {
+          if (!st.triangle_loaded) {
+            load_triangle(i, s.triangles[st.next_triangle].triangle);
+            st.triangle_loaded = true;
+          }
+          tri_valid = true;
+        }
+        put_bits(io.tri_valid_i, i, 1, tri_valid ? 1 : 0);
+        bool frag_valid = false;
+        if (st.next_fragment < s.fragments.size() && s.offers[st.next_fragment] <= c) {
+          if (!st.fragment_loaded) {
+            load_fragment(i, st.next_fragment);
+            st.fragment_loaded = true;
+          }
+          frag_valid = true;
+        }
+        put_bits(io.frag_valid_i, i, 1, frag_valid ? 1 : 0);
+        std::uint64_t word = 0;
+        const bool respond = ports_[static_cast<std::size_t>(i)].response(c, word);
+        put_bits(io.resp_valid_i, i, 1, respond ? 1 : 0);
+        if (respond) {
+          put_bits(io.resp_data_i, i * layout_.word_bits, layout_.word_bits,
+                   static_cast<std::int64_t>(word));
+        }
+        const bool ready = tlm::pattern_event(static_cast<std::uint64_t>(m.seed),
+                                              tlm::sink_stream(i), static_cast<std::uint64_t>(c),
+                                              m.sink_ready_probability);
+        put_bits(io.out_ready_i, i, 1, ready ? 1 : 0);
+      }
+      model_.settle();
+      // Requests of cycle c; a memory of latency 1 answers in the same cycle.
+      bool again = false;
+      for (int i = 0; i < pipes_; ++i) {
+        if (unsigned_bits(io.req_valid_o, i, 1) == 0) continue;
+        TexturePort& port = ports_[static_cast<std::size_t>(i)];
+        const auto address = static_cast<std::uint64_t>(
+            unsigned_bits(io.req_addr_o, i * PortLayout::kAddrBits, PortLayout::kAddrBits));
+        try {
+          port.request(c, address);
+        } catch (const std::out_of_range& e) {
+          error("pipe " + std::to_string(i) + " cycle " + std::to_string(c) + ": " + e.what());
+          return;
+        }
+        ++result_.memory_requests;
+        std::uint64_t word = 0;
+        if (unsigned_bits(io.resp_valid_i, i, 1) == 0 && port.response(c, word)) {
+          put_bits(io.resp_valid_i, i, 1, 1);
+          put_bits(io.resp_data_i, i * layout_.word_bits, layout_.word_bits,
+                   static_cast<std::int64_t>(word));
+          again = true;
+        }
+      }
+      if (again) model_.settle();
+      // Transfers at the edge that ends cycle c.
+      for (int i = 0; i < pipes_; ++i) {
+        PipeState& st = state[static_cast<std::size_t>(i)];
+        if (unsigned_bits(io.tri_valid_i, i, 1) != 0 && unsigned_bits(io.tri_ready_o, i, 1) != 0) {
+          ++st.next_triangle;
+          st.triangle_loaded = false;
+        }
+        if (unsigned_bits(io.frag_valid_i, i, 1) != 0 &&
+            unsigned_bits(io.frag_ready_o, i, 1) != 0) {
+          ++st.next_fragment;
+          st.fragment_loaded = false;
+        }
+        if (unsigned_bits(io.out_valid_o, i, 1) != 0 && unsigned_bits(io.out_ready_i, i, 1) != 0) {
+          FragmentResult r;
+          r.code = unsigned_bits(io.code_o, i * layout_.output_bits, layout_.output_bits);
+          r.flags = static_cast<int>(unsigned_bits(io.flags_o, i * 4, 4));
+          r.x = static_cast<int>(unsigned_bits(io.x_o, i * kC, kC));
+          r.y = static_cast<int>(unsigned_bits(io.y_o, i * kC, kC));
+          r.sink = c;
+          if (board != nullptr) {
+            board->observe(i, r);
+            if (observed_ != nullptr) observed_->push_back(r);
+          }
+          ++delivered;
+          last_output = c;
+          result_.cycles = c + 1;
+        }
+      }
+      model_.tick();
+      for (TexturePort& port : ports_) port.retire(c);
+    }
+    result_.fragments = delivered;
+  }
+
+  const model::HostStream& host_;
+  model::Params params_;
+  PortLayout layout_;
+  HarnessOptions options_;
+  Scoreboard& scoreboard_;
+  std::vector<FragmentResult>* observed_;
+  int pipes_;
+  ClockedModel<Model> model_;
+  std::vector<PipeStimulus> stimulus_;
+  std::vector<TexturePort> ports_;
+  HarnessResult result_;
+};
+
+}  // namespace bm::tb

@@ -1,0 +1,37 @@
+#pragma once
+// Frames that no scene produces, in the host's boundary formats: directed
+// corner cases and constrained-random words over every input field. They go
+// through the same harness, scoreboard and TLM model as the scenes.
+#include <cstdint>
+#include <memory>
+
+#include "bm/model/host_stream.hpp"
+#include "bm/model/params.hpp"
+
+namespace bm::tb {
+
+// The stream refers to the texture, so both live together (not movable).
+struct SyntheticFrame {
+  model::AngularTexture texture;
+  model::HostStream host;
+  SyntheticFrame() = default;
+  SyntheticFrame(const SyntheticFrame&) = delete;
+  SyntheticFrame& operator=(const SyntheticFrame&) = delete;
+};
+
+// Zero and full-scale vectors, lights grazing and behind the surface, l and
+// h on the poles (theta 0 and pi) and across the phi wrap (-x, with y just
+// either side of 0), frames whose rows add up past full scale (L1 and L2
+// saturate), corner barycentrics (each vertex, w1 + w2 = 2, which clamps
+// w0), the extreme texels (theta 0 and full, phi most negative and most
+// positive), and the full range of the material weights; every light and
+// frame with every fragment corner.
+std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shininess);
+
+// `triangles` triangles of 1 to 16 fragments; every field uniform over its
+// whole range from the seed (frames and vectors of any length, weights in
+// [0, 2], any texel of a random 61 x 47 texture).
+std::unique_ptr<SyntheticFrame> random_frame(const model::Params& p, double shininess,
+                                             std::uint64_t seed, int triangles);
+
+}  // namespace bm::tb

@@ -1,0 +1,162 @@
+#include "bm/tb/regression.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "bm/model/params_json.hpp"
+#include "bm_rtl_pipelines.hpp"
+
+namespace bm::tb {
+
+namespace {
+
+// Settings that live in the harness (memory model, patterns), not in the RTL.
+model::Params harness_settings_from(const model::Params& hardware, const model::Params& run) {
+  model::Params p = hardware;
+  const model::MicroArchParams& r = run.microarchitecture;
+  model::MicroArchParams& m = p.microarchitecture;
+  m.clock_mhz = r.clock_mhz;
+  m.source_interval = r.source_interval;
+  m.source_bubble_probability = r.source_bubble_probability;
+  m.memory_latency = r.memory_latency;
+  m.memory_bytes_per_cycle = r.memory_bytes_per_cycle;
+  m.cache_bytes = r.cache_bytes;
+  m.cache_line_bytes = r.cache_line_bytes;
+  m.cache_ways = r.cache_ways;
+  m.cache_hit_latency = r.cache_hit_latency;
+  m.sink_ready_probability = r.sink_ready_probability;
+  m.seed = r.seed;
+  return p;
+}
+
+struct Observed {
+  std::vector<FragmentResult> fragments;
+  bool operator==(const Observed& o) const { return fragments == o.fragments; }
+};
+
+// Runs one seed; `observed` collects every output in order, for the
+// comparison between seeds.
+template <class Model>
+SeedResult run_seed(const model::HostStream& host, const model::Params& p,
+                    const std::vector<FragmentResult>& values, const std::vector<Cycle>& cycles,
+                    const HarnessOptions& h, std::vector<FragmentResult>* observed) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<PipeStimulus> pipes;
+  for (int i = 0; i < p.microarchitecture.pipes; ++i) pipes.push_back(pipe_stimulus(host, p, i));
+  Scoreboard board(values, cycles, pipes);
+  SeedResult r;
+  r.x_seed = h.x_seed;
+  {
+    PipelineHarness<Model> harness(host, p, board, h, observed);
+    harness.run();
+    r.harness = harness.finish();
+  }
+  r.board = board.finish();
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+using SeedRunner = SeedResult (*)(const model::HostStream&, const model::Params&,
+                                  const std::vector<FragmentResult>&, const std::vector<Cycle>&,
+                                  const HarnessOptions&, std::vector<FragmentResult>*);
+
+SeedRunner runner_of(const std::string& name) {
+#define BM_RTL_RUNNER(build, params_text, shininess, tables) \
+  if (name == #build) return &run_seed<Vbm_top_##build>;
+  BM_RTL_PIPELINES(BM_RTL_RUNNER)
+#undef BM_RTL_RUNNER
+  throw std::invalid_argument("no RTL build named '" + name + "'");
+}
+
+}  // namespace
+
+bool same_hardware(const model::Params& a, const model::Params& b) {
+  return model::to_json(a) == model::to_json(harness_settings_from(b, a));
+}
+
+const std::vector<RtlBuild>& rtl_builds() {
+  static const std::vector<RtlBuild> builds = [] {
+    std::vector<RtlBuild> v;
+#define BM_RTL_BUILD(build, params_text, shininess, tables) \
+  v.push_back(                                                \
+      {#build, model::params_from_json(nlohmann::json::parse(params_text)), shininess, tables});
+    BM_RTL_PIPELINES(BM_RTL_BUILD)
+#undef BM_RTL_BUILD
+    return v;
+  }();
+  return builds;
+}
+
+const RtlBuild* find_rtl_build(const model::Params& p, std::string& why) {
+  if (p.light_unit.domain != model::Domain::kVector) {
+    why = "light_unit.domain = angle has no RTL (the pipe interpolates vectors)";
+    return nullptr;
+  }
+  for (const RtlBuild& b : rtl_builds()) {
+    if (same_hardware(b.params, p)) return &b;
+  }
+  why = "no RTL build has this parameter set's hardware (widths, table sizes, latencies, depths, "
+        "pipes, renormalization); the builds are:";
+  for (const RtlBuild& b : rtl_builds()) why += " " + b.name;
+  return nullptr;
+}
+
+bool RegressionResult::clean() const {
+  if (!seeds_agree || seeds.empty()) return false;
+  for (const SeedResult& s : seeds) {
+    if (!s.board.clean() || !s.harness.errors.empty()) return false;
+  }
+  return true;
+}
+
+RegressionResult run_regression(const RtlBuild& build, const model::HostStream& host,
+                                const model::Params& p, const RegressionOptions& o) {
+  if (!same_hardware(build.params, p)) {
+    throw std::invalid_argument("the parameter set is not the hardware of RTL build " +
+                                build.name);
+  }
+  if (host.tables.spec != model::make_tables(p, build.shininess).spec) {
+    throw std::invalid_argument("RTL build " + build.name + " holds the power table of shininess " +
+                                std::to_string(build.shininess) +
+                                "; the scene's material needs another");
+  }
+  const SeedRunner run = runner_of(build.name);
+  const std::vector<FragmentResult> values = datapath_results(host, p);
+  const std::vector<Cycle> cycles = tlm_sink_cycles(host, p);
+  RegressionResult r;
+  r.fragments = static_cast<std::int64_t>(host.fragments.size());
+  std::vector<FragmentResult> first_seen;
+  for (std::size_t i = 0; i < o.x_seeds.size(); ++i) {
+    HarnessOptions h;
+    h.x_seed = o.x_seeds[i];
+    h.reset_at = o.reset_at;
+    std::vector<FragmentResult> seen;
+    r.seeds.push_back(run(host, p, values, cycles, h, &seen));
+    if (i == 0) {
+      first_seen = std::move(seen);
+    } else if (seen != first_seen) {
+      r.seeds_agree = false;
+    }
+  }
+  if (!r.clean() && !o.wave_path.empty()) {
+    // The same run again, with a waveform around the first mismatch.
+    const SeedResult& bad = r.seeds.front();
+    Cycle at = bad.harness.cycles;
+    if (!bad.board.first.empty()) {
+      const Mismatch& m = bad.board.first.front();
+      at = m.fragment >= 0 ? std::min(m.expected.sink, m.actual.sink) : m.actual.sink;
+    }
+    HarnessOptions h;
+    h.x_seed = bad.x_seed;
+    h.reset_at = o.reset_at;
+    h.trace.path = o.wave_path;
+    h.trace.first = static_cast<std::uint64_t>(std::max<Cycle>(0, at - o.wave_margin));
+    h.trace.last = static_cast<std::uint64_t>(at + o.wave_margin);
+    run(host, p, values, cycles, h, nullptr);
+    r.waveform = o.wave_path;
+  }
+  return r;
+}
+
+}  // namespace bm::tb

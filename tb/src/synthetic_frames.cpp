@@ -1,0 +1,158 @@
+#include "bm/tb/synthetic_frames.hpp"
+
+#include <random>
+#include <vector>
+
+namespace bm::tb {
+
+namespace {
+
+std::int64_t max_signed(int bits) { return (std::int64_t{1} << (bits - 1)) - 1; }
+std::int64_t min_signed(int bits) { return -(std::int64_t{1} << (bits - 1)); }
+// s2.(bits - 2): 1.0
+std::int64_t one(int bits) { return std::int64_t{1} << (bits - 2); }
+
+void finish_frame(SyntheticFrame& f, const model::Params& p, double shininess, int width,
+                  int height) {
+  f.host.width = width;
+  f.host.height = height;
+  f.host.texture = &f.texture;
+  f.host.tables = model::make_tables(p, shininess);
+}
+
+}  // namespace
+
+std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shininess) {
+  auto f = std::make_unique<SyntheticFrame>();
+  const int fb = p.host.frame_bits;
+  const int vb = p.host.vector_bits;
+  const int w = p.host.bary_frac_bits;
+  const int tb = p.host.texel_theta_bits;
+  const int pb = p.host.texel_phi_bits;
+  const std::int64_t f1 = one(fb);
+  const std::int64_t v1 = one(vb);
+  using V = model::FxVec3;
+  const model::FxFrame identity{V{f1, 0, 0}, V{0, f1, 0}, V{0, 0, f1}};
+  const model::FxFrame rotated{V{0, f1, 0}, V{0, 0, -f1}, V{-f1, 0, 0}};
+  const std::int64_t fmax = max_signed(fb);
+  const std::int64_t fmin = min_signed(fb);
+  const model::FxFrame saturating{V{fmax, fmax, fmax}, V{fmin, fmin, fmin}, V{fmax, fmin, fmax}};
+  const std::vector<model::FxFrame> frames = {identity, rotated, saturating};
+  const std::int64_t vmax = max_signed(vb);
+  const std::int64_t vmin = min_signed(vb);
+  const std::vector<V> vectors = {
+      V{0, 0, 0},          // zero
+      V{vmax, vmax, vmax},  // full scale
+      V{vmin, vmin, vmin},  // most negative
+      V{v1, 0, 0},         // grazing (in the tangent plane)
+      V{0, 0, -v1},        // behind the surface
+      V{0, 0, v1},         // the pole theta = 0
+      V{-v1, 1, 0},        // across the phi wrap
+      V{-v1, -1, 0},
+      V{-v1, 0, 0},        // phi = pi exactly
+      V{1, 0, 0},          // the smallest nonzero
+  };
+  // A 4 x 2 texture of the extreme texels.
+  const std::int64_t theta_full = (std::int64_t{1} << tb) - 1;
+  const std::int64_t phi_min = min_signed(pb);
+  const std::int64_t phi_max = max_signed(pb);
+  f->texture = model::AngularTexture(4, 2, model::Texel{});
+  const model::Texel texels[8] = {{0, 0},          {theta_full, 0}, {0, phi_min},
+                                  {theta_full, phi_max}, {theta_full, phi_min}, {1, -1},
+                                  {theta_full / 2, phi_max}, {theta_full, 1}};
+  for (int k = 0; k < 8; ++k) f->texture.at(k % 4, k / 4) = texels[k];
+  const std::int64_t w1 = std::int64_t{1} << w;
+  const std::int64_t weights[6][2] = {{0, 0}, {w1, 0}, {0, w1}, {w1, w1}, {w1 / 3, w1 / 3},
+                                      {w1 / 2, w1 / 2}};
+  model::HostStream& h = f->host;
+  int pixel = 0;
+  for (const model::FxFrame& frame : frames) {
+    for (std::size_t li = 0; li < vectors.size(); ++li) {
+      for (std::size_t hi = 0; hi < vectors.size(); hi += 3) {
+        // Vertex 0 has the corner vectors, the others a rotation of them.
+        const int base = static_cast<int>(h.vertices.size());
+        for (int k = 0; k < 3; ++k) {
+          model::VertexWord v;
+          v.frame = frame;
+          v.l = vectors[(li + static_cast<std::size_t>(k)) % vectors.size()];
+          v.h = vectors[(hi + static_cast<std::size_t>(2 * k)) % vectors.size()];
+          h.vertices.push_back(v);
+        }
+        const int t = static_cast<int>(h.triangles.size());
+        h.triangles.push_back({{base, base + 1, base + 2}});
+        for (int c = 0; c < 6; ++c) {
+          model::HostFragment frag;
+          frag.triangle = t;
+          frag.word.w1 = weights[c][0];
+          frag.word.w2 = weights[c][1];
+          frag.word.texel_i = (pixel + c) % 4;
+          frag.word.texel_j = ((pixel + c) / 4) % 2;
+          frag.x = pixel % 256;
+          frag.y = pixel / 256;
+          ++pixel;
+          h.fragments.push_back(frag);
+        }
+      }
+    }
+  }
+  // Full ambient and specular: the sum clips at full scale.
+  h.coefficients = {std::int64_t{1} << p.host.coef_frac_bits,
+                    std::int64_t{1} << p.host.coef_frac_bits};
+  finish_frame(*f, p, shininess, 256, pixel / 256 + 1);
+  return f;
+}
+
+std::unique_ptr<SyntheticFrame> random_frame(const model::Params& p, double shininess,
+                                             std::uint64_t seed, int triangles) {
+  auto f = std::make_unique<SyntheticFrame>();
+  std::mt19937_64 rng(seed);
+  auto uniform = [&rng](std::int64_t lo, std::int64_t hi) {
+    return std::uniform_int_distribution<std::int64_t>(lo, hi)(rng);
+  };
+  const int fb = p.host.frame_bits;
+  const int vb = p.host.vector_bits;
+  auto frame_value = [&] { return uniform(min_signed(fb), max_signed(fb)); };
+  auto vector_value = [&] { return uniform(min_signed(vb), max_signed(vb)); };
+  constexpr int kTexWidth = 61;
+  constexpr int kTexHeight = 47;
+  f->texture = model::AngularTexture(kTexWidth, kTexHeight, model::Texel{});
+  for (model::Texel& t : f->texture.data) {
+    t.theta = uniform(0, (std::int64_t{1} << p.host.texel_theta_bits) - 1);
+    t.phi = uniform(min_signed(p.host.texel_phi_bits), max_signed(p.host.texel_phi_bits));
+  }
+  model::HostStream& h = f->host;
+  const std::int64_t w1 = std::int64_t{1} << p.host.bary_frac_bits;
+  int pixel = 0;
+  for (int t = 0; t < triangles; ++t) {
+    const int base = static_cast<int>(h.vertices.size());
+    for (int k = 0; k < 3; ++k) {
+      model::VertexWord v;
+      v.frame = {{frame_value(), frame_value(), frame_value()},
+                 {frame_value(), frame_value(), frame_value()},
+                 {frame_value(), frame_value(), frame_value()}};
+      v.l = {vector_value(), vector_value(), vector_value()};
+      v.h = {vector_value(), vector_value(), vector_value()};
+      h.vertices.push_back(v);
+    }
+    h.triangles.push_back({{base, base + 1, base + 2}});
+    const int n = static_cast<int>(uniform(1, 16));
+    for (int k = 0; k < n; ++k) {
+      model::HostFragment frag;
+      frag.triangle = t;
+      frag.word.w1 = uniform(0, w1);
+      frag.word.w2 = uniform(0, w1);
+      frag.word.texel_i = static_cast<int>(uniform(0, kTexWidth - 1));
+      frag.word.texel_j = static_cast<int>(uniform(0, kTexHeight - 1));
+      frag.x = pixel % 1024;
+      frag.y = pixel / 1024;
+      ++pixel;
+      h.fragments.push_back(frag);
+    }
+  }
+  const std::int64_t q = std::int64_t{1} << p.host.coef_frac_bits;
+  h.coefficients = {uniform(0, q), uniform(0, q)};
+  finish_frame(*f, p, shininess, 1024, pixel / 1024 + 1);
+  return f;
+}
+
+}  // namespace bm::tb
