@@ -18,4 +18,9 @@ set(BM_RTL_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_renormalize.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_fifo.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_credit_stage.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_delay_line.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_delay_stage.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_a2_fetch.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_pipe.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_top.sv
     PARENT_SCOPE)

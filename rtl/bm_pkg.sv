@@ -58,4 +58,30 @@ package bm_pkg;
   // interpolation and intensity, output code.
   localparam int unsigned A3Latency = 5;
 
+  // Renormalization in L2 (light_unit.renormalize).
+  localparam int unsigned RenormOff    = 0;
+  localparam int unsigned RenormTable  = 1;
+  localparam int unsigned RenormNewton = 2;
+
+  // The pipe (bm_pipe, bm_top). The texel word: model::texel_bytes rounds
+  // T + P bits up to 1, 2, 4 or 8 bytes.
+  localparam int unsigned DefaultTexelThetaBits = 10;  // host.texel_theta_bits (T)
+  localparam int unsigned DefaultTexelPhiBits   = 10;  // host.texel_phi_bits (P)
+  localparam int unsigned DefaultTexelBytes     = 4;
+  // Stage timing (microarchitecture.*, TIMING.md). A stage's latency may
+  // exceed its unit's (a delay line pads it), never fall short of it.
+  localparam int unsigned DefaultL1Latency      = 4;   // l1: II 2 stands for three shared rotators
+  localparam int unsigned DefaultL1Ii           = 2;
+  localparam int unsigned DefaultL1Depth        = 32;
+  localparam int unsigned DefaultL2StageLatency = 3;
+  localparam int unsigned DefaultL2Ii           = 1;
+  localparam int unsigned DefaultL2Depth        = 4;
+  localparam int unsigned DefaultA1StageLatency = 27;  // 2 n + 3 at n = 12
+  localparam int unsigned DefaultA1Ii           = 1;
+  localparam int unsigned DefaultA1Depth        = 28;
+  localparam int unsigned DefaultA2Depth        = 24;
+  localparam int unsigned DefaultA3StageLatency = 5;
+  localparam int unsigned DefaultA3Ii           = 1;
+  localparam int unsigned DefaultA3Depth        = 6;
+
 endpackage
