@@ -23,7 +23,14 @@ set(BM_RTL_PIPELINE_CONFIGS
     narrow=${CMAKE_CURRENT_SOURCE_DIR}/configs/narrow.json
     wide=${CMAKE_CURRENT_SOURCE_DIR}/configs/wide.json
     CACHE STRING "name=params.json for every verilated pipeline build")
-bm_rtl_pipelines(bm_rtl_pipelines SHININESS 32 CONFIGS ${BM_RTL_PIPELINE_CONFIGS})
+# Line and toggle coverage of the default build, for scripts/coverage (off:
+# another verilation of the whole pipe).
+option(BM_RTL_COVERAGE "Also verilate the default pipeline with coverage" OFF)
+set(coverage)
+if(BM_RTL_COVERAGE)
+  set(coverage COVERAGE default)
+endif()
+bm_rtl_pipelines(bm_rtl_pipelines SHININESS 32 CONFIGS ${BM_RTL_PIPELINE_CONFIGS} ${coverage})
 
 add_library(bm_regress STATIC
     src/pipe_stimulus.cpp

@@ -84,6 +84,9 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
                   "Directory for the FST waveform written around a frame's first mismatch")
       ->capture_default_str();
   cmd->add_option("--report", o.report, "Write the results as JSON");
+  cmd->add_option("--coverage", o.coverage_dir,
+                  "Run the coverage build (configured with -DBM_RTL_COVERAGE=ON) and write "
+                  "its line and toggle points to DIR/<frame>_seed<N>.dat for verilator_coverage");
   return cmd;
 }
 
@@ -98,10 +101,12 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
   if (o.pattern_seed >= 0) p.microarchitecture.seed = o.pattern_seed;
   model::validate(p);
   std::string why;
-  const tb::RtlBuild* build = tb::find_rtl_build(p, why);
+  const bool coverage = !o.coverage_dir.empty();
+  const tb::RtlBuild* build = tb::find_rtl_build(p, why, coverage);
   if (build == nullptr) throw UsageError((o.params.empty() ? "defaults" : o.params) + ": " + why);
   const Size size = parse_size("--size", o.size, 4096);
   require_writable_directory("--report", o.report);
+  if (coverage) require_writable_directory("--coverage", o.coverage_dir + "/points.dat");
 
   std::vector<std::string> names = o.scenes.empty() ? std::vector<std::string>{"all"} : o.scenes;
   std::vector<std::string> wanted;
@@ -162,6 +167,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
       if (c == '/') c = '_';
     }
     ro.wave_path = o.wave_dir + "/regress_" + safe + "_mismatch.fst";
+    if (coverage) ro.coverage_prefix = o.coverage_dir + "/" + safe + "_";
     err << "regress: " << f->name << " (" << f->stream().fragments.size() << " fragments)\n";
     const tb::RegressionResult r = tb::run_regression(*build, f->stream(), p, ro);
     nlohmann::ordered_json jf;

@@ -79,8 +79,8 @@ const std::vector<RtlBuild>& rtl_builds() {
   static const std::vector<RtlBuild> builds = [] {
     std::vector<RtlBuild> v;
 #define BM_RTL_BUILD(build, params_text, shininess, tables) \
-  v.push_back(                                                \
-      {#build, model::params_from_json(nlohmann::json::parse(params_text)), shininess, tables});
+  v.push_back({#build, model::params_from_json(nlohmann::json::parse(params_text)), shininess, \
+               tables, std::string(#build).find("_coverage") != std::string::npos});
     BM_RTL_PIPELINES(BM_RTL_BUILD)
 #undef BM_RTL_BUILD
     return v;
@@ -88,17 +88,24 @@ const std::vector<RtlBuild>& rtl_builds() {
   return builds;
 }
 
-const RtlBuild* find_rtl_build(const model::Params& p, std::string& why) {
+const RtlBuild* find_rtl_build(const model::Params& p, std::string& why, bool coverage) {
   if (p.light_unit.domain != model::Domain::kVector) {
     why = "light_unit.domain = angle has no RTL (the pipe interpolates vectors)";
     return nullptr;
   }
   for (const RtlBuild& b : rtl_builds()) {
-    if (same_hardware(b.params, p)) return &b;
+    if (b.coverage == coverage && same_hardware(b.params, p)) return &b;
+  }
+  if (coverage) {
+    why = "no coverage build has this parameter set's hardware (configure with "
+          "-DBM_RTL_COVERAGE=ON; scripts/coverage does)";
+    return nullptr;
   }
   why = "no RTL build has this parameter set's hardware (widths, table sizes, latencies, depths, "
         "pipes, renormalization); the builds are:";
-  for (const RtlBuild& b : rtl_builds()) why += " " + b.name;
+  for (const RtlBuild& b : rtl_builds()) {
+    if (!b.coverage) why += " " + b.name;
+  }
   return nullptr;
 }
 
@@ -131,6 +138,9 @@ RegressionResult run_regression(const RtlBuild& build, const model::HostStream& 
     HarnessOptions h;
     h.x_seed = o.x_seeds[i];
     h.reset_at = o.reset_at;
+    if (!o.coverage_prefix.empty()) {
+      h.coverage_path = o.coverage_prefix + "seed" + std::to_string(h.x_seed) + ".dat";
+    }
     std::vector<FragmentResult> seen;
     r.seeds.push_back(run(host, p, values, cycles, h, &seen));
     if (i == 0) {

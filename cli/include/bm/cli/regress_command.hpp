@@ -29,6 +29,7 @@ struct RegressOptions {
   long long reset_at = -1;          // reset mid-frame on this cycle, then run the frame
   std::string wave_dir = ".";       // where a mismatch's waveform goes
   std::string report;               // JSON
+  std::string coverage_dir;         // use the coverage build; its points go here
 };
 
 CLI::App* add_regress_command(CLI::App& app, RegressOptions& options);

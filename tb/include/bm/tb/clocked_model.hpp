@@ -8,6 +8,7 @@
 // (default window 0:10000). A second model in the same process writes
 // waves.fst.1, and so on.
 #include <verilated.h>
+#include <verilated_cov.h>
 #include <verilated_fst_c.h>
 
 #include <atomic>
@@ -94,6 +95,9 @@ class ClockedModel {
   }
 
   std::uint64_t cycle() const { return cycle_; }
+  // The coverage points so far (a model verilated with --coverage; the
+  // program must link verilated_cov.cpp, which verilate(... COVERAGE) adds).
+  void write_coverage(const std::string& path) { context_->coveragep()->write(path.c_str()); }
   // An SVA assertion or $error fired.
   bool failed() const { return context_->gotError(); }
 

@@ -39,6 +39,8 @@ struct HarnessOptions {
   Cycle reset_at = -1;
   Cycle stall_limit = 200000;  // cycles without any sink output: a hang
   Cycle quiet_cycles = 64;     // after the last fragment, outputs must stay low
+  // finish() writes the coverage points here (a coverage build only).
+  std::string coverage_path;
 };
 
 struct HarnessResult {
@@ -122,6 +124,7 @@ class PipelineHarness {
       if (!port.idle()) error("a texture response was still owed at the end");
     }
     if (model_.failed()) error("an RTL assertion failed (see the log)");
+    if (!options_.coverage_path.empty()) model_.write_coverage(options_.coverage_path);
     return result_;
   }
 

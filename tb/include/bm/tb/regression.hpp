@@ -23,13 +23,14 @@ struct RtlBuild {
   model::Params params;
   double shininess = 32.0;  // the power table's
   std::string table_dir;
+  bool coverage = false;  // verilated with line and toggle coverage
 };
 
 const std::vector<RtlBuild>& rtl_builds();
 
-// The build whose hardware is `p`'s; nullptr, and the reason in `why`, when
-// there is none.
-const RtlBuild* find_rtl_build(const model::Params& p, std::string& why);
+// The build whose hardware is `p`'s (its coverage build when `coverage`);
+// nullptr, and the reason in `why`, when there is none.
+const RtlBuild* find_rtl_build(const model::Params& p, std::string& why, bool coverage = false);
 
 // `p` with the build's hardware and its own harness-side settings.
 bool same_hardware(const model::Params& a, const model::Params& b);
@@ -39,6 +40,8 @@ struct RegressionOptions {
   Cycle reset_at = -1;     // reset mid-stream on this cycle, then the whole frame
   std::string wave_path;   // on a mismatch, an FST of the cycles around it
   Cycle wave_margin = 100;  // cycles either side of the first mismatch
+  // A coverage build writes each seed's points to <prefix>seed<N>.dat.
+  std::string coverage_prefix;
 };
 
 struct SeedResult {
