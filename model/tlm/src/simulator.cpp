@@ -72,8 +72,7 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
   const model::MicroArchParams& m = p.microarchitecture;
   const bool exact = options.mode == TimingMode::kExact;
   const Clock clock{sc_core::sc_time(1e3 / m.clock_mhz, sc_core::SC_NS)};
-  tlm_utils::tlm_quantumkeeper::set_global_quantum(
-      clock.at(exact ? 1 : options.loose_quantum_cycles));
+  tlm_utils::tlm_quantumkeeper::set_global_quantum(clock.at(options.quantum_cycles));
 
   SimulationResult r;
   r.mode = options.mode;

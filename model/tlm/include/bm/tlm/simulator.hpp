@@ -22,7 +22,11 @@ enum class TimingMode { kExact, kLoose };
 struct SimulationOptions {
   TimingMode mode = TimingMode::kExact;
   std::size_t loose_batch = 256;  // fragments per transaction, loosely-timed
-  std::int64_t loose_quantum_cycles = 10000;
+  // How far the source runs ahead of SystemC time before it synchronizes, in
+  // both modes. The exact mode sends one fragment per transaction and every
+  // stamp follows from the recurrences, not from SystemC time, so the
+  // quantum changes no cycle; it only saves process activations.
+  std::int64_t quantum_cycles = 10000;
   // Called with (fragments done, fragments in all) from time to time.
   std::function<void(std::int64_t, std::int64_t)> progress;
 };
