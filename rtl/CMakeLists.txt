@@ -17,6 +17,8 @@ set(BM_RTL_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_l2_interpolate.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_renormalize.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_fifo.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_credits.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_stage_output.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_credit_stage.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_delay_line.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_delay_stage.sv

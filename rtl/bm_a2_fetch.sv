@@ -14,11 +14,12 @@
 // p[k] = a[A3][k]. A memory of latency 1 answers in the cycle of the request:
 // a synchronous RAM whose output register is this stage's response register.
 //
-// Structure. The fragment's other fields (user_i: the light angles and the
-// pixel) wait in a FIFO of Depth entries from the accept to the response; the
-// response register and the head of that FIFO form the tail item, which
-// leaves at once when the output FIFO is empty and A3 is ready, and parks in
-// the output FIFO otherwise (bm_credit_stage's tail rule). Credits bound the
+// Structure. bm_credits counts the credits. The fragment's other fields
+// (user_i: the light angles and the pixel) wait in a FIFO of Depth entries
+// from the accept to the response; the response register and the head of
+// that FIFO form the tail item of bm_stage_output, which lets it leave at
+// once when its FIFO is empty and A3 is ready, and parks it otherwise (the
+// tail rule of bm_credit_stage). Credits bound the
 // fragments inside to Depth, so neither FIFO ever overflows and resp_ready_o
 // is always high.
 //
@@ -63,33 +64,28 @@ module bm_a2_fetch #(
 );
 
   localparam int unsigned CountWidth  = $clog2(Depth + 1);
-  localparam logic [CountWidth-1:0] DepthCount = CountWidth'(Depth);
   localparam int unsigned WordBits    = 8 * TexelBytes;
   localparam int unsigned ByteShift   = $clog2(TexelBytes);
   localparam int unsigned OutWidth    = 2 * AngleBits + UserWidth;
 
   logic accept, pop, credit_free;
+  logic [CountWidth-1:0] in_flight;
 
   // ---------------------------------------------------------------- credits
-  logic [CountWidth-1:0] in_flight_d, in_flight_q;
-  assign credit_free = in_flight_q < DepthCount;
   assign req_valid_o = valid_i & credit_free;
   assign ready_o     = credit_free & req_ready_i;
   assign accept      = req_valid_o & req_ready_i;
 
-  always_comb begin
-    in_flight_d = in_flight_q;
-    if (accept && !pop) in_flight_d = in_flight_q + 1'b1;
-    if (!accept && pop) in_flight_d = in_flight_q - 1'b1;
-  end
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      in_flight_q <= '0;
-    end else begin
-      in_flight_q <= in_flight_d;
-    end
-  end
+  bm_credits #(
+    .Depth(Depth)
+  ) u_credits (
+    .clk_i   (clk_i),
+    .rst_ni  (rst_ni),
+    .accept_i(accept),
+    .pop_i   (pop),
+    .free_o  (credit_free),
+    .count_o (in_flight)
+  );
 
   // ---------------------------------------------------------------- request
   logic [2*CoordBits-1:0] row_start;
@@ -156,30 +152,25 @@ module bm_a2_fetch #(
   logic [OutWidth-1:0] tail_data;
   assign tail_data = {theta_angle, phi_angle, waiting_user};
 
-  // ---------------------------------------------------------------- output FIFO
-  logic                  park, out_fifo_ready, out_fifo_valid;
-  logic [OutWidth-1:0]   out_fifo_data, out_data;
+  // ---------------------------------------------------------------- output
+  logic [OutWidth-1:0]   out_data;
   logic [CountWidth-1:0] out_fifo_count;
-  assign park = response_valid_q & (out_fifo_valid | ~ready_i);
 
-  bm_fifo #(
+  bm_stage_output #(
     .Width(OutWidth),
     .Depth(Depth)
-  ) u_out (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .valid_i(park),
-    .ready_o(out_fifo_ready),
-    .data_i (tail_data),
-    .valid_o(out_fifo_valid),
-    .ready_i(ready_i),
-    .data_o (out_fifo_data),
-    .count_o(out_fifo_count)
+  ) u_output (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .tail_valid_i(response_valid_q),
+    .tail_data_i (tail_data),
+    .valid_o     (valid_o),
+    .ready_i     (ready_i),
+    .data_o      (out_data),
+    .count_o     (out_fifo_count)
   );
 
-  assign valid_o  = out_fifo_valid | response_valid_q;
-  assign out_data = out_fifo_valid ? out_fifo_data : tail_data;
-  assign pop      = valid_o & ready_i;
+  assign pop = valid_o & ready_i;
   assign {normal_theta_o, normal_phi_o, user_o} = out_data;
 
 `ifndef SYNTHESIS
@@ -197,16 +188,9 @@ module bm_a2_fetch #(
     else $error("bm_a2_fetch: a memory response with no request outstanding");
   assert property (@(posedge clk_i) disable iff (!rst_ni) response_valid_q |-> waiting_valid)
     else $error("bm_a2_fetch: a response with no fragment waiting for it");
-  assert property (@(posedge clk_i) disable iff (!rst_ni) park |-> out_fifo_ready)
-    else $error("bm_a2_fetch: output FIFO overflow");
-  assert property (@(posedge clk_i) disable iff (!rst_ni) in_flight_q <= DepthCount)
-    else $error("bm_a2_fetch: more than Depth credits in use");
   assert property (@(posedge clk_i) disable iff (!rst_ni)
-      32'(in_flight_q) == 32'(outstanding_q) + 32'(response_valid_q) + 32'(out_fifo_count))
+      32'(in_flight) == 32'(outstanding_q) + 32'(response_valid_q) + 32'(out_fifo_count))
     else $error("bm_a2_fetch: credits do not match the fragments inside");
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_o && !ready_i |=> valid_o && $stable(out_data))
-    else $error("bm_a2_fetch: output changed while stalled");
   assert property (@(posedge clk_i) disable iff (!rst_ni)
       req_valid_o && !req_ready_i |=> req_valid_o && $stable(req_addr_o))
     else $error("bm_a2_fetch: request changed while the memory stalled it");

@@ -22,8 +22,9 @@
 //     p[s][k] = a[s+1][k]). With an always-ready downstream, one item per
 //     Ii cycles, and D >= L + 1, items leave L cycles after they enter.
 //
-// Structure. The unit's last register (the tail) holds the item on cycle
-// a + L. The output comes from the FIFO's head when the FIFO holds anything,
+// Structure. bm_credits counts the credits; the unit's last register (the
+// tail) holds the item on cycle a + L, and bm_stage_output takes it from
+// there: the output comes from the FIFO's head when the FIFO holds anything,
 // else from the tail; a tail item not taken on its first cycle moves into the
 // FIFO at the end of it, and stays at the output unchanged. The FIFO has D
 // entries. Credits bound the items accepted and not popped to D, and every
@@ -51,34 +52,28 @@ module bm_credit_stage #(
   output logic [Width-1:0] data_o
 );
 
-  localparam int unsigned CountWidth = $clog2(Depth + 1);  // 0 .. Depth
-  localparam logic [CountWidth-1:0] DepthCount = CountWidth'(Depth);
+  localparam int unsigned CountWidth = $clog2(Depth + 1);
 
   logic accept, pop;
-  assign accept = valid_i & ready_o;
-  assign pop    = valid_o & ready_i;
+  assign accept  = valid_i & ready_o;
+  assign pop     = valid_o & ready_i;
   assign issue_o = accept;
 
   // ---------------------------------------------------------------- credits
-  // Items accepted and not yet popped, as of the start of this cycle.
-  logic [CountWidth-1:0] in_flight_d, in_flight_q;
   logic                  credit_free, interval_free;
-  assign credit_free = in_flight_q < DepthCount;
-  assign ready_o     = credit_free & interval_free;
+  logic [CountWidth-1:0] in_flight;
+  assign ready_o = credit_free & interval_free;
 
-  always_comb begin
-    in_flight_d = in_flight_q;
-    if (accept && !pop) in_flight_d = in_flight_q + 1'b1;
-    if (!accept && pop) in_flight_d = in_flight_q - 1'b1;
-  end
-
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      in_flight_q <= '0;
-    end else begin
-      in_flight_q <= in_flight_d;
-    end
-  end
+  bm_credits #(
+    .Depth(Depth)
+  ) u_credits (
+    .clk_i   (clk_i),
+    .rst_ni  (rst_ni),
+    .accept_i(accept),
+    .pop_i   (pop),
+    .free_o  (credit_free),
+    .count_o (in_flight)
+  );
 
   // ---------------------------------------------------------------- interval
   if (Ii > 1) begin : g_interval
@@ -105,49 +100,27 @@ module bm_credit_stage #(
     assign interval_free = 1'b1;
   end
 
-  logic             tail_valid;
-  logic [Width-1:0] tail_data;
-  assign tail_valid = done_valid_i;
-  assign tail_data  = done_data_i;
-
-  // ---------------------------------------------------------------- output FIFO
-  // The tail item parks in the FIFO unless it leaves directly: the FIFO is
-  // empty (so the tail is the oldest item) and the downstream takes it.
-  logic                  park, fifo_ready, fifo_valid;
-  logic [Width-1:0]      fifo_data;
+  // ---------------------------------------------------------------- output
   logic [CountWidth-1:0] fifo_count;
-  assign park = tail_valid & (fifo_valid | ~ready_i);
 
-  bm_fifo #(
+  bm_stage_output #(
     .Width(Width),
     .Depth(Depth)
-  ) u_fifo (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .valid_i(park),
-    .ready_o(fifo_ready),
-    .data_i (tail_data),
-    .valid_o(fifo_valid),
-    .ready_i(ready_i),
-    .data_o (fifo_data),
-    .count_o(fifo_count)
+  ) u_output (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .tail_valid_i(done_valid_i),
+    .tail_data_i (done_data_i),
+    .valid_o     (valid_o),
+    .ready_i     (ready_i),
+    .data_o      (data_o),
+    .count_o     (fifo_count)
   );
-
-  assign valid_o = fifo_valid | tail_valid;
-  assign data_o  = fifo_valid ? fifo_data : tail_data;
 
 `ifndef SYNTHESIS
   assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_o && !ready_i |=> valid_o && $stable(data_o))
-    else $error("bm_credit_stage: output changed while stalled");
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
       valid_i && !ready_o |=> valid_i)
     else $error("bm_credit_stage: valid_i dropped while stalled");
-  assert property (@(posedge clk_i) disable iff (!rst_ni) in_flight_q <= DepthCount)
-    else $error("bm_credit_stage: more than Depth credits in use");
-  // The credit rule's point: a completed item always finds room.
-  assert property (@(posedge clk_i) disable iff (!rst_ni) park |-> fifo_ready)
-    else $error("bm_credit_stage: output FIFO overflow");
   // The unit delivers every item exactly L cycles after its issue.
   logic [Latency-1:0] issued_d, issued_q;
   if (Latency == 1) begin : g_issued_one
@@ -167,7 +140,7 @@ module bm_credit_stage #(
   // Every credit in use is an item in the unit or in the FIFO: none is lost
   // or made up inside.
   assert property (@(posedge clk_i) disable iff (!rst_ni)
-      32'(in_flight_q) == $countones(issued_q) + 32'(fifo_count))
+      32'(in_flight) == $countones(issued_q) + 32'(fifo_count))
     else $error("bm_credit_stage: credits do not match the items inside");
 `endif
 

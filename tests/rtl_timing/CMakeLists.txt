@@ -25,7 +25,8 @@ set(BM_CREDIT_STAGE_SHAPES
 # "Width Depth"
 set(BM_FIFO_SHAPES "32 1" "32 3" "32 4" "8 5" "32 16")
 
-set(rtl_sources ${BM_RTL_LINT_CONFIG} ${BM_RTL_DIR}/bm_fifo.sv ${BM_RTL_DIR}/bm_credit_stage.sv
+set(rtl_sources ${BM_RTL_LINT_CONFIG} ${BM_RTL_DIR}/bm_fifo.sv ${BM_RTL_DIR}/bm_credits.sv
+    ${BM_RTL_DIR}/bm_stage_output.sv ${BM_RTL_DIR}/bm_credit_stage.sv
     ${BM_RTL_DIR}/bm_delay_line.sv ${BM_RTL_DIR}/bm_delay_stage.sv)
 set(verilator_args -Wall --assert --x-assign unique --x-initial unique)
 
