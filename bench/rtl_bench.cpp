@@ -13,50 +13,32 @@
 //                    the datapath reference and the TLM run it compares with
 #include <benchmark/benchmark.h>
 
-#include <memory>
+#include <vector>
 
-#include "bm/golden/procedural.hpp"
-#include "bm/golden/render.hpp"
-#include "bm/model/host_stream.hpp"
 #include "bm/tb/regression.hpp"
 #include "bm/tlm/simulator.hpp"
 #include "bm_rtl_pipelines.hpp"
+#include "sphere_workload.hpp"
 
 namespace {
 
 using namespace bm;
 
-struct Workload {
-  model::Params p;
-  golden::Scene scene;
-  golden::RenderSettings settings;
-  golden::Edge edge = golden::Edge::kWrap;
-  model::AngularTexture texture;
-  model::HostStream host;
+// The workload and the scoreboard's expectations, prepared once.
+struct Expected {
   std::vector<tb::FragmentResult> values;
   std::vector<tb::Cycle> cycles;
 };
 
-const Workload& workload() {
-  static const std::unique_ptr<Workload> w = [] {
-    auto w = std::make_unique<Workload>();
-    const int size = 256;
-    w->scene = golden::make_scene(golden::SceneKind::kSphere, size, size);
-    w->settings.width = w->settings.height = size;
-    w->settings.light = golden::directional_light(w->scene.default_light);
-    w->settings.material = {0.05, 0.3, 32.0};
-    w->settings.method = golden::Method::kAngular;
-    w->settings.light_vector = golden::LightVector::kInterpolated;
-    const golden::BumpTexture bump = golden::make_bump_texture(
-        golden::gradients(golden::bricks(256, 256), golden::Filter::kCentral, w->edge, 4.0),
-        w->edge);
-    w->texture = model::quantize_texture(bump.normals, w->p);
-    w->host = model::build_host_stream(w->scene, w->texture, w->edge, w->settings, w->p);
-    w->values = tb::datapath_results(w->host, w->p);
-    w->cycles = tb::tlm_sink_cycles(w->host, w->p);
-    return w;
+using Workload = bench::SphereWorkload;
+const Workload& workload() { return bench::sphere_workload(); }
+
+const Expected& expected() {
+  static const Expected e = [] {
+    const Workload& w = workload();
+    return Expected{tb::datapath_results(w.host, w.p), tb::tlm_sink_cycles(w.host, w.p)};
   }();
-  return *w;
+  return e;
 }
 
 void report(benchmark::State& state, std::int64_t fragments, std::int64_t cycles) {
@@ -81,7 +63,7 @@ void rtl_pipeline(benchmark::State& state) {
   const Workload& w = workload();
   std::int64_t fragments = 0, cycles = 0;
   for (auto _ : state) {
-    tb::Scoreboard board(w.values, w.cycles, {tb::pipe_stimulus(w.host, w.p, 0)});
+    tb::Scoreboard board(expected().values, expected().cycles, {tb::pipe_stimulus(w.host, w.p, 0)});
     tb::PipelineHarness<Vbm_top_default> h(w.host, w.p, board, {});
     const tb::HarnessResult r = h.run();
     if (!board.finish().clean()) state.SkipWithError("the RTL disagrees with the models");

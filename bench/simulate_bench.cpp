@@ -12,48 +12,16 @@
 //                          (the like-for-like comparison with render_fixed)
 #include <benchmark/benchmark.h>
 
-#include <memory>
-
-#include "bm/golden/procedural.hpp"
-#include "bm/golden/render.hpp"
 #include "bm/model/fixed_render.hpp"
-#include "bm/model/host_stream.hpp"
 #include "bm/tlm/simulator.hpp"
+#include "sphere_workload.hpp"
 
 namespace {
 
 using namespace bm;
 
-// The scene, settings and texel-format texture, prepared once; the host
-// stream points to the texture, so the workload stays where it is built.
-struct Workload {
-  model::Params p;
-  golden::Scene scene;
-  golden::RenderSettings settings;
-  golden::Edge edge = golden::Edge::kWrap;
-  model::AngularTexture texture;
-  model::HostStream host;
-};
-
-const Workload& workload() {
-  static const std::unique_ptr<Workload> w = [] {
-    auto w = std::make_unique<Workload>();
-    const int size = 256;
-    w->scene = golden::make_scene(golden::SceneKind::kSphere, size, size);
-    w->settings.width = w->settings.height = size;
-    w->settings.light = golden::directional_light(w->scene.default_light);
-    w->settings.material = {0.05, 0.3, 32.0};
-    w->settings.method = golden::Method::kAngular;
-    w->settings.light_vector = golden::LightVector::kInterpolated;
-    const golden::BumpTexture bump = golden::make_bump_texture(
-        golden::gradients(golden::bricks(256, 256), golden::Filter::kCentral, w->edge, 4.0),
-        w->edge);
-    w->texture = model::quantize_texture(bump.normals, w->p);
-    w->host = model::build_host_stream(w->scene, w->texture, w->edge, w->settings, w->p);
-    return w;
-  }();
-  return *w;
-}
+using Workload = bench::SphereWorkload;
+const Workload& workload() { return bench::sphere_workload(); }
 
 void untimed_render_fixed(benchmark::State& state) {
   const Workload& w = workload();

@@ -93,7 +93,8 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
 bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) {
   model::Params p = load_params(o.params);
   if (!o.backpressure.empty()) {
-    p.microarchitecture.sink_ready_probability = 1.0 - probability("--backpressure", o.backpressure);
+    p.microarchitecture.sink_ready_probability =
+        1.0 - probability("--backpressure", o.backpressure);
   }
   if (!o.bubbles.empty()) {
     p.microarchitecture.source_bubble_probability = probability("--bubbles", o.bubbles);
@@ -176,7 +177,8 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
     jf["seeds_agree"] = r.seeds_agree;
     jf["seeds"] = nlohmann::json::array();
     for (const tb::SeedResult& s : r.seeds) {
-      const double fps = s.wall_seconds > 0 ? static_cast<double>(s.board.compared) / s.wall_seconds : 0;
+      const double fps =
+          s.wall_seconds > 0 ? static_cast<double>(s.board.compared) / s.wall_seconds : 0;
       const double cps =
           s.wall_seconds > 0 ? static_cast<double>(s.harness.cycles) / s.wall_seconds : 0;
       out << "  " << f->name << " seed " << s.x_seed << ": " << s.board.compared
@@ -188,7 +190,6 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
           << fixed(fps / 1e3, 1) << "k fragments/s, " << fixed(cps / 1e3, 1) << "k cycles/s)\n";
       for (const tb::Mismatch& m : s.board.first) out << "    " << tb::describe(m) << "\n";
       for (const std::string& e : s.harness.errors) out << "    error: " << e << "\n";
-      compared += s.board.compared;
       values += s.board.value_mismatches;
       cycles += s.board.cycle_mismatches;
       jf["seeds"].push_back({{"x_seed", s.x_seed},
@@ -203,14 +204,15 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
     }
     if (!r.seeds_agree) out << "  " << f->name << ": the X seeds gave different results\n";
     if (!r.waveform.empty()) out << "  waveform around the first mismatch: " << r.waveform << "\n";
+    compared += r.fragments;
     jf["clean"] = r.clean();
     report["frames"].push_back(jf);
     clean &= r.clean();
   }
   report["clean"] = clean;
   if (!o.report.empty()) write_text_atomically(o.report, report.dump(2) + "\n");
-  out << (clean ? "PASS" : "FAIL") << ": " << compared << " fragments compared, " << values
-      << " value mismatches, " << cycles << " cycle mismatches\n";
+  out << (clean ? "PASS" : "FAIL") << ": " << compared << " fragments compared under " << o.seeds
+      << " X seed(s), " << values << " value mismatches, " << cycles << " cycle mismatches\n";
   return clean;
 }
 

@@ -25,6 +25,8 @@
 # without reset start from the seed's random values), with FST tracing
 # compiled in (enabled at run time only) and -O3.
 
+# _bm_rtl_rounding (the rounding-mode codes of bm_pkg) is bm_rtl_models.cmake's.
+include(${CMAKE_CURRENT_LIST_DIR}/bm_rtl_models.cmake)
 set(BM_RTL_DEFAULT_PARAMS ${CMAKE_CURRENT_LIST_DIR}/../configs/defaults.json)
 
 function(_bm_rtl_param json defaults config section key out)
@@ -36,18 +38,6 @@ function(_bm_rtl_param json defaults config section key out)
     endif()
   endif()
   set(${out} ${value} PARENT_SCOPE)
-endfunction()
-
-function(_bm_rtl_rounding_code name config key out)
-  if(name STREQUAL "truncate")
-    set(${out} 0 PARENT_SCOPE)
-  elseif(name STREQUAL "round_half_up")
-    set(${out} 1 PARENT_SCOPE)
-  elseif(name STREQUAL "convergent")
-    set(${out} 2 PARENT_SCOPE)
-  else()
-    message(FATAL_ERROR "${config}: ${key}: unknown rounding '${name}'")
-  endif()
 endfunction()
 
 # The -G values of bm_top for one parameter file.
@@ -66,7 +56,7 @@ function(_bm_rtl_top_generics config out)
   endmacro()
   macro(_take_rounding section key generic)
     _bm_rtl_param("${json}" "${defaults}" ${config} ${section} ${key} value)
-    _bm_rtl_rounding_code(${value} ${config} ${section}.${key} code)
+    _bm_rtl_rounding(${value} ${config} ${section}.${key} code)
     list(APPEND generics -G${generic}=${code})
   endmacro()
   _take(host frame_bits FrameBits)

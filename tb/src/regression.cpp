@@ -52,8 +52,7 @@ SeedResult run_seed(const model::HostStream& host, const model::Params& p,
     r.harness = harness.finish();
   }
   r.board = board.finish();
-  r.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
@@ -78,7 +77,7 @@ bool same_hardware(const model::Params& a, const model::Params& b) {
 const std::vector<RtlBuild>& rtl_builds() {
   static const std::vector<RtlBuild> builds = [] {
     std::vector<RtlBuild> v;
-#define BM_RTL_BUILD(build, params_text, shininess, tables) \
+#define BM_RTL_BUILD(build, params_text, shininess, tables)                                    \
   v.push_back({#build, model::params_from_json(nlohmann::json::parse(params_text)), shininess, \
                tables, std::string(#build).find("_coverage") != std::string::npos});
     BM_RTL_PIPELINES(BM_RTL_BUILD)
@@ -97,12 +96,14 @@ const RtlBuild* find_rtl_build(const model::Params& p, std::string& why, bool co
     if (b.coverage == coverage && same_hardware(b.params, p)) return &b;
   }
   if (coverage) {
-    why = "no coverage build has this parameter set's hardware (configure with "
-          "-DBM_RTL_COVERAGE=ON; scripts/coverage does)";
+    why =
+        "no coverage build has this parameter set's hardware (configure with "
+        "-DBM_RTL_COVERAGE=ON; scripts/coverage does)";
     return nullptr;
   }
-  why = "no RTL build has this parameter set's hardware (widths, table sizes, latencies, depths, "
-        "pipes, renormalization); the builds are:";
+  why =
+      "no RTL build has this parameter set's hardware (widths, table sizes, latencies, depths, "
+      "pipes, renormalization); the builds are:";
   for (const RtlBuild& b : rtl_builds()) {
     if (!b.coverage) why += " " + b.name;
   }
@@ -120,8 +121,7 @@ bool RegressionResult::clean() const {
 RegressionResult run_regression(const RtlBuild& build, const model::HostStream& host,
                                 const model::Params& p, const RegressionOptions& o) {
   if (!same_hardware(build.params, p)) {
-    throw std::invalid_argument("the parameter set is not the hardware of RTL build " +
-                                build.name);
+    throw std::invalid_argument("the parameter set is not the hardware of RTL build " + build.name);
   }
   if (host.tables.spec != model::make_tables(p, build.shininess).spec) {
     throw std::invalid_argument("RTL build " + build.name + " holds the power table of shininess " +

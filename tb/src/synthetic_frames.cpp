@@ -41,29 +41,33 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
   const std::int64_t vmax = max_signed(vb);
   const std::int64_t vmin = min_signed(vb);
   const std::vector<V> vectors = {
-      V{0, 0, 0},          // zero
-      V{vmax, vmax, vmax},  // full scale
-      V{vmin, vmin, vmin},  // most negative
-      V{v1, 0, 0},         // grazing (in the tangent plane)
-      V{0, 0, -v1},        // behind the surface
-      V{0, 0, v1},         // the pole theta = 0
-      V{-v1, 1, 0},        // across the phi wrap
-      V{-v1, -1, 0},
-      V{-v1, 0, 0},        // phi = pi exactly
-      V{1, 0, 0},          // the smallest nonzero
+      V{0, 0, 0},                         // zero
+      V{vmax, vmax, vmax},                // full scale
+      V{vmin, vmin, vmin},                // most negative
+      V{v1, 0, 0},                        // grazing (in the tangent plane)
+      V{0, 0, -v1},                       // behind the surface
+      V{0, 0, v1},                        // the pole theta = 0
+      V{-v1, 1, 0},                       // across the phi wrap
+      V{-v1, -1, 0},       V{-v1, 0, 0},  // phi = pi exactly
+      V{1, 0, 0},                         // the smallest nonzero
   };
   // A 4 x 2 texture of the extreme texels.
   const std::int64_t theta_full = (std::int64_t{1} << tb) - 1;
   const std::int64_t phi_min = min_signed(pb);
   const std::int64_t phi_max = max_signed(pb);
   f->texture = model::AngularTexture(4, 2, model::Texel{});
-  const model::Texel texels[8] = {{0, 0},          {theta_full, 0}, {0, phi_min},
-                                  {theta_full, phi_max}, {theta_full, phi_min}, {1, -1},
-                                  {theta_full / 2, phi_max}, {theta_full, 1}};
+  const model::Texel texels[8] = {{0, 0},
+                                  {theta_full, 0},
+                                  {0, phi_min},
+                                  {theta_full, phi_max},
+                                  {theta_full, phi_min},
+                                  {1, -1},
+                                  {theta_full / 2, phi_max},
+                                  {theta_full, 1}};
   for (int k = 0; k < 8; ++k) f->texture.at(k % 4, k / 4) = texels[k];
   const std::int64_t w1 = std::int64_t{1} << w;
-  const std::int64_t weights[6][2] = {{0, 0}, {w1, 0}, {0, w1}, {w1, w1}, {w1 / 3, w1 / 3},
-                                      {w1 / 2, w1 / 2}};
+  const std::int64_t weights[6][2] = {{0, 0},   {w1, 0},          {0, w1},
+                                      {w1, w1}, {w1 / 3, w1 / 3}, {w1 / 2, w1 / 2}};
   model::HostStream& h = f->host;
   int pixel = 0;
   for (const model::FxFrame& frame : frames) {

@@ -15,8 +15,7 @@ TexturePort::TexturePort(const model::HostStream& host, const model::Params& p)
 void TexturePort::request(tlm::Cycle cycle, std::uint64_t address) {
   if (address + static_cast<std::uint64_t>(texel_bytes_) > bytes_.size()) {
     throw std::out_of_range("texture request at byte " + std::to_string(address) +
-                            " is outside the " + std::to_string(bytes_.size()) +
-                            "-byte texture");
+                            " is outside the " + std::to_string(bytes_.size()) + "-byte texture");
   }
   const tlm::Cycle data = timing_.data_cycle(cycle, address, texel_bytes_);
   const tlm::Cycle r = std::max(data, last_response_ + 1);

@@ -225,5 +225,29 @@ cmp -s "$out/s.pfm" "$out/r.pfm" || fail "simulate --image .pfm differs from ren
 expect_ok "simulate help" simulate --help
 grep -q -- "--trace-window" "$work/stdout" || fail "simulate --help does not list --trace-window"
 
+# --- bumpsim regress (builds with the RTL only) --------------------------------
+if "$BUMPSIM" regress --help >/dev/null 2>&1; then
+  echo '{"angular_unit": {"output_bits": 7}}' >"$in/regress_unbuilt.json"
+  echo '{"light_unit": {"domain": "angle"}}' >"$in/regress_angle.json"
+  expect_error "regress unbuilt hardware" 2 "no RTL build has this parameter set's hardware" -- \
+    regress --scene corners --params "$in/regress_unbuilt.json" --report "$out/r.json"
+  expect_error "regress angle domain" 2 "light_unit.domain = angle has no RTL" -- \
+    regress --scene corners --params "$in/regress_angle.json"
+  expect_error "regress backpressure" 2 "--backpressure: '1.5' is not a probability" -- \
+    regress --scene corners --backpressure 1.5
+  expect_error "regress unknown scene" 2 "--scene" -- regress --scene cube
+  expect_error "regress report directory" 1 "cannot write (--report)" -- \
+    regress --scene corners --report "$work/missing/r.json"
+  if expect_ok "regress corners" regress --scene corners --seeds 2 --backpressure 0.3 \
+    --report "$out/regress.json"; then
+    grep -q '^PASS: 720 fragments compared under 2 X seed(s), 0 value mismatches, 0 cycle mismatches' \
+      "$work/stdout" ||
+      fail "regress corners: $(tail -1 "$work/stdout")"
+    grep -q '"clean": true' "$out/regress.json" || fail "regress --report does not say clean"
+  fi
+else
+  echo "end_to_end: this bumpsim has no RTL (regress), so its checks do not run"
+fi
+
 echo "end_to_end: $checks checks, $failures failures"
 [[ $failures -eq 0 ]]

@@ -127,8 +127,7 @@ TEST_P(PipelineRegression, ResetInMidFrameThenTheWholeFrame) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression,
-                         ::testing::Values("default", "narrow", "wide"),
+INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression, ::testing::Values("default", "narrow", "wide"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 // The scoreboard is not a formality: one fragment expected a cycle late and

@@ -51,9 +51,17 @@ bm_rtl_test_set(wide 200.0)
 add_test(NAME rtl.lint COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/lint)
 set_tests_properties(rtl.lint PROPERTIES LABELS rtl)
 
-# Yosys synthesis of every unit (no latches, `check` clean; prints cells,
-# flip-flops and the longest path) with the default set's tables. About 20 s,
-# so it has its own label: ctest -L synth.
+# Yosys synthesis (no latches, `check` clean; prints cells, flip-flops and the
+# longest path) with the default set's tables, under its own label (ctest -L
+# synth): every unit (about two minutes), and the whole pipe (bm_top, about
+# five), as two tests so that ctest -j runs them side by side.
+set(BM_SYNTH_UNITS bm_cordic_vectoring bm_a1_to_angles bm_cos_lookup bm_a3_shade bm_fifo
+    bm_credits bm_stage_output bm_credit_stage bm_delay_stage bm_l1_rotate bm_l2_interpolate
+    bm_renormalize bm_renormalize_newton bm_a2_fetch)
 add_test(NAME synth.units
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR})
-set_tests_properties(synth.units PROPERTIES LABELS synth)
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR}
+                 ${BM_SYNTH_UNITS})
+add_test(NAME synth.top
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR}
+                 bm_top)
+set_tests_properties(synth.units synth.top PROPERTIES LABELS synth)

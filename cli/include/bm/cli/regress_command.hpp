@@ -26,10 +26,10 @@ struct RegressOptions {
   std::string bubbles;              // probability of a source bubble per fragment
   int pattern_seed = -1;            // microarchitecture.seed; -1: the parameter set's
   int random_triangles = 400;
-  long long reset_at = -1;          // reset mid-frame on this cycle, then run the frame
-  std::string wave_dir = ".";       // where a mismatch's waveform goes
-  std::string report;               // JSON
-  std::string coverage_dir;         // use the coverage build; its points go here
+  long long reset_at = -1;     // reset mid-frame on this cycle, then run the frame
+  std::string wave_dir = ".";  // where a mismatch's waveform goes
+  std::string report;          // JSON
+  std::string coverage_dir;    // use the coverage build; its points go here
 };
 
 CLI::App* add_regress_command(CLI::App& app, RegressOptions& options);

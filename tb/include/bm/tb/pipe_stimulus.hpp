@@ -17,7 +17,7 @@ namespace bm::tb {
 using Cycle = tlm::Cycle;
 
 struct PipeTriangle {
-  int triangle = 0;     // index into HostStream::triangles
+  int triangle = 0;       // index into HostStream::triangles
   std::size_t first = 0;  // position of its first fragment in PipeStimulus::fragments
 };
 

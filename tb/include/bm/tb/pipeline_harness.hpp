@@ -204,7 +204,8 @@ class PipelineHarness {
     ports_.clear();
     for (int i = 0; i < pipes_; ++i) ports_.emplace_back(host_, params_);
     std::int64_t expected = 0;
-    for (const PipeStimulus& s : stimulus_) expected += static_cast<std::int64_t>(s.fragments.size());
+    for (const PipeStimulus& s : stimulus_)
+      expected += static_cast<std::int64_t>(s.fragments.size());
     std::int64_t delivered = 0;
     Cycle last_output = 0;
     constexpr int kC = PortLayout::kCoordBits;
@@ -247,9 +248,9 @@ class PipelineHarness {
           put_bits(io.resp_data_i, i * layout_.word_bits, layout_.word_bits,
                    static_cast<std::int64_t>(word));
         }
-        const bool ready = tlm::pattern_event(static_cast<std::uint64_t>(m.seed),
-                                              tlm::sink_stream(i), static_cast<std::uint64_t>(c),
-                                              m.sink_ready_probability);
+        const bool ready =
+            tlm::pattern_event(static_cast<std::uint64_t>(m.seed), tlm::sink_stream(i),
+                               static_cast<std::uint64_t>(c), m.sink_ready_probability);
         put_bits(io.out_ready_i, i, 1, ready ? 1 : 0);
       }
       model_.settle();

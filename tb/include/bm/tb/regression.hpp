@@ -37,8 +37,8 @@ bool same_hardware(const model::Params& a, const model::Params& b);
 
 struct RegressionOptions {
   std::vector<std::uint32_t> x_seeds{1};
-  Cycle reset_at = -1;     // reset mid-stream on this cycle, then the whole frame
-  std::string wave_path;   // on a mismatch, an FST of the cycles around it
+  Cycle reset_at = -1;      // reset mid-stream on this cycle, then the whole frame
+  std::string wave_path;    // on a mismatch, an FST of the cycles around it
   Cycle wave_margin = 100;  // cycles either side of the first mismatch
   // A coverage build writes each seed's points to <prefix>seed<N>.dat.
   std::string coverage_prefix;

@@ -26,8 +26,8 @@ struct ScoreboardReport {
   std::int64_t compared = 0;
   std::int64_t value_mismatches = 0;
   std::int64_t cycle_mismatches = 0;
-  std::int64_t lost = 0;   // expected, never came out
-  std::int64_t extra = 0;  // came out beyond a pipe's fragments
+  std::int64_t lost = 0;        // expected, never came out
+  std::int64_t extra = 0;       // came out beyond a pipe's fragments
   std::vector<Mismatch> first;  // the first few, in order of sink cycle
   bool clean() const {
     return value_mismatches == 0 && cycle_mismatches == 0 && lost == 0 && extra == 0;
