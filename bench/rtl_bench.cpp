@@ -5,6 +5,7 @@
 // the RTL.
 //
 //   tlm_exact        bm::tlm::simulate, exact mode, on the prepared host stream
+//   tlm_loose        the same, loosely timed (approximate cycles; for scale)
 //   rtl_pipeline     the Verilated bm_top (build "default") under the harness:
 //                    the same stream, memory model and patterns, every
 //                    fragment checked by the scoreboard against prepared
@@ -47,17 +48,22 @@ void report(benchmark::State& state, std::int64_t fragments, std::int64_t cycles
       benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
 }
 
-void tlm_exact(benchmark::State& state) {
+void tlm_mode(benchmark::State& state, bm::tlm::TimingMode mode) {
   const Workload& w = workload();
+  bm::tlm::SimulationOptions options;
+  options.mode = mode;
   std::int64_t fragments = 0, cycles = 0;
   for (auto _ : state) {
-    const bm::tlm::SimulationResult r = bm::tlm::simulate(w.host, w.p, {});
+    const bm::tlm::SimulationResult r = bm::tlm::simulate(w.host, w.p, options);
     benchmark::DoNotOptimize(r.codes.data.data());
     fragments += r.fragments;
     cycles += r.cycles;
   }
   report(state, fragments, cycles);
 }
+
+void tlm_exact(benchmark::State& state) { tlm_mode(state, bm::tlm::TimingMode::kExact); }
+void tlm_loose(benchmark::State& state) { tlm_mode(state, bm::tlm::TimingMode::kLoose); }
 
 void rtl_pipeline(benchmark::State& state) {
   const Workload& w = workload();
@@ -88,6 +94,7 @@ void rtl_regression(benchmark::State& state) {
 }
 
 BENCHMARK(tlm_exact)->Unit(benchmark::kMillisecond);
+BENCHMARK(tlm_loose)->Unit(benchmark::kMillisecond);
 BENCHMARK(rtl_pipeline)->Unit(benchmark::kMillisecond);
 BENCHMARK(rtl_regression)->Unit(benchmark::kMillisecond);
 
