@@ -146,9 +146,8 @@ TEST_P(WaveformReplayTest, OccupancyStaysWithinTheFifoAndMatchesThePeak) {
       }
     }
     const bm::tlm::StageReport& report = r.stages[static_cast<std::size_t>(s)];
-    // The trace counts an item on the cycle it is popped, the peak does not.
-    EXPECT_GE(most, report.peak_occupancy) << report.name;
-    EXPECT_LE(most, report.peak_occupancy + 1) << report.name;
+    // Both count an item on the cycle it is popped (TIMING.md section 3).
+    EXPECT_EQ(most, report.peak_occupancy) << report.name;
     if (GetParam() == TimingMode::kExact) {
       EXPECT_LE(most, report.fifo_depth) << report.name;
     }
