@@ -9,13 +9,17 @@ namespace {
 
 // Narrowing of an exact intermediate with `from_frac` fraction bits to the
 // signed format s2.(bits-2): rounded right shift, then saturation.
+// (fit() with Overflow::kSaturate on Format{bits, 2, true}, without its
+// format check: the widths are validated with the parameter set, and this is
+// the light unit's hot path.)
 std::int64_t narrow(std::int64_t raw, int from_frac, int bits, Rounding r, bool* saturated) {
   const int to_frac = bits - 2;
   const std::int64_t shifted = align_fraction(raw, from_frac, to_frac, r);
-  bool over = false;
-  const std::int64_t out = fit(shifted, Format{bits, 2, true}, Overflow::kSaturate, &over);
-  if (over && saturated) *saturated = true;
-  return out;
+  const std::int64_t hi = (std::int64_t{1} << (bits - 1)) - 1;
+  const std::int64_t lo = -hi - 1;
+  if (shifted >= lo && shifted <= hi) return shifted;
+  if (saturated) *saturated = true;
+  return shifted < lo ? lo : hi;
 }
 
 FxVec3 narrow(FxVec3 v, int from_frac, int bits, Rounding r, bool* saturated) {

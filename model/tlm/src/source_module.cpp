@@ -33,23 +33,22 @@ SourceModule::SourceModule(sc_core::sc_module_name name, PipeContext& context,
 }
 
 void SourceModule::transport(std::vector<FragmentToken>& batch) {
-  TokenExtension extension;
-  extension.tokens = batch.data();
-  extension.count = batch.size();
-  ::tlm::tlm_generic_payload payload;
-  payload.set_command(::tlm::TLM_IGNORE_COMMAND);
-  payload.set_data_length(0);
-  payload.set_extension(&extension);
+  extension_.tokens = batch.data();
+  extension_.count = batch.size();
+  payload_.set_command(::tlm::TLM_IGNORE_COMMAND);
+  payload_.set_data_length(0);
+  payload_.set_response_status(::tlm::TLM_INCOMPLETE_RESPONSE);
+  payload_.set_extension(&extension_);
   // The tokens carry their cycles; the annotated delay is the initiator's
   // local time, which the quantum keeper brings back to SystemC time.
   sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
   try {
-    send(out, payload, delay, name());
+    send(out, payload_, delay, name());
   } catch (...) {
-    payload.clear_extension(&extension);
+    payload_.clear_extension(&extension_);
     throw;
   }
-  payload.clear_extension(&extension);
+  payload_.clear_extension(&extension_);
 }
 
 void SourceModule::run() {
@@ -66,7 +65,7 @@ void SourceModule::run() {
   const auto& host = *context_.host;
   while (next_ < fragments_.size()) {
     const std::size_t k = next_++;
-    FragmentToken t;
+    FragmentToken& t = batch_.emplace_back();
     t.index = fragments_[k];
     t.pipe = context_.pipe;
     t.fragment = &host.fragments[static_cast<std::size_t>(t.index)];
@@ -74,7 +73,6 @@ void SourceModule::run() {
     last_triangle_ = t.fragment->triangle;
     t.stamps.offer = offers_[k];
     t.ready = offers_[k];
-    batch_.push_back(t);
     if (progress_ && (k + 1) % 4096 == 0) progress_(static_cast<std::int64_t>(k + 1));
     if (batch_.size() == batch_size_ || next_ == fragments_.size()) {
       transport(batch_);

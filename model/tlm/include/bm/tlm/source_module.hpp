@@ -43,6 +43,11 @@ class SourceModule : public sc_core::sc_module {
   std::size_t next_ = 0;
   int last_triangle_ = -1;
   tlm_utils::tlm_quantumkeeper keeper_;
+  // One payload for every transaction: constructing one allocates its
+  // extension array, which in the exact mode (a transaction per fragment)
+  // cost more than some stages.
+  ::tlm::tlm_generic_payload payload_;
+  TokenExtension extension_;
 };
 
 // Offer cycles of a pipe's first n fragments (TIMING.md section 2).
