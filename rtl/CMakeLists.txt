@@ -9,6 +9,7 @@ set(BM_RTL_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_resize.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_align.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_saturate.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_stream_checker.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_cordic_vectoring.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_a1_to_angles.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_cos_lookup.sv

@@ -372,33 +372,26 @@ module bm_a1_to_angles #(
   assign user_o  = out_user_q;
 
 `ifndef SYNTHESIS
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_o && !ready_i |=> valid_o && $stable({theta_o, phi_o, user_o}))
-    else $error("bm_a1_to_angles: output changed while stalled");
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_i && !ready_o |=> valid_i && $stable({x_i, y_i, z_i, user_i}))
-    else $error("bm_a1_to_angles: input changed while stalled");
+  bm_stream_checker #(
+    .InWidth ($bits({x_i, y_i, z_i, user_i})),
+    .OutWidth($bits({theta_o, phi_o, user_o})),
+    .Limit   (Latency),
+    .Unit    ("bm_a1_to_angles"),
+    .Items   ("vectors")
+  ) u_checker (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .in_valid_i (valid_i),
+    .in_ready_i (ready_o),
+    .in_data_i  ({x_i, y_i, z_i, user_i}),
+    .out_valid_i(valid_o),
+    .out_ready_i(ready_i),
+    .out_data_i ({theta_o, phi_o, user_o})
+  );
+
   assert property (@(posedge clk_i) disable iff (!rst_ni)
       valid_o |-> theta_o <= HalfCircle[AngleBits-1:0])
     else $error("bm_a1_to_angles: theta beyond pi");
-
-  // One register per stage: never more than Latency vectors in flight, which
-  // also catches a vector that is duplicated inside.
-  int unsigned in_flight_d, in_flight_q;
-  always_comb begin
-    in_flight_d = in_flight_q;
-    if (valid_i && ready_o) in_flight_d = in_flight_d + 1;
-    if (valid_o && ready_i) in_flight_d = in_flight_d - 1;
-  end
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      in_flight_q <= 0;
-    end else begin
-      in_flight_q <= in_flight_d;
-    end
-  end
-  assert property (@(posedge clk_i) disable iff (!rst_ni) in_flight_q <= Latency)
-    else $error("bm_a1_to_angles: more than Latency vectors in flight");
 `endif
 
 endmodule

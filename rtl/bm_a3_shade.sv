@@ -553,31 +553,24 @@ module bm_a3_shade #(
   end
 
 `ifndef SYNTHESIS
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_o && !ready_i |=> valid_o && $stable({code_o, dot_saturated_o, clipped_o, dot_l_o,
-                                                   dot_h_o, power_o, user_o}))
-    else $error("bm_a3_shade: output changed while stalled");
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_i && !ready_o |=> valid_i && $stable({normal_theta_i, normal_phi_i, light_theta_i,
-                                                   light_phi_i, half_theta_i, half_phi_i,
-                                                   ambient_i, specular_i, user_i}))
-    else $error("bm_a3_shade: input changed while stalled");
-
-  int unsigned in_flight_d, in_flight_q;
-  always_comb begin
-    in_flight_d = in_flight_q;
-    if (valid_i && ready_o) in_flight_d = in_flight_d + 1;
-    if (valid_o && ready_i) in_flight_d = in_flight_d - 1;
-  end
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      in_flight_q <= 0;
-    end else begin
-      in_flight_q <= in_flight_d;
-    end
-  end
-  assert property (@(posedge clk_i) disable iff (!rst_ni) in_flight_q <= Latency)
-    else $error("bm_a3_shade: more than Latency fragments in flight");
+  bm_stream_checker #(
+    .InWidth ($bits({normal_theta_i, normal_phi_i, light_theta_i, light_phi_i, half_theta_i,
+                     half_phi_i, ambient_i, specular_i, user_i})),
+    .OutWidth($bits({code_o, dot_saturated_o, clipped_o, dot_l_o, dot_h_o, power_o, user_o})),
+    .Limit   (Latency),
+    .Unit    ("bm_a3_shade"),
+    .Items   ("fragments")
+  ) u_checker (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .in_valid_i (valid_i),
+    .in_ready_i (ready_o),
+    .in_data_i  ({normal_theta_i, normal_phi_i, light_theta_i, light_phi_i, half_theta_i,
+                  half_phi_i, ambient_i, specular_i, user_i}),
+    .out_valid_i(valid_o),
+    .out_ready_i(ready_i),
+    .out_data_i ({code_o, dot_saturated_o, clipped_o, dot_l_o, dot_h_o, power_o, user_o})
+  );
 `endif
 
 endmodule

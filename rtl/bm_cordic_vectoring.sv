@@ -135,14 +135,24 @@ module bm_cordic_vectoring #(
   assign unused_residual = ^g_iter[Iterations-1].y_q;
 
 `ifndef SYNTHESIS
-  // The output obeys the handshake rule...
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_o && !ready_i |=> valid_o && $stable({magnitude_o, angle_o, user_o}))
-    else $error("bm_cordic_vectoring: output changed while stalled");
-  // ...and so must the upstream, or vectors are lost.
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_i && !ready_o |=> valid_i && $stable({x_i, y_i, angle_i, user_i}))
-    else $error("bm_cordic_vectoring: input changed while stalled");
+  // The handshake rule on both sides (an upstream that breaks it loses
+  // vectors), and one vector per iteration stage at most.
+  bm_stream_checker #(
+    .InWidth ($bits({x_i, y_i, angle_i, user_i})),
+    .OutWidth($bits({magnitude_o, angle_o, user_o})),
+    .Limit   (Iterations),
+    .Unit    ("bm_cordic_vectoring"),
+    .Items   ("vectors")
+  ) u_checker (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .in_valid_i (valid_i),
+    .in_ready_i (ready_o),
+    .in_data_i  ({x_i, y_i, angle_i, user_i}),
+    .out_valid_i(valid_o),
+    .out_ready_i(ready_i),
+    .out_data_i ({magnitude_o, angle_o, user_o})
+  );
   // Vectoring needs x >= 0 (the caller's pre-rotation provides it).
   assert property (@(posedge clk_i) disable iff (!rst_ni) valid_i |-> !x_i[Width-1])
     else $error("bm_cordic_vectoring: negative x_i");

@@ -207,29 +207,22 @@ module bm_l1_rotate #(
   assign user_o      = user_q2;
 
 `ifndef SYNTHESIS
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_o && !ready_i |=> valid_o && $stable({light_o, half_o, saturated_o, user_o}))
-    else $error("bm_l1_rotate: output changed while stalled");
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_i && !ready_o |=> valid_i && $stable({tangent_i, bitangent_i, normal_i, light_i,
-                                                   half_i, user_i}))
-    else $error("bm_l1_rotate: input changed while stalled");
-
-  int unsigned in_flight_d, in_flight_q;
-  always_comb begin
-    in_flight_d = in_flight_q;
-    if (valid_i && ready_o) in_flight_d = in_flight_d + 1;
-    if (valid_o && ready_i) in_flight_d = in_flight_d - 1;
-  end
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      in_flight_q <= 0;
-    end else begin
-      in_flight_q <= in_flight_d;
-    end
-  end
-  assert property (@(posedge clk_i) disable iff (!rst_ni) in_flight_q <= Latency)
-    else $error("bm_l1_rotate: more than Latency triangles in flight");
+  bm_stream_checker #(
+    .InWidth ($bits({tangent_i, bitangent_i, normal_i, light_i, half_i, user_i})),
+    .OutWidth($bits({light_o, half_o, saturated_o, user_o})),
+    .Limit   (Latency),
+    .Unit    ("bm_l1_rotate"),
+    .Items   ("triangles")
+  ) u_checker (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .in_valid_i (valid_i),
+    .in_ready_i (ready_o),
+    .in_data_i  ({tangent_i, bitangent_i, normal_i, light_i, half_i, user_i}),
+    .out_valid_i(valid_o),
+    .out_ready_i(ready_i),
+    .out_data_i ({light_o, half_o, saturated_o, user_o})
+  );
 `endif
 
 endmodule

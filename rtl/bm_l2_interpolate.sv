@@ -228,28 +228,22 @@ module bm_l2_interpolate #(
   assign user_o      = user_q3;
 
 `ifndef SYNTHESIS
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_o && !ready_i |=> valid_o && $stable({light_o, half_o, saturated_o, user_o}))
-    else $error("bm_l2_interpolate: output changed while stalled");
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      valid_i && !ready_o |=> valid_i && $stable({light_i, half_i, w1_i, w2_i, user_i}))
-    else $error("bm_l2_interpolate: input changed while stalled");
-
-  int unsigned in_flight_d, in_flight_q;
-  always_comb begin
-    in_flight_d = in_flight_q;
-    if (valid_i && ready_o) in_flight_d = in_flight_d + 1;
-    if (valid_o && ready_i) in_flight_d = in_flight_d - 1;
-  end
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      in_flight_q <= 0;
-    end else begin
-      in_flight_q <= in_flight_d;
-    end
-  end
-  assert property (@(posedge clk_i) disable iff (!rst_ni) in_flight_q <= Latency)
-    else $error("bm_l2_interpolate: more than Latency fragments in flight");
+  bm_stream_checker #(
+    .InWidth ($bits({light_i, half_i, w1_i, w2_i, user_i})),
+    .OutWidth($bits({light_o, half_o, saturated_o, user_o})),
+    .Limit   (Latency),
+    .Unit    ("bm_l2_interpolate"),
+    .Items   ("fragments")
+  ) u_checker (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .in_valid_i (valid_i),
+    .in_ready_i (ready_o),
+    .in_data_i  ({light_i, half_i, w1_i, w2_i, user_i}),
+    .out_valid_i(valid_o),
+    .out_ready_i(ready_i),
+    .out_data_i ({light_o, half_o, saturated_o, user_o})
+  );
 `endif
 
 endmodule
