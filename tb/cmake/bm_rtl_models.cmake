@@ -42,6 +42,30 @@ function(_bm_rtl_rounding name config key out)
   endif()
 endfunction()
 
+# bm_rtl_verilate(<target> <prefix> <top module> [COVERAGE] <verilator args>...)
+# One Verilated model in <target>: every RTL source with the lint waivers,
+# FST tracing compiled in (enabled at run time only), -O3, and with COVERAGE
+# Verilator's line and toggle coverage.
+function(bm_rtl_verilate target prefix top)
+  set(coverage)
+  set(args ${ARGN})
+  if(args)
+    list(GET args 0 first)
+    if(first STREQUAL "COVERAGE")
+      set(coverage COVERAGE)
+      list(REMOVE_AT args 0)
+    endif()
+  endif()
+  verilate(${target}
+    PREFIX ${prefix}
+    TOP_MODULE ${top}
+    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
+    TRACE_FST
+    ${coverage}
+    OPT_FAST -O3
+    VERILATOR_ARGS ${args})
+endfunction()
+
 function(bm_rtl_models target)
   cmake_parse_arguments(ARG "" "CONFIG;SHININESS" "" ${ARGN})
   get_filename_component(config ${ARG_CONFIG} ABSOLUTE)
@@ -124,65 +148,25 @@ function(bm_rtl_models target)
   add_library(${target} STATIC)
   set_target_properties(${target} PROPERTIES SYSTEM ON)
   add_dependencies(${target} ${target}_tables)
-  verilate(${target}
-    PREFIX Vbm_a1_to_angles
-    TOP_MODULE bm_a1_to_angles
-    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-    TRACE_FST
-    OPT_FAST -O3
-    VERILATOR_ARGS ${stream_args} ${a1_generics}
-                   -GAtanFile=\"${tables}/bm_atan.memh\" -GGainFile=\"${tables}/bm_gain.memh\")
-  verilate(${target}
-    PREFIX Vbm_a3_shade
-    TOP_MODULE bm_a3_shade
-    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-    TRACE_FST
-    OPT_FAST -O3
-    VERILATOR_ARGS ${stream_args} ${a3_generics} -GExposeTerms=1'b1
-                   -GCosFile=\"${tables}/bm_cos.memh\" -GSpecFile=\"${tables}/bm_spec.memh\")
-  verilate(${target}
-    PREFIX Vbm_cos_lookup
-    TOP_MODULE bm_cos_lookup
-    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-    TRACE_FST
-    OPT_FAST -O3
-    VERILATOR_ARGS ${common_args} ${cos_generics} -GCosFile=\"${tables}/bm_cos.memh\")
-  verilate(${target}
-    PREFIX Vbm_cordic_vectoring
-    TOP_MODULE bm_cordic_vectoring
-    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-    TRACE_FST
-    OPT_FAST -O3
-    VERILATOR_ARGS ${stream_args} ${cordic_generics} -GAtanFile=\"${tables}/bm_atan.memh\")
-  verilate(${target}
-    PREFIX Vbm_l1_rotate
-    TOP_MODULE bm_l1_rotate
-    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-    TRACE_FST
-    OPT_FAST -O3
-    VERILATOR_ARGS ${stream_args} ${l1_generics})
-  verilate(${target}
-    PREFIX Vbm_l2_interpolate
-    TOP_MODULE bm_l2_interpolate
-    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-    TRACE_FST
-    OPT_FAST -O3
-    VERILATOR_ARGS ${stream_args} ${l2_generics})
+  bm_rtl_verilate(${target} Vbm_a1_to_angles bm_a1_to_angles
+    ${stream_args} ${a1_generics}
+    -GAtanFile=\"${tables}/bm_atan.memh\" -GGainFile=\"${tables}/bm_gain.memh\")
+  bm_rtl_verilate(${target} Vbm_a3_shade bm_a3_shade
+    ${stream_args} ${a3_generics} -GExposeTerms=1'b1
+    -GCosFile=\"${tables}/bm_cos.memh\" -GSpecFile=\"${tables}/bm_spec.memh\")
+  bm_rtl_verilate(${target} Vbm_cos_lookup bm_cos_lookup
+    ${common_args} ${cos_generics} -GCosFile=\"${tables}/bm_cos.memh\")
+  bm_rtl_verilate(${target} Vbm_cordic_vectoring bm_cordic_vectoring
+    ${stream_args} ${cordic_generics} -GAtanFile=\"${tables}/bm_atan.memh\")
+  bm_rtl_verilate(${target} Vbm_l1_rotate bm_l1_rotate
+    ${stream_args} ${l1_generics})
+  bm_rtl_verilate(${target} Vbm_l2_interpolate bm_l2_interpolate
+    ${stream_args} ${l2_generics})
   # Renormalization in both modes that use the table (table, newton).
-  verilate(${target}
-    PREFIX Vbm_renormalize
-    TOP_MODULE bm_renormalize
-    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-    TRACE_FST
-    OPT_FAST -O3
-    VERILATOR_ARGS ${stream_args} ${renorm_generics} -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
-  verilate(${target}
-    PREFIX Vbm_renormalize_newton
-    TOP_MODULE bm_renormalize
-    SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-    TRACE_FST
-    OPT_FAST -O3
-    VERILATOR_ARGS ${stream_args} ${renorm_generics} -GNewton=1'b1
-                   -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
+  bm_rtl_verilate(${target} Vbm_renormalize bm_renormalize
+    ${stream_args} ${renorm_generics} -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
+  bm_rtl_verilate(${target} Vbm_renormalize_newton bm_renormalize
+    ${stream_args} ${renorm_generics} -GNewton=1'b1
+    -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
   set(${target}_TABLE_DIR ${tables} PARENT_SCOPE)
 endfunction()

@@ -25,7 +25,8 @@
 # without reset start from the seed's random values), with FST tracing
 # compiled in (enabled at run time only) and -O3.
 
-# _bm_rtl_rounding (the rounding-mode codes of bm_pkg) is bm_rtl_models.cmake's.
+# _bm_rtl_rounding (the rounding-mode codes of bm_pkg) and bm_rtl_verilate are
+# bm_rtl_models.cmake's.
 include(${CMAKE_CURRENT_LIST_DIR}/bm_rtl_models.cmake)
 set(BM_RTL_DEFAULT_PARAMS ${CMAKE_CURRENT_LIST_DIR}/../configs/defaults.json)
 
@@ -160,17 +161,11 @@ function(bm_rtl_pipelines target)
       if(variant MATCHES "_coverage$")
         set(coverage COVERAGE)
       endif()
-      verilate(${target}
-        PREFIX Vbm_top_${variant}
-        TOP_MODULE bm_top
-        SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
-        TRACE_FST
-        ${coverage}
-        OPT_FAST -O3
-        VERILATOR_ARGS -Wall --assert --x-assign unique --x-initial unique ${generics}
-                       -GAtanFile=\"${tables}/bm_atan.memh\" -GGainFile=\"${tables}/bm_gain.memh\"
-                       -GCosFile=\"${tables}/bm_cos.memh\" -GSpecFile=\"${tables}/bm_spec.memh\"
-                       -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
+      bm_rtl_verilate(${target} Vbm_top_${variant} bm_top ${coverage}
+        -Wall --assert --x-assign unique --x-initial unique ${generics}
+        -GAtanFile=\"${tables}/bm_atan.memh\" -GGainFile=\"${tables}/bm_gain.memh\"
+        -GCosFile=\"${tables}/bm_cos.memh\" -GSpecFile=\"${tables}/bm_spec.memh\"
+        -GRsqrtFile=\"${tables}/bm_rsqrt.memh\")
       string(APPEND includes "#include \"Vbm_top_${variant}.h\"\n")
       string(APPEND list " \\\n  X(${variant}, R\"json(${json})json\", ${ARG_SHININESS}, \"${tables}\")")
     endforeach()
