@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "bm/model/host_stream.hpp"
+#include "bm/model/shade_stream.hpp"
 
 namespace bm::model {
 
@@ -22,26 +23,18 @@ FixedRenderResult render_fixed(const golden::Scene& scene, const AngularTexture&
   r.covered = golden::Grid<std::uint8_t>(s.width, s.height, 0);
   r.raster = h.raster;
   const double length_scale = std::ldexp(1.0, -(p.light_unit.interp_bits - 2));
-  int current = -1;
-  TriangleState tri;
-  for (const HostFragment& f : h.fragments) {
-    if (f.triangle != current) {
-      tri = setup_triangle(triangle_words(h, f.triangle), p, h.tables, r.counters);
-      current = f.triangle;
-    }
-    const LightAngles light = light_fragment(tri, f.word, p, h.tables, r.counters);
-    r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(
-        shade_fragment(light, h.texture->at(f.word.texel_i, f.word.texel_j), h.coefficients, p,
-                       h.tables, r.counters));
-    r.covered.at(f.x, f.y) = 1;
-    if (p.light_unit.domain == Domain::kVector) {
-      const FxVec3 l = light.l_vector;
-      const double len =
-          length_scale * std::sqrt(static_cast<double>(l.x) * l.x + static_cast<double>(l.y) * l.y +
-                                   static_cast<double>(l.z) * l.z);
-      r.min_light_length = std::fmin(r.min_light_length, len);
-    }
-  }
+  shade_stream(h, p, r.counters,
+               [&](const HostFragment& f, const LightAngles& light, std::int64_t code) {
+                 r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(code);
+                 r.covered.at(f.x, f.y) = 1;
+                 if (p.light_unit.domain == Domain::kVector) {
+                   const FxVec3 l = light.l_vector;
+                   const double len = length_scale * std::sqrt(static_cast<double>(l.x) * l.x +
+                                                               static_cast<double>(l.y) * l.y +
+                                                               static_cast<double>(l.z) * l.z);
+                   r.min_light_length = std::fmin(r.min_light_length, len);
+                 }
+               });
   return r;
 }
 
