@@ -69,7 +69,7 @@ void rtl_pipeline(benchmark::State& state) {
   const Workload& w = workload();
   std::int64_t fragments = 0, cycles = 0;
   for (auto _ : state) {
-    tb::Scoreboard board(expected().values, expected().cycles, {tb::pipe_stimulus(w.host, w.p, 0)});
+    tb::Scoreboard board(expected().values, expected().cycles, w.host, w.p);
     tb::PipelineHarness<Vbm_top_default> h(w.host, w.p, board, {});
     const tb::HarnessResult r = h.run();
     if (!board.finish().clean()) state.SkipWithError("the RTL disagrees with the models");

@@ -29,11 +29,6 @@ model::Params harness_settings_from(const model::Params& hardware, const model::
   return p;
 }
 
-struct Observed {
-  std::vector<FragmentResult> fragments;
-  bool operator==(const Observed& o) const { return fragments == o.fragments; }
-};
-
 // Runs one seed; `observed` collects every output in order, for the
 // comparison between seeds.
 template <class Model>
@@ -41,9 +36,7 @@ SeedResult run_seed(const model::HostStream& host, const model::Params& p,
                     const std::vector<FragmentResult>& values, const std::vector<Cycle>& cycles,
                     const HarnessOptions& h, std::vector<FragmentResult>* observed) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<PipeStimulus> pipes;
-  for (int i = 0; i < p.microarchitecture.pipes; ++i) pipes.push_back(pipe_stimulus(host, p, i));
-  Scoreboard board(values, cycles, pipes);
+  Scoreboard board(values, cycles, host, p);
   SeedResult r;
   r.x_seed = h.x_seed;
   {

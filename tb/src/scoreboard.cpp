@@ -7,12 +7,10 @@
 namespace bm::tb {
 
 Scoreboard::Scoreboard(std::vector<FragmentResult> values, std::vector<tlm::Cycle> cycles,
-                       std::vector<PipeStimulus> pipes, std::size_t keep)
-    : values_(std::move(values)),
-      cycles_(std::move(cycles)),
-      pipes_(std::move(pipes)),
-      next_(pipes_.size(), 0),
-      keep_(keep) {
+                       const model::HostStream& host, const model::Params& p, std::size_t keep)
+    : values_(std::move(values)), cycles_(std::move(cycles)), keep_(keep) {
+  for (int i = 0; i < p.microarchitecture.pipes; ++i) pipes_.push_back(pipe_stimulus(host, p, i));
+  next_.assign(pipes_.size(), 0);
   if (values_.size() != cycles_.size()) {
     throw std::invalid_argument("scoreboard: values and cycles of different frames");
   }

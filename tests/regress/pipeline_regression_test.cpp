@@ -74,7 +74,7 @@ TEST_P(PipelineRegression, RandomWordsWithBackpressureAndBubbles) {
 }
 
 TEST_P(PipelineRegression, StandardScenesBackpressureOffAndRandom) {
-  for (const model::StudyScene& s : model::standard_scenes(40, 40)) {
+  for (const model::SceneSetup& s : model::standard_scene_setups(40, 40)) {
     for (double ready : {1.0, 0.55}) {
       SCOPED_TRACE(s.name + " sink ready " + std::to_string(ready));
       model::Params p = params();
@@ -93,7 +93,7 @@ TEST_P(PipelineRegression, StandardScenesBackpressureOffAndRandom) {
 // Memory latency 1 (answered in the request's cycle), a latency beyond A2's
 // FIFO (credits limit the rate), and a cache with misses.
 TEST_P(PipelineRegression, MemorySetUps) {
-  const model::StudyScene s = model::standard_scenes(40, 40)[2];  // sphere/bricks
+  const model::SceneSetup s = model::standard_scene_setups(40, 40)[2];  // sphere/bricks
   struct SetUp {
     int latency, bytes_per_cycle, cache_bytes;
   };
@@ -140,8 +140,7 @@ TEST(PipelineScoreboard, CatchesOneWrongCycleAndOneWrongValue) {
   ASSERT_GT(values.size(), 10u);
   cycles[4] += 1;
   values[9].code ^= 1;
-  std::vector<PipeStimulus> pipes = {pipe_stimulus(f->host, b.params, 0)};
-  Scoreboard board(values, cycles, pipes);
+  Scoreboard board(values, cycles, f->host, b.params);
   {
     PipelineHarness<Vbm_top_default> h(f->host, b.params, board, {});
     h.run();
@@ -166,8 +165,8 @@ TEST(PipelineHarnessTrace, WritesAnFstOfTheWindow) {
   const auto f = random_frame(b.params, b.shininess, 3, 10);
   const std::string path = ::testing::TempDir() + "/bm_pipeline_window.fst";
   std::filesystem::remove(path);
-  std::vector<PipeStimulus> pipes = {pipe_stimulus(f->host, b.params, 0)};
-  Scoreboard board(datapath_results(f->host, b.params), tlm_sink_cycles(f->host, b.params), pipes);
+  Scoreboard board(datapath_results(f->host, b.params), tlm_sink_cycles(f->host, b.params), f->host,
+                   b.params);
   HarnessOptions o;
   o.trace = {path, 10, 40};
   {

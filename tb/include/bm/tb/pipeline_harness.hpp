@@ -33,7 +33,7 @@ namespace bm::tb {
 
 struct HarnessOptions {
   std::uint32_t x_seed = 1;  // random values of registers without reset
-  TraceWindow trace;         // in harness cycles; no path, no waveform
+  TraceWindow trace;         // cycles of the scored pass; no path, no waveform
   // Reset the pipeline on this cycle of a first pass over the frame, then
   // stream the whole frame again (which is what the scoreboard sees); -1: no.
   Cycle reset_at = -1;
@@ -78,11 +78,13 @@ class PipelineHarness {
         scoreboard_(scoreboard),
         observed_(observed),
         pipes_(p.microarchitecture.pipes),
-        model_(o.x_seed, shifted(o.trace)) {
+        model_(o.x_seed, shifted(o.trace, o.reset_at)) {
+    if (static_cast<int>(scoreboard.pipes().size()) != pipes_) {
+      throw std::invalid_argument("the scoreboard expects another number of pipes");
+    }
     if (host.width > (1 << PortLayout::kCoordBits) || host.texture->width >= (1 << 16)) {
       throw std::invalid_argument("the RTL takes pixel and texel coordinates below 65536");
     }
-    for (int i = 0; i < pipes_; ++i) stimulus_.push_back(pipe_stimulus(host, p, i));
     Model& io = model_.io();
     put_bits(io.tex_width_i, 0, PortLayout::kCoordBits, host.texture->width);
     put_bits(io.ambient_i, 0, layout_.coef_bits, host.coefficients.ambient);
@@ -136,10 +138,16 @@ class PipelineHarness {
     bool fragment_loaded = false;
   };
 
-  static TraceWindow shifted(TraceWindow w) {
-    // ClockedModel counts cycles from construction; reset takes 2 edges.
-    w.first += 2;
-    w.last += 2;
+  // What each pipe is fed: the scoreboard's pipes, so both agree.
+  const std::vector<PipeStimulus>& stimulus() const { return scoreboard_.pipes(); }
+
+  // ClockedModel counts cycles from its construction: a reset takes 2 edges,
+  // and with reset_at the first pass and a second reset come before the
+  // scored pass, whose cycles the window names.
+  static TraceWindow shifted(TraceWindow w, Cycle reset_at) {
+    const std::uint64_t before = 2 + (reset_at >= 0 ? static_cast<std::uint64_t>(reset_at) + 2 : 0);
+    w.first += before;
+    w.last += before;
     return w;
   }
 
@@ -182,7 +190,7 @@ class PipelineHarness {
 
   void load_fragment(int pipe, std::size_t position) {
     Model& io = model_.io();
-    const PipeStimulus& s = stimulus_[static_cast<std::size_t>(pipe)];
+    const PipeStimulus& s = stimulus()[static_cast<std::size_t>(pipe)];
     const model::HostFragment& f = host_.fragments[static_cast<std::size_t>(s.fragments[position])];
     constexpr int kC = PortLayout::kCoordBits;
     put_bits(io.w1_i, pipe * layout_.weight_bits, layout_.weight_bits, f.word.w1);
@@ -204,7 +212,7 @@ class PipelineHarness {
     ports_.clear();
     for (int i = 0; i < pipes_; ++i) ports_.emplace_back(host_, params_);
     std::int64_t expected = 0;
-    for (const PipeStimulus& s : stimulus_)
+    for (const PipeStimulus& s : stimulus())
       expected += static_cast<std::int64_t>(s.fragments.size());
     std::int64_t delivered = 0;
     Cycle last_output = 0;
@@ -221,7 +229,7 @@ class PipelineHarness {
       // Inputs of cycle c.
       for (int i = 0; i < pipes_; ++i) {
         PipeState& st = state[static_cast<std::size_t>(i)];
-        const PipeStimulus& s = stimulus_[static_cast<std::size_t>(i)];
+        const PipeStimulus& s = stimulus()[static_cast<std::size_t>(i)];
         bool tri_valid = false;
         if (st.next_triangle < s.triangles.size() &&
             s.offers[s.triangles[st.next_triangle].first] <= c) {
@@ -319,7 +327,6 @@ class PipelineHarness {
   std::vector<FragmentResult>* observed_;
   int pipes_;
   ClockedModel<Model> model_;
-  std::vector<PipeStimulus> stimulus_;
   std::vector<TexturePort> ports_;
   HarnessResult result_;
 };

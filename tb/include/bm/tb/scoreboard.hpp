@@ -36,8 +36,10 @@ struct ScoreboardReport {
 
 class Scoreboard {
  public:
+  // Expects the fragments of `host` in the pipes `p` deals them to (the
+  // harness feeds the pipes from pipes()); keeps the first `keep` mismatches.
   Scoreboard(std::vector<FragmentResult> values, std::vector<tlm::Cycle> cycles,
-             std::vector<PipeStimulus> pipes, std::size_t keep = 8);
+             const model::HostStream& host, const model::Params& p, std::size_t keep = 8);
   // A fragment out of pipe `pipe` (its sink field set).
   void observe(int pipe, const FragmentResult& actual);
   // Counts what never came out.
@@ -46,6 +48,7 @@ class Scoreboard {
   bool pipe_done(int pipe) const;
   bool done() const;
   std::int64_t delivered() const { return report_.compared; }
+  const std::vector<PipeStimulus>& pipes() const { return pipes_; }
 
  private:
   std::vector<FragmentResult> values_;
