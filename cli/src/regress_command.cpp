@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "bm/cli/atomic_file.hpp"
+#include "bm/cli/number_text.hpp"
 #include "bm/cli/option_values.hpp"
 #include "bm/cli/params_file.hpp"
 #include "bm/model/params_json.hpp"
@@ -35,14 +36,6 @@ double probability(const std::string& option, const std::string& text) {
     throw UsageError(option + ": '" + text + "' is not a probability in [0, 1]");
   }
   return v;
-}
-
-std::string fixed(double v, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << v;
-  return o.str();
 }
 
 }  // namespace
@@ -123,10 +116,10 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
 
   // Frames first, so that a bad option stops before any run.
   std::vector<std::unique_ptr<Frame>> frames;
-  std::vector<model::StudyScene> scenes;
+  std::vector<model::SceneSetup> scenes;
   bool any_scene = false;
   for (const std::string& n : wanted) any_scene |= n != "corners" && n != "random";
-  if (any_scene) scenes = model::standard_scenes(size.width, size.height);
+  if (any_scene) scenes = model::standard_scene_setups(size.width, size.height);
   for (const std::string& n : wanted) {
     auto f = std::make_unique<Frame>();
     if (n == "corners") {
@@ -136,7 +129,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
       f->name = "random";
       f->synthetic = tb::random_frame(p, build->shininess, 1, o.random_triangles);
     } else {
-      for (const model::StudyScene& s : scenes) {
+      for (const model::SceneSetup& s : scenes) {
         if (s.name.rfind(n + "/", 0) != 0) continue;
         f->name = s.name;
         f->texture = model::quantize_texture(s.bump.normals, p);
@@ -187,7 +180,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
       if (s.board.lost) out << ", " << s.board.lost << " lost";
       if (s.board.extra) out << ", " << s.board.extra << " extra";
       out << "; " << s.harness.cycles << " cycles, " << fixed(s.wall_seconds, 2) << " s ("
-          << fixed(fps / 1e3, 1) << "k fragments/s, " << fixed(cps / 1e3, 1) << "k cycles/s)\n";
+          << si(fps, 1) << "fragments/s, " << si(cps, 1) << "cycles/s)\n";
       for (const tb::Mismatch& m : s.board.first) out << "    " << tb::describe(m) << "\n";
       for (const std::string& e : s.harness.errors) out << "    error: " << e << "\n";
       values += s.board.value_mismatches;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "bm/golden/procedural.hpp"
 
@@ -10,8 +11,8 @@ namespace bm::model {
 
 namespace {
 
-StudyScene make_study_scene(golden::SceneKind kind, const std::string& map, int width, int height) {
-  StudyScene s;
+SceneSetup make_scene_setup(golden::SceneKind kind, const std::string& map, int width, int height) {
+  SceneSetup s;
   s.name = golden::to_string(kind) + "/" + map;
   const bool flat = kind == golden::SceneKind::kFlat;
   const golden::HeightMap h =
@@ -26,10 +27,6 @@ StudyScene make_study_scene(golden::SceneKind kind, const std::string& map, int 
   s.settings.material = {0.05, 0.3, 32.0};
   s.settings.method = golden::Method::kAngular;
   s.settings.light_vector = golden::LightVector::kInterpolated;
-  s.angular = golden::render(s.scene, s.bump, s.settings);
-  golden::RenderSettings blinn = s.settings;
-  blinn.method = golden::Method::kBlinn;
-  s.blinn = golden::render(s.scene, s.bump, blinn);
   return s;
 }
 
@@ -41,11 +38,25 @@ double mean_squared(const CodeError& e, int output_bits) {
 
 }  // namespace
 
+std::vector<SceneSetup> standard_scene_setups(int width, int height) {
+  return {make_scene_setup(golden::SceneKind::kFlat, "bricks", width, height),
+          make_scene_setup(golden::SceneKind::kPlane, "ripples", width, height),
+          make_scene_setup(golden::SceneKind::kSphere, "bricks", width, height),
+          make_scene_setup(golden::SceneKind::kTorus, "noise", width, height)};
+}
+
 std::vector<StudyScene> standard_scenes(int width, int height) {
-  return {make_study_scene(golden::SceneKind::kFlat, "bricks", width, height),
-          make_study_scene(golden::SceneKind::kPlane, "ripples", width, height),
-          make_study_scene(golden::SceneKind::kSphere, "bricks", width, height),
-          make_study_scene(golden::SceneKind::kTorus, "noise", width, height)};
+  std::vector<StudyScene> out;
+  for (SceneSetup& setup : standard_scene_setups(width, height)) {
+    StudyScene s;
+    static_cast<SceneSetup&>(s) = std::move(setup);
+    s.angular = golden::render(s.scene, s.bump, s.settings);
+    golden::RenderSettings blinn = s.settings;
+    blinn.method = golden::Method::kBlinn;
+    s.blinn = golden::render(s.scene, s.bump, blinn);
+    out.push_back(std::move(s));
+  }
+  return out;
 }
 
 CodeError combine(const std::vector<CodeError>& parts, int output_bits) {

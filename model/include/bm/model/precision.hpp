@@ -15,11 +15,16 @@
 
 namespace bm::model {
 
-struct StudyScene {
+// A standard scene as the datapath sees it: geometry, bump map and set-up.
+struct SceneSetup {
   std::string name;  // e.g. "sphere/bricks"
   golden::Scene scene;
   golden::BumpTexture bump;
   golden::RenderSettings settings;
+};
+
+// The same with the float renders the precision study measures against.
+struct StudyScene : SceneSetup {
   golden::RenderResult angular;  // float, same method and set-up as the datapath
   golden::RenderResult blinn;    // float, exact-frame reference
 };
@@ -27,6 +32,8 @@ struct StudyScene {
 // flat/bricks, plane/ripples, sphere/bricks and torus/noise at width x height,
 // 256 x 256 maps (flat: the image size), central filter, bump scale 4, wrap,
 // the scene's default light, ambient 0.05, specular 0.3, shininess 32.
+std::vector<SceneSetup> standard_scene_setups(int width, int height);
+// The same scenes rendered in float (angular and Blinn).
 std::vector<StudyScene> standard_scenes(int width, int height);
 
 struct Targets {
