@@ -1,25 +1,22 @@
 #include "bm/cli/simulate_command.hpp"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <memory>
 #include <optional>
 #include <ostream>
-#include <sstream>
 #include <vector>
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
+#include "bm/cli/number_text.hpp"
 #include "bm/cli/parallel.hpp"
 #include "bm/cli/params_file.hpp"
 #include "bm/model/host_interface.hpp"
@@ -184,20 +181,6 @@ void write_trace(const std::string& path, const SimulationResult& result, const 
       throw FileError("'" + path + "': cannot write: " + std::strerror(error));
     }
   });
-}
-
-std::string fixed(double v, int precision) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(precision) << v;
-  return s.str();
-}
-
-// Large rates read better with a unit prefix: 380.2 M, 95.1 k.
-std::string si(double v, int precision) {
-  if (v >= 1e9) return fixed(v / 1e9, precision) + " G";
-  if (v >= 1e6) return fixed(v / 1e6, precision) + " M";
-  if (v >= 1e3) return fixed(v / 1e3, precision) + " k";
-  return fixed(v, precision) + " ";
 }
 
 std::string light_json_kind(const golden::Light& l) {

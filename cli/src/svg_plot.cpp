@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "bm/cli/atomic_file.hpp"
+#include "bm/cli/number_text.hpp"
 
 namespace bm::cli {
 
@@ -52,13 +53,6 @@ std::string xml_escape(const std::string& text) {
     }
   }
   return out;
-}
-
-// to_chars, unlike printf, ignores the C locale's decimal separator.
-std::string fixed(double v, int decimals) {
-  char buf[400];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  return std::string(buf, result.ptr);
 }
 
 std::string shortest(double v) {
