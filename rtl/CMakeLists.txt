@@ -17,6 +17,7 @@ set(BM_RTL_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_l1_rotate.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_l1_rotate_shared.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_l2_interpolate.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_l2_angles.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_renormalize.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_fifo.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_credits.sv
