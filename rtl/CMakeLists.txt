@@ -13,6 +13,7 @@ set(BM_RTL_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_cordic_vectoring.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_a1_to_angles.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_cos_lookup.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_pipe_reg.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_a3_shade.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_l1_rotate.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_l1_rotate_shared.sv
@@ -25,6 +26,7 @@ set(BM_RTL_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_credit_stage.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_delay_line.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_delay_stage.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_padded_stage.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_a2_fetch.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_pipe.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_top.sv

@@ -15,6 +15,13 @@
 //              D + specular (u3.S, exact)
 //   5 output   code = sat(round(I (2^B - 1), S)), I (2^B - 1) = (I << B) - I
 //
+// Structure: two generate loops over the vectors (v = 0: l, 1: h) hold the
+// dot products, g_lookup[v] stage 1 with its three lookups in g_term[t] (t =
+// 0: phi_n - phi_v, 1: theta_n - theta_v, 2: theta_n + theta_v) and g_dot[v]
+// stages 2 and 3. What later stages need beside the datapath (valid bits,
+// user tag, the weights, the saturation flag) rides in bm_pipe_reg shift
+// registers that advance with it; only the valid bits are reset.
+//
 // Bit-exact details that follow the C++ datapath:
 // - The interpolation needs no f = 0 case: round(step * 0, L) = 0 in every
 //   mode, and the second address is held at N when k = N.
@@ -94,178 +101,126 @@ module bm_a3_shade #(
   localparam logic [SpecAddrBits:0]     LastKnot = (SpecAddrBits + 1)'(1) << SpecAddrBits;
   localparam logic signed [B+4:0]       MaxCode  = (B + 5)'((1 << B) - 1);
 
+  localparam int unsigned Vectors  = 2;  // n'.v for v = VecL (l) and v = VecH (h)
+  localparam int unsigned VecL     = 0;
+  localparam int unsigned VecH     = 1;
+  localparam int unsigned Terms    = 3;  // the cosines of one dot product
+  localparam int unsigned CosWidth = E + 1;  // s1.E
+
   logic advance;
   assign advance = ready_i | ~valid_o;
   assign ready_o = advance;
 
+  // ---------------------------------------------------------------- valid, tag
+  // Through all stages, in shift registers that advance with the datapath;
+  // the valid bits are the only registers with a reset.
+  bm_pipe_reg #(
+    .Width (1),
+    .Stages(Latency),
+    .Reset (1'b1)
+  ) u_valid (
+    .clk_i (clk_i),
+    .rst_ni(rst_ni),
+    .en_i  (advance),
+    .data_i(valid_i),
+    .data_o(valid_o)
+  );
+
+  bm_pipe_reg #(
+    .Width (UserWidth),
+    .Stages(Latency)
+  ) u_user (
+    .clk_i (clk_i),
+    .rst_ni(rst_ni),
+    .en_i  (advance),
+    .data_i(user_i),
+    .data_o(user_o)
+  );
+
   // ---------------------------------------------------------------- 1 lookup
-  // Angle sums and differences wrap modulo 2^A: A-bit arithmetic.
-  logic [AngleBits-1:0] angle_l_dphi, angle_l_minus, angle_l_plus;
-  logic [AngleBits-1:0] angle_h_dphi, angle_h_minus, angle_h_plus;
-  assign angle_l_dphi  = normal_phi_i - light_phi_i;
-  assign angle_l_minus = normal_theta_i - light_theta_i;
-  assign angle_l_plus  = normal_theta_i + light_theta_i;
-  assign angle_h_dphi  = normal_phi_i - half_phi_i;
-  assign angle_h_minus = normal_theta_i - half_theta_i;
-  assign angle_h_plus  = normal_theta_i + half_theta_i;
+  // Block g_lookup[v] reads vector v's three cosines (v = VecL: l, VecH: h),
+  // g_term[t] the one of field t of its angles.
+  logic [Vectors*Terms*CosWidth-1:0] cosines;  // cosine t of vector v at field Terms v + t, s1.E
 
-  logic signed [E:0] cos_l_dphi, cos_l_minus, cos_l_plus;
-  logic signed [E:0] cos_h_dphi, cos_h_minus, cos_h_plus;
+  for (genvar v = 0; v < Vectors; v++) begin : g_lookup
+    // Angle sums and differences wrap modulo 2^A: A-bit arithmetic.
+    logic [AngleBits-1:0]       theta, phi;
+    logic [Terms*AngleBits-1:0] angles;
+    assign theta  = (v == VecL) ? light_theta_i : half_theta_i;
+    assign phi    = (v == VecL) ? light_phi_i : half_phi_i;
+    assign angles = {normal_theta_i + theta, normal_theta_i - theta, normal_phi_i - phi};
 
-  bm_cos_lookup #(
-    .AngleBits   (AngleBits),
-    .CosAddrBits (CosAddrBits),
-    .CosEntryBits(CosEntryBits),
-    .CosFile     (CosFile)
-  ) u_cos_l_dphi (
-    .clk_i  (clk_i),
-    .en_i   (advance),
-    .angle_i(angle_l_dphi),
-    .cos_o  (cos_l_dphi)
-  );
+    for (genvar t = 0; t < Terms; t++) begin : g_term
+      bm_cos_lookup #(
+        .AngleBits   (AngleBits),
+        .CosAddrBits (CosAddrBits),
+        .CosEntryBits(CosEntryBits),
+        .CosFile     (CosFile)
+      ) u_cos (
+        .clk_i  (clk_i),
+        .en_i   (advance),
+        .angle_i(angles[t*AngleBits +: AngleBits]),
+        .cos_o  (cosines[(Terms*v+t)*CosWidth +: CosWidth])
+      );
+    end
+  end
 
-  bm_cos_lookup #(
-    .AngleBits   (AngleBits),
-    .CosAddrBits (CosAddrBits),
-    .CosEntryBits(CosEntryBits),
-    .CosFile     (CosFile)
-  ) u_cos_l_minus (
-    .clk_i  (clk_i),
-    .en_i   (advance),
-    .angle_i(angle_l_minus),
-    .cos_o  (cos_l_minus)
-  );
+  // ---------------------------------------------------------------- 2 combine, 3 narrow
+  // Block g_dot[v] combines vector v's cosines into t, registers it and
+  // narrows it to the saturated n'.v. 2^E + c_d and 2^E - c_d lie in
+  // [1, 2^(E+1) - 1]. Each product needs 2E + 3 bits; it is formed at the
+  // width of the sum, where it is exact.
+  logic [Vectors*DotWidth-1:0] dots;       // n'.v at field v, s2.S
+  logic [Vectors-1:0]          saturated;  // the narrowing of n'.v saturated
 
-  bm_cos_lookup #(
-    .AngleBits   (AngleBits),
-    .CosAddrBits (CosAddrBits),
-    .CosEntryBits(CosEntryBits),
-    .CosFile     (CosFile)
-  ) u_cos_l_plus (
-    .clk_i  (clk_i),
-    .en_i   (advance),
-    .angle_i(angle_l_plus),
-    .cos_o  (cos_l_plus)
-  );
+  for (genvar v = 0; v < Vectors; v++) begin : g_dot
+    logic signed [CosWidth-1:0]   cos_dphi, cos_minus, cos_plus;
+    logic signed [E+1:0]          one_plus, one_minus;
+    logic signed [TwiceWidth-1:0] twice, twice_d, twice_q;
+    assign {cos_plus, cos_minus, cos_dphi} = cosines[Terms*v*CosWidth +: Terms*CosWidth];
+    assign one_plus  = OneE + (E + 2)'(cos_dphi);
+    assign one_minus = OneE - (E + 2)'(cos_dphi);
+    assign twice = TwiceWidth'(one_plus) * TwiceWidth'(cos_minus)
+                 + TwiceWidth'(one_minus) * TwiceWidth'(cos_plus);
 
-  bm_cos_lookup #(
-    .AngleBits   (AngleBits),
-    .CosAddrBits (CosAddrBits),
-    .CosEntryBits(CosEntryBits),
-    .CosFile     (CosFile)
-  ) u_cos_h_dphi (
-    .clk_i  (clk_i),
-    .en_i   (advance),
-    .angle_i(angle_h_dphi),
-    .cos_o  (cos_h_dphi)
-  );
+    always_comb begin
+      twice_d = twice_q;
+      if (advance) begin
+        twice_d = twice;
+      end
+    end
 
-  bm_cos_lookup #(
-    .AngleBits   (AngleBits),
-    .CosAddrBits (CosAddrBits),
-    .CosEntryBits(CosEntryBits),
-    .CosFile     (CosFile)
-  ) u_cos_h_minus (
-    .clk_i  (clk_i),
-    .en_i   (advance),
-    .angle_i(angle_h_minus),
-    .cos_o  (cos_h_minus)
-  );
+    always_ff @(posedge clk_i) begin
+      twice_q <= twice_d;
+    end
 
-  bm_cos_lookup #(
-    .AngleBits   (AngleBits),
-    .CosAddrBits (CosAddrBits),
-    .CosEntryBits(CosEntryBits),
-    .CosFile     (CosFile)
-  ) u_cos_h_plus (
-    .clk_i  (clk_i),
-    .en_i   (advance),
-    .angle_i(angle_h_plus),
-    .cos_o  (cos_h_plus)
-  );
+    logic signed [NarrowWidth-1:0] narrow;
 
-  logic signed [TermWidth-1:0] ambient_aligned;
-  bm_align #(
-    .InWidth (Q + 2),
-    .FromFrac(Q),
-    .ToFrac  (S),
-    .Mode    (ShadeRounding),
-    .OutWidth(TermWidth)
-  ) u_align_ambient (
-    .value_i({1'b0, ambient_i}),
-    .value_o(ambient_aligned)
-  );
+    bm_align #(
+      .InWidth (TwiceWidth),
+      .FromFrac(2 * E + 1),  // t / 2 = n'.v: the halving folds into the shift
+      .ToFrac  (S),
+      .Mode    (ShadeRounding),
+      .OutWidth(NarrowWidth)
+    ) u_narrow (
+      .value_i(twice_q),
+      .value_o(narrow)
+    );
 
-  logic                        valid_d, valid_q;  // stage 1
-  logic signed [TermWidth-1:0] ambient_d, ambient_q;
-  logic        [Q:0]           weight_d, weight_q;
-  logic        [UserWidth-1:0] user_d, user_q;
+    bm_saturate #(
+      .InWidth (NarrowWidth),
+      .OutWidth(DotWidth)
+    ) u_saturate (
+      .value_i    (narrow),
+      .value_o    (dots[v*DotWidth +: DotWidth]),
+      .saturated_o(saturated[v])
+    );
+  end
 
-  // ---------------------------------------------------------------- 2 combine
-  logic signed [E+1:0]          one_plus_l, one_minus_l, one_plus_h, one_minus_h;
-  logic signed [TwiceWidth-1:0] twice_l, twice_h;
-  // 2^E + c_d and 2^E - c_d lie in [1, 2^(E+1) - 1]. Each product needs
-  // 2E + 3 bits; it is formed at the width of the sum, where it is exact.
-  assign one_plus_l  = OneE + (E + 2)'(cos_l_dphi);
-  assign one_minus_l = OneE - (E + 2)'(cos_l_dphi);
-  assign one_plus_h  = OneE + (E + 2)'(cos_h_dphi);
-  assign one_minus_h = OneE - (E + 2)'(cos_h_dphi);
-  assign twice_l = TwiceWidth'(one_plus_l) * TwiceWidth'(cos_l_minus)
-                 + TwiceWidth'(one_minus_l) * TwiceWidth'(cos_l_plus);
-  assign twice_h = TwiceWidth'(one_plus_h) * TwiceWidth'(cos_h_minus)
-                 + TwiceWidth'(one_minus_h) * TwiceWidth'(cos_h_plus);
-
-  logic                         valid_q2_d, valid_q2;
-  logic signed [TwiceWidth-1:0] twice_l_d, twice_l_q, twice_h_d, twice_h_q;
-  logic signed [TermWidth-1:0]  ambient_q2_d, ambient_q2;
-  logic        [Q:0]            weight_q2_d, weight_q2;
-  logic        [UserWidth-1:0]  user_q2_d, user_q2;
-
-  // ---------------------------------------------------------------- 3 narrow
-  logic signed [NarrowWidth-1:0] narrow_l, narrow_h;
-
-  bm_align #(
-    .InWidth (TwiceWidth),
-    .FromFrac(2 * E + 1),  // t / 2 = n'.v: the halving folds into the shift
-    .ToFrac  (S),
-    .Mode    (ShadeRounding),
-    .OutWidth(NarrowWidth)
-  ) u_narrow_l (
-    .value_i(twice_l_q),
-    .value_o(narrow_l)
-  );
-
-  bm_align #(
-    .InWidth (TwiceWidth),
-    .FromFrac(2 * E + 1),
-    .ToFrac  (S),
-    .Mode    (ShadeRounding),
-    .OutWidth(NarrowWidth)
-  ) u_narrow_h (
-    .value_i(twice_h_q),
-    .value_o(narrow_h)
-  );
-
+  // ---------------------------------------------------------------- 3 power address
   logic signed [DotWidth-1:0] dot_l, dot_h;
-  logic                       saturated_l, saturated_h;
-
-  bm_saturate #(
-    .InWidth (NarrowWidth),
-    .OutWidth(DotWidth)
-  ) u_saturate_l (
-    .value_i    (narrow_l),
-    .value_o    (dot_l),
-    .saturated_o(saturated_l)
-  );
-
-  bm_saturate #(
-    .InWidth (NarrowWidth),
-    .OutWidth(DotWidth)
-  ) u_saturate_h (
-    .value_i    (narrow_h),
-    .value_o    (dot_h),
-    .saturated_o(saturated_h)
-  );
+  assign dot_l = dots[VecL*DotWidth +: DotWidth];
+  assign dot_h = dots[VecH*DotWidth +: DotWidth];
 
   // Power-table address: x = clamp(n'.h, 0, 1) in u1.S, k = x >> L.
   logic [S:0]            spec_x;
@@ -289,13 +244,8 @@ module bm_a3_shade #(
     $readmemh(SpecFile, spec_rom);
   end
 
-  logic                          valid_q3_d, valid_q3;
-  logic signed [DotWidth-1:0]    diffuse_d, diffuse_q;  // D = max(0, n'.l)
-  logic signed [TermWidth-1:0]   ambient_q3_d, ambient_q3;
-  logic        [Q:0]             weight_q3_d, weight_q3;
-  logic                          dot_saturated_q3_d, dot_saturated_q3;
-  logic        [UserWidth-1:0]   user_q3_d, user_q3;
-  logic        [Es-1:0]          spec_lo_d, spec_lo_q, spec_hi_d, spec_hi_q;
+  logic signed [DotWidth-1:0] diffuse_d, diffuse_q;  // D = max(0, n'.l)
+  logic        [Es-1:0]       spec_lo_d, spec_lo_q, spec_hi_d, spec_hi_q;
 
   // ---------------------------------------------------------------- 4 power
   localparam int unsigned PowerWidth = Es + 2;  // signed, holds spec[k] + interpolation
@@ -337,6 +287,9 @@ module bm_a3_shade #(
   logic unused_power_top;
   assign unused_power_top = ^power_wide[PowerWidth-1:Es];
 
+  logic        [Q:0]           weight_q3;
+  logic signed [TermWidth-1:0] ambient_q3;
+
   localparam int unsigned WeightedWidth = Q + 1 + Es + 1;  // signed w power
   logic signed [WeightedWidth-1:0] weighted_power;
   logic signed [TermWidth-1:0]     specular_term;
@@ -358,10 +311,7 @@ module bm_a3_shade #(
   assign intensity = IntensityWidth'(ambient_q3) + IntensityWidth'(diffuse_q)
                    + IntensityWidth'(specular_term);
 
-  logic                      valid_q4_d, valid_q4;
   logic [IntensityWidth-1:0] intensity_d, intensity_q;
-  logic                      dot_saturated_q4_d, dot_saturated_q4;
-  logic [UserWidth-1:0]      user_q4_d, user_q4;
 
   // ---------------------------------------------------------------- 5 output
   logic signed [CodeWideWidth-1:0] code_scaled;  // I (2^B - 1), S fraction bits
@@ -378,73 +328,26 @@ module bm_a3_shade #(
     .value_o(code_rounded)
   );
 
-  logic            valid_q5_d, valid_q5;
-  logic [B-1:0]    code_d, code_q;
-  logic            clipped_d, clipped_q;
-  logic            dot_saturated_q5_d, dot_saturated_q5;
-  logic [UserWidth-1:0] user_q5_d, user_q5;
+  logic [B-1:0] code_d, code_q;
+  logic         clipped_d, clipped_q;
 
   // ---------------------------------------------------------------- next state
   always_comb begin
-    valid_d            = valid_q;
-    ambient_d          = ambient_q;
-    weight_d           = weight_q;
-    user_d             = user_q;
-    valid_q2_d         = valid_q2;
-    twice_l_d          = twice_l_q;
-    twice_h_d          = twice_h_q;
-    ambient_q2_d       = ambient_q2;
-    weight_q2_d        = weight_q2;
-    user_q2_d          = user_q2;
-    valid_q3_d         = valid_q3;
-    diffuse_d          = diffuse_q;
-    ambient_q3_d       = ambient_q3;
-    weight_q3_d        = weight_q3;
-    dot_saturated_q3_d = dot_saturated_q3;
-    user_q3_d          = user_q3;
-    spec_lo_d          = spec_lo_q;
-    spec_hi_d          = spec_hi_q;
-    valid_q4_d         = valid_q4;
-    intensity_d        = intensity_q;
-    dot_saturated_q4_d = dot_saturated_q4;
-    user_q4_d          = user_q4;
-    valid_q5_d         = valid_q5;
-    code_d             = code_q;
-    clipped_d          = clipped_q;
-    dot_saturated_q5_d = dot_saturated_q5;
-    user_q5_d          = user_q5;
+    diffuse_d   = diffuse_q;
+    spec_lo_d   = spec_lo_q;
+    spec_hi_d   = spec_hi_q;
+    intensity_d = intensity_q;
+    code_d      = code_q;
+    clipped_d   = clipped_q;
     if (advance) begin
-      // 1
-      valid_d   = valid_i;
-      ambient_d = ambient_aligned;
-      weight_d  = specular_i;
-      user_d    = user_i;
-      // 2
-      valid_q2_d   = valid_q;
-      twice_l_d    = twice_l;
-      twice_h_d    = twice_h;
-      ambient_q2_d = ambient_q;
-      weight_q2_d  = weight_q;
-      user_q2_d    = user_q;
       // 3
-      valid_q3_d         = valid_q2;
-      diffuse_d          = dot_l[DotWidth-1] ? '0 : dot_l;
-      ambient_q3_d       = ambient_q2;
-      weight_q3_d        = weight_q2;
-      dot_saturated_q3_d = saturated_l | (saturated_h & (weight_q2 != '0));
-      user_q3_d          = user_q2;
-      spec_lo_d          = spec_rom[knot];
-      spec_hi_d          = spec_rom[next_knot];
+      diffuse_d = dot_l[DotWidth-1] ? '0 : dot_l;
+      spec_lo_d = spec_rom[knot];
+      spec_hi_d = spec_rom[next_knot];
       // 4
-      valid_q4_d         = valid_q3;
-      intensity_d        = intensity;
-      dot_saturated_q4_d = dot_saturated_q3;
-      user_q4_d          = user_q3;
+      intensity_d = intensity;
       // 5
-      valid_q5_d         = valid_q4;
-      dot_saturated_q5_d = dot_saturated_q4;
-      user_q5_d          = user_q4;
-      clipped_d          = 1'b0;
+      clipped_d = 1'b0;
       if (code_rounded[B+4]) begin
         code_d    = '0;
         clipped_d = 1'b1;
@@ -457,95 +360,115 @@ module bm_a3_shade #(
     end
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      valid_q  <= 1'b0;
-      valid_q2 <= 1'b0;
-      valid_q3 <= 1'b0;
-      valid_q4 <= 1'b0;
-      valid_q5 <= 1'b0;
-    end else begin
-      valid_q  <= valid_d;
-      valid_q2 <= valid_q2_d;
-      valid_q3 <= valid_q3_d;
-      valid_q4 <= valid_q4_d;
-      valid_q5 <= valid_q5_d;
-    end
-  end
-
   // Data registers need no reset: nothing reads them while their valid is low.
   always_ff @(posedge clk_i) begin
-    ambient_q        <= ambient_d;
-    weight_q         <= weight_d;
-    user_q           <= user_d;
-    twice_l_q        <= twice_l_d;
-    twice_h_q        <= twice_h_d;
-    ambient_q2       <= ambient_q2_d;
-    weight_q2        <= weight_q2_d;
-    user_q2          <= user_q2_d;
-    diffuse_q        <= diffuse_d;
-    ambient_q3       <= ambient_q3_d;
-    weight_q3        <= weight_q3_d;
-    dot_saturated_q3 <= dot_saturated_q3_d;
-    user_q3          <= user_q3_d;
-    spec_lo_q        <= spec_lo_d;
-    spec_hi_q        <= spec_hi_d;
-    intensity_q      <= intensity_d;
-    dot_saturated_q4 <= dot_saturated_q4_d;
-    user_q4          <= user_q4_d;
-    code_q           <= code_d;
-    clipped_q        <= clipped_d;
-    dot_saturated_q5 <= dot_saturated_q5_d;
-    user_q5          <= user_q5_d;
+    diffuse_q   <= diffuse_d;
+    spec_lo_q   <= spec_lo_d;
+    spec_hi_q   <= spec_hi_d;
+    intensity_q <= intensity_d;
+    code_q      <= code_d;
+    clipped_q   <= clipped_d;
   end
 
-  assign valid_o         = valid_q5;
-  assign code_o          = code_q;
-  assign clipped_o       = clipped_q;
-  assign dot_saturated_o = dot_saturated_q5;
-  assign user_o          = user_q5;
+  assign code_o    = code_q;
+  assign clipped_o = clipped_q;
+
+  // ---------------------------------------------------------------- side band
+  // Shift registers that advance with the datapath carry what its stages need
+  // later: the aligned ambient weight into stage 4's sum; the specular weight
+  // into stage 3, whose saturation flag needs to know whether it is zero, and
+  // on into stage 4's product; that flag from stage 3 to the output.
+  logic signed [TermWidth-1:0] ambient_aligned;
+  bm_align #(
+    .InWidth (Q + 2),
+    .FromFrac(Q),
+    .ToFrac  (S),
+    .Mode    (ShadeRounding),
+    .OutWidth(TermWidth)
+  ) u_align_ambient (
+    .value_i({1'b0, ambient_i}),
+    .value_o(ambient_aligned)
+  );
+
+  bm_pipe_reg #(
+    .Width (TermWidth),
+    .Stages(3)  // stages 1 to 3
+  ) u_ambient (
+    .clk_i (clk_i),
+    .rst_ni(rst_ni),
+    .en_i  (advance),
+    .data_i(ambient_aligned),
+    .data_o(ambient_q3)
+  );
+
+  logic [Q:0] weight_q2;
+
+  bm_pipe_reg #(
+    .Width (Q + 1),
+    .Stages(2)  // stages 1 and 2
+  ) u_weight (
+    .clk_i (clk_i),
+    .rst_ni(rst_ni),
+    .en_i  (advance),
+    .data_i(specular_i),
+    .data_o(weight_q2)
+  );
+
+  bm_pipe_reg #(
+    .Width (Q + 1),
+    .Stages(1)  // stage 3
+  ) u_weight_q3 (
+    .clk_i (clk_i),
+    .rst_ni(rst_ni),
+    .en_i  (advance),
+    .data_i(weight_q2),
+    .data_o(weight_q3)
+  );
+
+  logic dot_saturated;
+  assign dot_saturated = saturated[VecL] | (saturated[VecH] & (weight_q2 != '0));
+
+  bm_pipe_reg #(
+    .Width (1),
+    .Stages(3)  // stages 3 to 5
+  ) u_dot_saturated (
+    .clk_i (clk_i),
+    .rst_ni(rst_ni),
+    .en_i  (advance),
+    .data_i(dot_saturated),
+    .data_o(dot_saturated_o)
+  );
 
   // ---------------------------------------------------------------- exposed terms
   if (ExposeTerms) begin : g_expose
-    logic signed [DotWidth-1:0] dot_l_q3, dot_l_q4, dot_l_q5, dot_h_q3, dot_h_q4, dot_h_q5;
-    logic signed [DotWidth-1:0] dot_l_q3_d, dot_l_q4_d, dot_l_q5_d;
-    logic signed [DotWidth-1:0] dot_h_q3_d, dot_h_q4_d, dot_h_q5_d;
-    logic        [Es-1:0]       power_q4, power_q5, power_q4_d, power_q5_d;
-    always_comb begin
-      dot_l_q3_d = dot_l_q3;
-      dot_l_q4_d = dot_l_q4;
-      dot_l_q5_d = dot_l_q5;
-      dot_h_q3_d = dot_h_q3;
-      dot_h_q4_d = dot_h_q4;
-      dot_h_q5_d = dot_h_q5;
-      power_q4_d = power_q4;
-      power_q5_d = power_q5;
-      if (advance) begin
-        dot_l_q3_d = dot_l;
-        dot_l_q4_d = dot_l_q3;
-        dot_l_q5_d = dot_l_q4;
-        dot_h_q3_d = dot_h;
-        dot_h_q4_d = dot_h_q3;
-        dot_h_q5_d = dot_h_q4;
-        // The power is computed from stage 3's registers, like the
-        // intensity that stage 4 registers with it.
-        power_q4_d = power;
-        power_q5_d = power_q4;
-      end
-    end
-    always_ff @(posedge clk_i) begin
-      dot_l_q3 <= dot_l_q3_d;
-      dot_l_q4 <= dot_l_q4_d;
-      dot_l_q5 <= dot_l_q5_d;
-      dot_h_q3 <= dot_h_q3_d;
-      dot_h_q4 <= dot_h_q4_d;
-      dot_h_q5 <= dot_h_q5_d;
-      power_q4 <= power_q4_d;
-      power_q5 <= power_q5_d;
-    end
-    assign dot_l_o = dot_l_q5;
-    assign dot_h_o = dot_h_q5;
-    assign power_o = power_q5;
+    logic [Vectors*DotWidth-1:0] dots_q5;
+
+    bm_pipe_reg #(
+      .Width (Vectors * DotWidth),
+      .Stages(3)  // stages 3 to 5
+    ) u_dots (
+      .clk_i (clk_i),
+      .rst_ni(rst_ni),
+      .en_i  (advance),
+      .data_i(dots),
+      .data_o(dots_q5)
+    );
+
+    // The power is computed from stage 3's registers, like the intensity
+    // that stage 4 registers with it.
+    bm_pipe_reg #(
+      .Width (Es),
+      .Stages(2)  // stages 4 and 5
+    ) u_power (
+      .clk_i (clk_i),
+      .rst_ni(rst_ni),
+      .en_i  (advance),
+      .data_i(power),
+      .data_o(power_o)
+    );
+
+    assign dot_l_o = dots_q5[VecL*DotWidth +: DotWidth];
+    assign dot_h_o = dots_q5[VecH*DotWidth +: DotWidth];
   end else begin : g_hide
     assign dot_l_o = '0;
     assign dot_h_o = '0;

@@ -5,13 +5,15 @@
 //     --> A1 to angles (l', h') --> A2 texel fetch <--> texture memory
 //     --> A3 shade --> sink
 //
-// Every stage is a fixed-latency unit with its ready_i tied high inside the
-// timing shell bm_credit_stage (TIMING.md section 3), except A2, which is its
-// own shell around the memory port (bm_a2_fetch, section 4). A stage's
-// configured latency (microarchitecture.<stage>.latency) may exceed the
-// unit's own: a delay line pads the difference, so the pipe has exactly the
-// timing the TLM model evaluates. A configured latency below the unit's is
-// an elaboration error.
+// Every stage but A2 is a fixed-latency unit with its ready_i tied high
+// beside a bm_padded_stage: the timing shell bm_credit_stage (TIMING.md
+// section 3) and a delay line that pads the unit's latency up to the stage's
+// configured one (microarchitecture.<stage>.latency), so the pipe has exactly
+// the timing the TLM model evaluates; a configured latency below the unit's
+// is an elaboration error. A2 is its own shell around the memory port
+// (bm_a2_fetch, section 4). On each link one concatenation packs a unit's
+// results into its stage's data and one unpacks the stage's output for the
+// next unit.
 //
 // L1 takes a whole triangle (the frame and the world l, h of its three
 // vertices) per item and leaves its set-up (l', h' per vertex) in a FIFO of
@@ -125,7 +127,7 @@ module bm_pipe #(
   output logic [3:0]                  flags_o   // {l2, renorm, a3, clipped}
 );
 
-  // The units' own latencies, and the padding up to the configured ones.
+  // The units' own latencies; each stage pads its unit up to the configured one.
   localparam int unsigned RenormUnitLatency =
       Renormalize == bm_pkg::RenormOff   ? 0 :
       Renormalize == bm_pkg::RenormTable ? bm_pkg::RenormTableLatency :
@@ -134,10 +136,6 @@ module bm_pipe #(
   localparam int unsigned L2UnitLatency = bm_pkg::L2Latency + RenormUnitLatency;
   localparam int unsigned A1UnitLatency = 2 * CordicIterations + bm_pkg::A1FixedStages;
   localparam int unsigned A3UnitLatency = bm_pkg::A3Latency;
-  localparam int unsigned L1Pad = L1Latency >= L1UnitLatency ? L1Latency - L1UnitLatency : 0;
-  localparam int unsigned L2Pad = L2Latency >= L2UnitLatency ? L2Latency - L2UnitLatency : 0;
-  localparam int unsigned A1Pad = A1Latency >= A1UnitLatency ? A1Latency - A1UnitLatency : 0;
-  localparam int unsigned A3Pad = A3Latency >= A3UnitLatency ? A3Latency - A3UnitLatency : 0;
 
   localparam int unsigned SetupWidth = 18 * VertexBits;       // l', h' of three vertices
   localparam int unsigned PixelWidth = 2 * CoordBits;         // x, y
@@ -150,27 +148,29 @@ module bm_pipe #(
   localparam int unsigned A3Width    = OutputBits + 4 + PixelWidth;
 
   // ================================================================ L1
-  logic                  l1_issue, l1_unit_valid, l1_done_valid;
-  logic [SetupWidth-1:0] l1_unit_data, l1_done_data;
-  logic                  setup_valid, setup_pop;
-  logic [SetupWidth-1:0] setup_data;
-  logic                  unused_l1_ready;
-  logic [2:0]            unused_l1_saturated;
-  logic                  unused_l1_user;
+  logic                    l1_issue, l1_unit_valid;
+  logic [SetupWidth/2-1:0] l1_light, l1_half;
+  logic [SetupWidth-1:0]   l1_unit_data;
+  logic                    setup_valid, setup_pop;
+  logic [SetupWidth-1:0]   setup_data;
+  logic                    unused_l1_ready;
+  logic [2:0]              unused_l1_saturated;
+  logic                    unused_l1_user;
 
-  bm_credit_stage #(
-    .Width  (SetupWidth),
-    .Latency(L1Latency),
-    .Ii     (L1Ii),
-    .Depth  (L1Depth)
+  bm_padded_stage #(
+    .Width      (SetupWidth),
+    .Latency    (L1Latency),
+    .UnitLatency(L1UnitLatency),
+    .Ii         (L1Ii),
+    .Depth      (L1Depth)
   ) u_l1_stage (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
     .valid_i     (tri_valid_i),
     .ready_o     (tri_ready_o),
     .issue_o     (l1_issue),
-    .done_valid_i(l1_done_valid),
-    .done_data_i (l1_done_data),
+    .unit_valid_i(l1_unit_valid),
+    .unit_data_i (l1_unit_data),
     .valid_o     (setup_valid),
     .ready_i     (setup_pop),
     .data_o      (setup_data)
@@ -195,27 +195,18 @@ module bm_pipe #(
     .user_i     (1'b0),
     .valid_o    (l1_unit_valid),
     .ready_i    (1'b1),
-    .light_o    (l1_unit_data[SetupWidth-1:SetupWidth/2]),
-    .half_o     (l1_unit_data[SetupWidth/2-1:0]),
+    .light_o    (l1_light),
+    .half_o     (l1_half),
     .saturated_o(unused_l1_saturated),
     .user_o     (unused_l1_user)
   );
 
-  bm_delay_line #(
-    .Width  (SetupWidth),
-    .Latency(L1Pad)
-  ) u_l1_pad (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .valid_i(l1_unit_valid),
-    .data_i (l1_unit_data),
-    .valid_o(l1_done_valid),
-    .data_o (l1_done_data)
-  );
+  assign l1_unit_data = {l1_light, l1_half};
 
   // ================================================================ L2
-  logic                  l2_valid_in, l2_ready, l2_issue, l2_done_valid;
-  logic [L2Width-1:0]    l2_done_data;
+  logic [SetupWidth/2-1:0]          setup_light, setup_half;
+  logic                  l2_valid_in, l2_ready, l2_issue;
+  logic [L2Width-1:0]    l2_unit_data;
   logic                  l2_valid, l2_pop;
   logic [L2Width-1:0]    l2_data;
   logic [TexelWidth+PixelWidth-1:0] frag_user, interp_user, renorm_user;
@@ -225,24 +216,26 @@ module bm_pipe #(
   logic [VecWidth-1:0]   renorm_light, renorm_half;
   logic                  unused_interp_ready;
 
+  assign {setup_light, setup_half} = setup_data;
   assign l2_valid_in  = frag_valid_i & setup_valid;
   assign frag_ready_o = l2_ready & setup_valid;
   assign setup_pop    = l2_issue & last_i;
   assign frag_user    = {texel_i_i, texel_j_i, x_i, y_i};
 
-  bm_credit_stage #(
-    .Width  (L2Width),
-    .Latency(L2Latency),
-    .Ii     (L2Ii),
-    .Depth  (L2Depth)
+  bm_padded_stage #(
+    .Width      (L2Width),
+    .Latency    (L2Latency),
+    .UnitLatency(L2UnitLatency),
+    .Ii         (L2Ii),
+    .Depth      (L2Depth)
   ) u_l2_stage (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
     .valid_i     (l2_valid_in),
     .ready_o     (l2_ready),
     .issue_o     (l2_issue),
-    .done_valid_i(l2_done_valid),
-    .done_data_i (l2_done_data),
+    .unit_valid_i(renorm_valid),
+    .unit_data_i (l2_unit_data),
     .valid_o     (l2_valid),
     .ready_i     (l2_pop),
     .data_o      (l2_data)
@@ -259,8 +252,8 @@ module bm_pipe #(
     .rst_ni     (rst_ni),
     .valid_i    (l2_issue),
     .ready_o    (unused_interp_ready),
-    .light_i    (setup_data[SetupWidth-1:SetupWidth/2]),
-    .half_i     (setup_data[SetupWidth/2-1:0]),
+    .light_i    (setup_light),
+    .half_i     (setup_half),
     .w1_i       (w1_i),
     .w2_i       (w2_i),
     .user_i     (frag_user),
@@ -306,24 +299,15 @@ module bm_pipe #(
     );
   end
 
-  bm_delay_line #(
-    .Width  (L2Width),
-    .Latency(L2Pad)
-  ) u_l2_pad (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .valid_i(renorm_valid),
-    .data_i ({renorm_light, renorm_half, renorm_l2_saturated, renorm_saturated, renorm_user}),
-    .valid_o(l2_done_valid),
-    .data_o (l2_done_data)
-  );
+  assign l2_unit_data = {renorm_light, renorm_half, renorm_l2_saturated, renorm_saturated,
+                         renorm_user};
 
   // ================================================================ A1
   logic [VecWidth-1:0]  a1_in_light, a1_in_half;
   logic [1:0]           a1_in_flags;
   logic [TexelWidth+PixelWidth-1:0] a1_in_user, a1_light_user;
-  logic                 a1_ready, a1_issue, a1_done_valid;
-  logic [A1Width-1:0]   a1_done_data;
+  logic                 a1_ready, a1_issue;
+  logic [A1Width-1:0]   a1_unit_data;
   logic                 a1_valid, a1_pop;
   logic [A1Width-1:0]   a1_data;
   logic                 a1_light_valid, a1_half_valid;
@@ -335,19 +319,20 @@ module bm_pipe #(
   assign {a1_in_light, a1_in_half, a1_in_flags, a1_in_user} = l2_data;
   assign l2_pop = l2_valid & a1_ready;
 
-  bm_credit_stage #(
-    .Width  (A1Width),
-    .Latency(A1Latency),
-    .Ii     (A1Ii),
-    .Depth  (A1Depth)
+  bm_padded_stage #(
+    .Width      (A1Width),
+    .Latency    (A1Latency),
+    .UnitLatency(A1UnitLatency),
+    .Ii         (A1Ii),
+    .Depth      (A1Depth)
   ) u_a1_stage (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
     .valid_i     (l2_valid),
     .ready_o     (a1_ready),
     .issue_o     (a1_issue),
-    .done_valid_i(a1_done_valid),
-    .done_data_i (a1_done_data),
+    .unit_valid_i(a1_light_valid),
+    .unit_data_i (a1_unit_data),
     .valid_o     (a1_valid),
     .ready_i     (a1_pop),
     .data_o      (a1_data)
@@ -406,18 +391,8 @@ module bm_pipe #(
   );
   assign a1_half_valid = unused_a1_half_valid;
 
-  bm_delay_line #(
-    .Width  (A1Width),
-    .Latency(A1Pad)
-  ) u_a1_pad (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .valid_i(a1_light_valid),
-    .data_i ({a1_light_theta, a1_light_phi, a1_half_theta, a1_half_phi, a1_light_flags,
-              a1_light_user}),
-    .valid_o(a1_done_valid),
-    .data_o (a1_done_data)
-  );
+  assign a1_unit_data = {a1_light_theta, a1_light_phi, a1_half_theta, a1_half_phi,
+                         a1_light_flags, a1_light_user};
 
   // ================================================================ A2
   logic [AnglesWidth-1:0] a2_in_angles;
@@ -466,8 +441,8 @@ module bm_pipe #(
   logic [AngleBits-1:0]  a3_light_theta, a3_light_phi, a3_half_theta, a3_half_phi;
   logic [1:0]            a3_in_flags, a3_unit_flags;
   logic [PixelWidth-1:0] a3_in_pixel, a3_unit_pixel;
-  logic                  a3_ready, a3_issue, a3_done_valid;
-  logic [A3Width-1:0]    a3_done_data;
+  logic                  a3_ready, a3_issue;
+  logic [A3Width-1:0]    a3_unit_data, a3_data;
   logic                  a3_unit_valid, a3_dot_saturated, a3_clipped;
   logic [OutputBits-1:0] a3_code;
   logic                  unused_a3_ready;
@@ -478,22 +453,23 @@ module bm_pipe #(
       a2_user;
   assign a2_pop = a2_valid & a3_ready;
 
-  bm_credit_stage #(
-    .Width  (A3Width),
-    .Latency(A3Latency),
-    .Ii     (A3Ii),
-    .Depth  (A3Depth)
+  bm_padded_stage #(
+    .Width      (A3Width),
+    .Latency    (A3Latency),
+    .UnitLatency(A3UnitLatency),
+    .Ii         (A3Ii),
+    .Depth      (A3Depth)
   ) u_a3_stage (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
     .valid_i     (a2_valid),
     .ready_o     (a3_ready),
     .issue_o     (a3_issue),
-    .done_valid_i(a3_done_valid),
-    .done_data_i (a3_done_data),
+    .unit_valid_i(a3_unit_valid),
+    .unit_data_i (a3_unit_data),
     .valid_o     (out_valid_o),
     .ready_i     (out_ready_i),
-    .data_o      ({code_o, flags_o, x_o, y_o})
+    .data_o      (a3_data)
   );
 
   bm_a3_shade #(
@@ -536,28 +512,10 @@ module bm_pipe #(
     .user_o         ({a3_unit_flags, a3_unit_pixel})
   );
 
-  bm_delay_line #(
-    .Width  (A3Width),
-    .Latency(A3Pad)
-  ) u_a3_pad (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .valid_i(a3_unit_valid),
-    .data_i ({a3_code, a3_unit_flags, a3_dot_saturated, a3_clipped, a3_unit_pixel}),
-    .valid_o(a3_done_valid),
-    .data_o (a3_done_data)
-  );
+  assign a3_unit_data = {a3_code, a3_unit_flags, a3_dot_saturated, a3_clipped, a3_unit_pixel};
+  assign {code_o, flags_o, x_o, y_o} = a3_data;
 
 `ifndef SYNTHESIS
-  initial begin
-    if (L1Latency < L1UnitLatency || L2Latency < L2UnitLatency ||
-        A1Latency < A1UnitLatency || A3Latency < A3UnitLatency) begin
-      $fatal(1, "bm_pipe: a configured stage latency (L1 %0d, L2 %0d, A1 %0d, A3 %0d) is below ",
-             L1Latency, L2Latency, A1Latency, A3Latency,
-             "its unit's (%0d, %0d, %0d, %0d)", L1UnitLatency, L2UnitLatency, A1UnitLatency,
-             A3UnitLatency);
-    end
-  end
   // The two A1 units run in lockstep.
   assert property (@(posedge clk_i) disable iff (!rst_ni) a1_light_valid == a1_half_valid)
     else $error("bm_pipe: the A1 units of l' and h' fell out of step");
