@@ -8,7 +8,7 @@
 // port that is W bits wide in bm_pipe is [p W +: W]. The parameters are
 // bm_pipe's, passed through.
 module bm_top #(
-  parameter int unsigned Pipes            = 1,
+  parameter int unsigned Pipes            = bm_pkg::DefaultPipes,
   // host
   parameter int unsigned FrameBits        = bm_pkg::DefaultFrameBits,
   parameter int unsigned VectorBits       = bm_pkg::DefaultVectorBits,

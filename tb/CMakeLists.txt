@@ -1,10 +1,7 @@
-# The RTL harness: the table writer for the $readmemh files, header-only
-# drivers for Verilated units (bm_tb), and bm_rtl_models(), which verilates
-# every RTL unit for one parameter set.
+# The RTL harness: header-only drivers for Verilated units (bm_tb), and
+# bm_rtl_models(), which verilates every RTL unit for one parameter set with
+# the files of the one generator (cmake/bm_rtl_build.cmake).
 find_package(verilator REQUIRED)
-
-add_executable(bm_rtl_tables src/rtl_tables_main.cpp)
-target_link_libraries(bm_rtl_tables PRIVATE bm_model bm_warnings)
 
 add_library(bm_tb INTERFACE)
 target_include_directories(bm_tb INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

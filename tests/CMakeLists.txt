@@ -15,6 +15,8 @@ endfunction()
 
 bm_layer_tests(golden golden bm_golden)
 bm_layer_tests(model model bm_model)
+# rtl_build_test compares the committed rtl/bm_pkg.sv with its generator.
+target_compile_definitions(bm_model_tests PRIVATE BM_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
 # Checks of the datapath against SystemC's own types (sc_fixed as an oracle).
 bm_layer_tests(model_oracle model bm_model PkgConfig::SYSTEMC)
 bm_layer_tests(tlm tlm bm_tlm)
@@ -26,16 +28,20 @@ if(BM_BUILD_RTL)
   # The whole pipeline against the datapath and the TLM model (label rtl).
   add_executable(bm_regress_tests regress/pipeline_regression_test.cpp)
   target_link_libraries(bm_regress_tests PRIVATE bm_regress GTest::gtest_main bm_warnings)
-  target_compile_definitions(bm_regress_tests PRIVATE
-    BM_RTL_DEFAULT_PARAMS_FILE="${PROJECT_SOURCE_DIR}/tb/configs/defaults.json")
   gtest_discover_tests(bm_regress_tests TEST_PREFIX regress. PROPERTIES LABELS rtl
                        DISCOVERY_TIMEOUT 60)
 endif()
 
 # End-to-end tests of the bumpsim executable: exit codes, one-line errors, no
-# partial output files.
+# partial output files; with the RTL, `bumpsim regress` (bumpsim-regress) too.
+if(BM_BUILD_RTL)
+  set(bm_expect_regress 1)
+else()
+  set(bm_expect_regress 0)
+endif()
 add_test(NAME cli.end_to_end
          COMMAND ${CMAKE_COMMAND} -E env BUMPSIM=$<TARGET_FILE:bumpsim>
+                 BM_EXPECT_REGRESS=${bm_expect_regress}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
 set_tests_properties(cli.end_to_end PROPERTIES LABELS cli)
 

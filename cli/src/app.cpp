@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 
 #include "bm/cli/angular_map_command.hpp"
@@ -11,9 +12,6 @@
 #include "bm/cli/precision_command.hpp"
 #include "bm/cli/render_command.hpp"
 #include "bm/cli/simulate_command.hpp"
-#ifdef BM_HAVE_RTL
-#include "bm/cli/regress_command.hpp"
-#endif
 #include "bm/cli/tables_command.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/model/params.hpp"
@@ -36,7 +34,8 @@ std::string one_line(std::string s) {
 
 }  // namespace
 
-int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
+        const LinkedCommand& regress) {
   CLI::App app{"bumpsim: a cycle-accurate model of a bump-mapping pixel pipeline"};
   app.name("bumpsim");
   app.require_subcommand(1);
@@ -54,10 +53,25 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* angular_map_cmd = add_angular_map_command(app, angular_map);
   SimulateOptions simulate;
   CLI::App* simulate_cmd = add_simulate_command(app, simulate);
-#ifdef BM_HAVE_RTL
-  RegressOptions regress;
-  CLI::App* regress_cmd = add_regress_command(app, regress);
-#endif
+  CLI::App* regress_cmd = nullptr;
+  CommandRunner run_regress;
+  if (regress) {
+    run_regress = regress(app, regress_cmd);
+  } else {
+    // bumpsim's main() hands `bumpsim regress ...` to bumpsim-regress; this
+    // entry lists the command in the help and answers when that program is
+    // missing.
+    regress_cmd = app.add_subcommand(
+        "regress",
+        "Run frames through the Verilated RTL against the datapath and the TLM model "
+        "(bumpsim-regress, built with the RTL)");
+    regress_cmd->allow_extras();
+    run_regress = [](std::ostream&, std::ostream&) -> bool {
+      throw std::runtime_error(
+          "regress runs the Verilated RTL, which lives in bumpsim-regress beside bumpsim; "
+          "build it with scripts/build --target bumpsim-regress");
+    };
+  }
 
   try {
     app.parse(argc, argv);
@@ -80,9 +94,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (*angular_map_cmd) run_angular_map(angular_map, out);
     if (*precision_cmd) run_precision(precision, out, err);
     if (*simulate_cmd) run_simulate(simulate, out, err);
-#ifdef BM_HAVE_RTL
-    if (*regress_cmd && !run_regress(regress, out, err)) return kExitFailure;
-#endif
+    if (*regress_cmd && !run_regress(out, err)) return kExitFailure;
   } catch (const model::ParamError& e) {
     err << "bumpsim: error: " << one_line(e.what()) << "\n";
     return kExitUsage;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "bm/cli/image_io.hpp"
@@ -38,6 +39,31 @@ void write_text_atomically(const std::string& path, const std::string& text) {
     f.close();
     if (!f) throw std::runtime_error("'" + path + "': cannot write");
   });
+}
+
+std::vector<std::string> write_file_set(const std::string& dir,
+                                        const std::vector<model::GeneratedFile>& files,
+                                        bool skip_unchanged) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("'" + dir + "': cannot create: " + ec.message());
+  std::vector<std::string> written;
+  try {
+    for (const model::GeneratedFile& f : files) {
+      const std::string path = (std::filesystem::path(dir) / f.name).string();
+      if (skip_unchanged) {
+        std::ifstream in(path, std::ios::binary);
+        const std::string old{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        if (in.is_open() && old == f.content) continue;
+      }
+      write_text_atomically(path, f.content);
+      written.push_back(path);
+    }
+  } catch (...) {
+    for (const std::string& path : written) std::remove(path.c_str());
+    throw;
+  }
+  return written;
 }
 
 void require_writable_directory(const std::string& option, const std::string& path) {

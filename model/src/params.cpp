@@ -94,6 +94,10 @@ void validate_microarchitecture(const MicroArchParams& m, const Params& p) {
   validate_stage(m.a1, "a1");
   validate_stage(m.a3, "a3");
   require_range(m.a2_fifo_depth, 1, 4096, k + "a2_fifo_depth");
+  require_range(m.state_buffers, 1, 2, k + "state_buffers");
+  require_range(m.table_write_rate, 1, 8, k + "table_write_rate");
+  require(m.table_write_rate * p.angular_unit.spec_entry_bits <= 64, k + "table_write_rate",
+          "times angular_unit.spec_entry_bits must not exceed the port's 64 data bits");
   require_range(m.memory_latency, 1, 100000, k + "memory_latency");
   require_range(m.memory_bytes_per_cycle, 1, 4096, k + "memory_bytes_per_cycle");
   require_range(m.cache_bytes, 0, 1 << 24, k + "cache_bytes");
@@ -145,7 +149,9 @@ std::vector<TableSize> table_sizes(const Params& p) {
   // A3 looks up cos(phi_n - phi), cos(theta_n - theta), cos(theta_n + theta)
   // for l and for h in the same clock: six copies.
   t.push_back({"cosine (quarter wave)", 6, std::int64_t{1} << a.cos_addr_bits, a.cos_entry_bits});
-  t.push_back({"specular power", 1, (std::int64_t{1} << a.spec_addr_bits) + 1, a.spec_entry_bits});
+  // One writable power table per state buffer.
+  t.push_back({"specular power", p.microarchitecture.state_buffers,
+               (std::int64_t{1} << a.spec_addr_bits) + 1, a.spec_entry_bits});
   // Two CORDICs (phi, then theta) for each of l and h.
   t.push_back({"CORDIC arctangent", 4, a.cordic_iterations, a.angle_bits + a.cordic_guard_bits});
   if (l.renormalize != Renormalize::kOff) {

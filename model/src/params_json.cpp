@@ -9,9 +9,11 @@ namespace {
 using nlohmann::json;
 
 // Every field once, with its section and key: both directions of the JSON
-// mapping, and the unknown-key check, come from this list.
+// mapping, the unknown-key check and the hardware comparison come from these
+// lists. The hardware is what a verilated build fixes; the environment (the
+// rest of the microarchitecture section) may change from run to run.
 template <typename P, typename F>
-void visit_fields(P& p, F&& f) {
+void visit_hardware_fields(P& p, F&& f) {
   f("host", "frame_bits", p.host.frame_bits);
   f("host", "vector_bits", p.host.vector_bits);
   f("host", "bary_frac_bits", p.host.bary_frac_bits);
@@ -41,10 +43,7 @@ void visit_fields(P& p, F&& f) {
   f("angular_unit", "output_bits", p.angular_unit.output_bits);
   f("angular_unit", "output_rounding", p.angular_unit.output_rounding);
   auto& m = p.microarchitecture;
-  f("microarchitecture", "clock_mhz", m.clock_mhz);
   f("microarchitecture", "pipes", m.pipes);
-  f("microarchitecture", "source_interval", m.source_interval);
-  f("microarchitecture", "source_bubble_probability", m.source_bubble_probability);
   f("microarchitecture", "l1_latency", m.l1.latency);
   f("microarchitecture", "l1_ii", m.l1.ii);
   f("microarchitecture", "l1_fifo_depth", m.l1.fifo_depth);
@@ -55,17 +54,33 @@ void visit_fields(P& p, F&& f) {
   f("microarchitecture", "a1_ii", m.a1.ii);
   f("microarchitecture", "a1_fifo_depth", m.a1.fifo_depth);
   f("microarchitecture", "a2_fifo_depth", m.a2_fifo_depth);
+  f("microarchitecture", "a3_latency", m.a3.latency);
+  f("microarchitecture", "a3_ii", m.a3.ii);
+  f("microarchitecture", "a3_fifo_depth", m.a3.fifo_depth);
+  f("microarchitecture", "state_buffers", m.state_buffers);
+  f("microarchitecture", "table_write_rate", m.table_write_rate);
+}
+
+template <typename P, typename F>
+void visit_environment_fields(P& p, F&& f) {
+  auto& m = p.microarchitecture;
+  f("microarchitecture", "clock_mhz", m.clock_mhz);
+  f("microarchitecture", "source_interval", m.source_interval);
+  f("microarchitecture", "source_bubble_probability", m.source_bubble_probability);
   f("microarchitecture", "memory_latency", m.memory_latency);
   f("microarchitecture", "memory_bytes_per_cycle", m.memory_bytes_per_cycle);
   f("microarchitecture", "cache_bytes", m.cache_bytes);
   f("microarchitecture", "cache_line_bytes", m.cache_line_bytes);
   f("microarchitecture", "cache_ways", m.cache_ways);
   f("microarchitecture", "cache_hit_latency", m.cache_hit_latency);
-  f("microarchitecture", "a3_latency", m.a3.latency);
-  f("microarchitecture", "a3_ii", m.a3.ii);
-  f("microarchitecture", "a3_fifo_depth", m.a3.fifo_depth);
   f("microarchitecture", "sink_ready_probability", m.sink_ready_probability);
   f("microarchitecture", "seed", m.seed);
+}
+
+template <typename P, typename F>
+void visit_fields(P& p, F&& f) {
+  visit_hardware_fields(p, f);
+  visit_environment_fields(p, f);
 }
 
 json value_json(int v) { return v; }
@@ -145,6 +160,24 @@ Params params_from_json(const json& j) {
     }
   });
   validate(p);
+  return p;
+}
+
+json hardware_json(const Params& p) {
+  json j = json::object();
+  visit_hardware_fields(p, [&](const char* section, const char* key, const auto& value) {
+    j[section][key] = value_json(value);
+  });
+  return j;
+}
+
+bool same_hardware(const Params& a, const Params& b) {
+  return hardware_json(a) == hardware_json(b);
+}
+
+Params with_environment(const Params& hardware, const EnvironmentParams& environment) {
+  Params p = hardware;
+  p.environment() = environment;
   return p;
 }
 

@@ -10,25 +10,6 @@ namespace bm::tb {
 
 namespace {
 
-// Settings that live in the harness (memory model, patterns), not in the RTL.
-model::Params harness_settings_from(const model::Params& hardware, const model::Params& run) {
-  model::Params p = hardware;
-  const model::MicroArchParams& r = run.microarchitecture;
-  model::MicroArchParams& m = p.microarchitecture;
-  m.clock_mhz = r.clock_mhz;
-  m.source_interval = r.source_interval;
-  m.source_bubble_probability = r.source_bubble_probability;
-  m.memory_latency = r.memory_latency;
-  m.memory_bytes_per_cycle = r.memory_bytes_per_cycle;
-  m.cache_bytes = r.cache_bytes;
-  m.cache_line_bytes = r.cache_line_bytes;
-  m.cache_ways = r.cache_ways;
-  m.cache_hit_latency = r.cache_hit_latency;
-  m.sink_ready_probability = r.sink_ready_probability;
-  m.seed = r.seed;
-  return p;
-}
-
 // Runs one seed; `observed` collects every output in order, for the
 // comparison between seeds.
 template <class Model>
@@ -63,10 +44,6 @@ SeedRunner runner_of(const std::string& name) {
 
 }  // namespace
 
-bool same_hardware(const model::Params& a, const model::Params& b) {
-  return model::to_json(a) == model::to_json(harness_settings_from(b, a));
-}
-
 const std::vector<RtlBuild>& rtl_builds() {
   static const std::vector<RtlBuild> builds = [] {
     std::vector<RtlBuild> v;
@@ -86,7 +63,7 @@ const RtlBuild* find_rtl_build(const model::Params& p, std::string& why, bool co
     return nullptr;
   }
   for (const RtlBuild& b : rtl_builds()) {
-    if (b.coverage == coverage && same_hardware(b.params, p)) return &b;
+    if (b.coverage == coverage && model::same_hardware(b.params, p)) return &b;
   }
   if (coverage) {
     why =
@@ -113,7 +90,7 @@ bool RegressionResult::clean() const {
 
 RegressionResult run_regression(const RtlBuild& build, const model::HostStream& host,
                                 const model::Params& p, const RegressionOptions& o) {
-  if (!same_hardware(build.params, p)) {
+  if (!model::same_hardware(build.params, p)) {
     throw std::invalid_argument("the parameter set is not the hardware of RTL build " + build.name);
   }
   if (host.tables.spec != model::make_tables(p, build.shininess).spec) {

@@ -225,8 +225,8 @@ cmp -s "$out/s.pfm" "$out/r.pfm" || fail "simulate --image .pfm differs from ren
 expect_ok "simulate help" simulate --help
 grep -q -- "--trace-window" "$work/stdout" || fail "simulate --help does not list --trace-window"
 
-# --- bumpsim regress (builds with the RTL only) --------------------------------
-if "$BUMPSIM" regress --help >/dev/null 2>&1; then
+# --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
+if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
   echo '{"angular_unit": {"output_bits": 7}}' >"$in/regress_unbuilt.json"
   echo '{"light_unit": {"domain": "angle"}}' >"$in/regress_angle.json"
   expect_error "regress unbuilt hardware" 2 "no RTL build has this parameter set's hardware" -- \
@@ -246,7 +246,8 @@ if "$BUMPSIM" regress --help >/dev/null 2>&1; then
     grep -q '"clean": true' "$out/regress.json" || fail "regress --report does not say clean"
   fi
 else
-  echo "end_to_end: this bumpsim has no RTL (regress), so its checks do not run"
+  echo "end_to_end: this build has no RTL (BM_BUILD_RTL off), so the regress checks do not run"
+  expect_error "regress without the RTL" 1 "bumpsim-regress" -- regress --scene corners
 fi
 
 echo "end_to_end: $checks checks, $failures failures"

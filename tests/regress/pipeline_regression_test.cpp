@@ -6,12 +6,15 @@
 // cycle. `bumpsim regress` and scripts/regress run the same at full size.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "bm/model/params_json.hpp"
 #include "bm/model/precision.hpp"
+#include "bm/model/tables.hpp"
 #include "bm/tb/regression.hpp"
 #include "bm/tb/synthetic_frames.hpp"
 #include "bm_rtl_pipelines.hpp"
@@ -179,14 +182,148 @@ TEST(PipelineHarnessTrace, WritesAnFstOfTheWindow) {
   EXPECT_GT(std::filesystem::file_size(path), 100u);
 }
 
-// tb/configs/defaults.json, which the RTL build lays the sets over, is the
-// parameter set's defaults.
-TEST(PipelineBuilds, DefaultsFileIsTheParameterSetsDefaults) {
-  std::ifstream in(BM_RTL_DEFAULT_PARAMS_FILE);
-  ASSERT_TRUE(in) << BM_RTL_DEFAULT_PARAMS_FILE;
-  const nlohmann::json j = nlohmann::json::parse(in);
-  EXPECT_EQ(model::to_json(model::params_from_json(j)), model::to_json(model::Params{}));
-  EXPECT_EQ(j, model::to_json(model::Params{}));
+// What Verilator was given for each build: the generated bm_top.f holds
+// exactly these -G values, written out by hand from tb/configs/*.json (codes:
+// truncate 0, round_half_up 1, convergent 2; renormalize off 0, table 1,
+// newton 2; texel bytes: T + P bits rounded up to 1, 2, 4 or 8), and the table
+// images are make_tables' entries.
+std::map<std::string, std::string> parameters_in(const std::string& file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in) << file;
+  std::map<std::string, std::string> values;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("//", 0) == 0) continue;
+    EXPECT_EQ(line.rfind("-G", 0), 0u) << line;
+    const std::size_t eq = line.find('=');
+    values[line.substr(2, eq - 2)] = line.substr(eq + 1);
+  }
+  return values;
+}
+
+std::vector<std::int64_t> entries_in(const std::string& file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in) << file;
+  std::vector<std::int64_t> entries;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("//", 0) != 0) entries.push_back(std::stoll(line, nullptr, 16));
+  }
+  return entries;
+}
+
+TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
+  using Values = std::map<std::string, std::string>;
+  const Values narrow{{"Pipes", "2"},
+                      {"FrameBits", "14"},
+                      {"VectorBits", "13"},
+                      {"BaryFracBits", "12"},
+                      {"CoefFracBits", "8"},
+                      {"TexelThetaBits", "8"},
+                      {"TexelPhiBits", "10"},
+                      {"TexelBytes", "4"},
+                      {"VertexBits", "15"},
+                      {"VertexRounding", "1"},
+                      {"InterpBits", "18"},
+                      {"InterpRounding", "0"},
+                      {"Renormalize", "1"},
+                      {"RenormAddrBits", "6"},
+                      {"RenormEntryBits", "12"},
+                      {"RenormRounding", "1"},
+                      {"AngleBits", "10"},
+                      {"CordicIterations", "10"},
+                      {"CordicFracBits", "14"},
+                      {"CordicGuardBits", "3"},
+                      {"CordicRounding", "2"},
+                      {"CosAddrBits", "8"},
+                      {"CosEntryBits", "10"},
+                      {"ShadeFracBits", "10"},
+                      {"ShadeRounding", "0"},
+                      {"SpecAddrBits", "6"},
+                      {"SpecEntryBits", "10"},
+                      {"OutputBits", "6"},
+                      {"OutputRounding", "2"},
+                      {"L1Latency", "4"},
+                      {"L1Ii", "2"},
+                      {"L1Depth", "32"},
+                      {"L2Latency", "7"},
+                      {"L2Ii", "1"},
+                      {"L2Depth", "8"},
+                      {"A1Latency", "23"},
+                      {"A1Ii", "1"},
+                      {"A1Depth", "16"},
+                      {"A2Depth", "16"},
+                      {"A3Latency", "6"},
+                      {"A3Ii", "1"},
+                      {"A3Depth", "7"}};
+  const Values wide{{"Pipes", "1"},
+                    {"FrameBits", "24"},
+                    {"VectorBits", "24"},
+                    {"BaryFracBits", "24"},
+                    {"CoefFracBits", "16"},
+                    {"TexelThetaBits", "12"},
+                    {"TexelPhiBits", "12"},
+                    {"TexelBytes", "4"},
+                    {"VertexBits", "24"},
+                    {"VertexRounding", "0"},
+                    {"InterpBits", "14"},
+                    {"InterpRounding", "1"},
+                    {"Renormalize", "2"},
+                    {"RenormAddrBits", "10"},
+                    {"RenormEntryBits", "8"},
+                    {"RenormRounding", "0"},
+                    {"AngleBits", "14"},
+                    {"CordicIterations", "16"},
+                    {"CordicFracBits", "20"},
+                    {"CordicGuardBits", "0"},
+                    {"CordicRounding", "0"},
+                    {"CosAddrBits", "12"},
+                    {"CosEntryBits", "6"},
+                    {"ShadeFracBits", "14"},
+                    {"ShadeRounding", "2"},
+                    {"SpecAddrBits", "14"},
+                    {"SpecEntryBits", "16"},
+                    {"OutputBits", "12"},
+                    {"OutputRounding", "0"},
+                    {"L1Latency", "2"},
+                    {"L1Ii", "1"},
+                    {"L1Depth", "8"},
+                    {"L2Latency", "10"},
+                    {"L2Ii", "1"},
+                    {"L2Depth", "11"},
+                    {"A1Latency", "35"},
+                    {"A1Ii", "1"},
+                    {"A1Depth", "36"},
+                    {"A2Depth", "32"},
+                    {"A3Latency", "5"},
+                    {"A3Ii", "1"},
+                    {"A3Depth", "6"}};
+  // The default build passes only the tables: the RTL's defaults are bm_pkg's.
+  const std::map<std::string, Values> expected{{"default", {}}, {"narrow", narrow}, {"wide", wide}};
+  int checked = 0;
+  for (const RtlBuild& b : rtl_builds()) {
+    if (b.coverage) continue;
+    SCOPED_TRACE(b.name);
+    ASSERT_EQ(expected.count(b.name), 1u) << "no expected values for build " << b.name;
+    Values want = expected.at(b.name);
+    for (const char* table : {"Atan", "Gain", "Cos", "Spec", "Rsqrt"}) {
+      std::string file = table;
+      for (char& c : file) c = static_cast<char>(std::tolower(c));
+      want[std::string(table) + "File"] = "\\\"" + b.table_dir + "/bm_" + file + ".memh\\\"";
+    }
+    EXPECT_EQ(parameters_in(b.table_dir + "/bm_top.f"), want);
+
+    model::Params with_rsqrt = b.params;
+    with_rsqrt.light_unit.renormalize = model::Renormalize::kTable;
+    const model::Tables t = model::make_tables(with_rsqrt, b.shininess);
+    EXPECT_EQ(entries_in(b.table_dir + "/bm_cos.memh"), t.cos);
+    EXPECT_EQ(entries_in(b.table_dir + "/bm_spec.memh"), t.spec);
+    EXPECT_EQ(entries_in(b.table_dir + "/bm_atan.memh"), t.atan);
+    EXPECT_EQ(entries_in(b.table_dir + "/bm_gain.memh"), std::vector<std::int64_t>{t.cordic_gain});
+    EXPECT_EQ(entries_in(b.table_dir + "/bm_rsqrt.memh"), t.rsqrt);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
 }
 
 // A run's harness-side settings may differ from the build's; its hardware

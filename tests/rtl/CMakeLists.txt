@@ -1,7 +1,7 @@
 # Bit-exact regression of the RTL units against the C++ datapath (bm_model),
 # one test executable per parameter set, because the widths are fixed when
 # the RTL is verilated. Each set is one JSON file that drives the -G values,
-# the tables (bm_rtl_tables) and the C++ reference alike:
+# the tables (bm_rtl_build) and the C++ reference alike:
 #   default  {}: the RTL's own defaults (bm_pkg) against params.hpp's
 #   alt      angle_bits 10, cos_addr_bits 8, cordic_iterations 10 and every
 #            other width changed; the other rounding modes; alignment rounds
@@ -53,8 +53,10 @@ set_tests_properties(rtl.lint PROPERTIES LABELS rtl)
 
 # Yosys synthesis (no latches, `check` clean; prints cells, flip-flops and the
 # longest path) with the default set's tables, under its own label (ctest -L
-# synth): every unit (about two minutes), and the whole pipe (bm_top, about
-# five), as two tests so that ctest -j runs them side by side.
+# synth): every unit (about two minutes). The whole pipe (bm_pipe, bm_top) is
+# checked coarsely (scripts/synth --quick: elaborated, proc, flattened, the
+# same latch and `check` assertions, in seconds); its full synthesis takes
+# about ten minutes and belongs to scripts/synth.
 set(BM_SYNTH_UNITS bm_cordic_vectoring bm_a1_to_angles bm_cos_lookup bm_a3_shade bm_fifo
     bm_credits bm_stage_output bm_credit_stage bm_delay_stage bm_l1_rotate bm_l2_interpolate
     bm_pipe_reg bm_padded_stage
@@ -63,6 +65,6 @@ add_test(NAME synth.units
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR}
                  ${BM_SYNTH_UNITS})
 add_test(NAME synth.top
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR}
-                 bm_top)
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --quick
+                 --tables ${bm_rtl_default_models_TABLE_DIR} bm_pipe bm_top)
 set_tests_properties(synth.units synth.top PROPERTIES LABELS synth)

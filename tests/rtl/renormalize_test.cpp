@@ -3,7 +3,7 @@
 // for zero vectors, every normalization shift, full scale, rounding ties of
 // the final narrowing, random vectors, and random stalls. The test sets leave
 // light_unit.renormalize off, so the reference runs each set with it switched
-// to table or newton, as the table file was built (bm_rtl_tables).
+// to table or newton, as the table file was built (bm_rtl_build).
 #include <gtest/gtest.h>
 
 #include <algorithm>

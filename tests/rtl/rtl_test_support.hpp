@@ -1,7 +1,7 @@
 #pragma once
 // What every RTL test of one executable shares: the parameter set it was
 // built for (tests/rtl/CMakeLists.txt builds one executable per set; the same
-// JSON file gave the RTL its -G parameters and bm_rtl_tables its tables), the
+// JSON file gave the RTL its parameters and tables through bm_rtl_build), the
 // seed, and mismatch reporting that stays short when many items differ.
 #include <gtest/gtest.h>
 

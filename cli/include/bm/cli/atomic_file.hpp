@@ -4,6 +4,9 @@
 // every byte is written. A failed or interrupted write leaves no file behind.
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "bm/model/rtl_build.hpp"
 
 namespace bm::cli {
 
@@ -21,5 +24,14 @@ void require_writable_directory(const std::string& option, const std::string& pa
 
 // A whole text file, atomically; std::runtime_error "'<path>': cannot write".
 void write_text_atomically(const std::string& path, const std::string& text);
+
+// A set of text files in `dir` (created if missing), all or none: each is
+// written atomically, and if one fails the ones already written are removed
+// and the error propagates. With `skip_unchanged`, a file whose content is
+// already there is left untouched (its time stamp too). Returns the paths
+// written.
+std::vector<std::string> write_file_set(const std::string& dir,
+                                        const std::vector<model::GeneratedFile>& files,
+                                        bool skip_unchanged = false);
 
 }  // namespace bm::cli

@@ -69,20 +69,35 @@ struct StageTiming {
   int fifo_depth = 2;
 };
 
-struct MicroArchParams {
-  double clock_mhz = 400.0;
+// The pipe's structure, fixed when the RTL is verilated: the number of pipes
+// and every stage's timing.
+struct PipeParams {
   int pipes = 1;
-  // The rasterizer offers a pipe one fragment every source_interval cycles,
-  // plus seeded one-cycle bubbles with this probability.
-  int source_interval = 1;
-  double source_bubble_probability = 0.0;
   StageTiming l1{4, 2, 32};  // per triangle: six rotations on three rotators
   StageTiming l2{3, 1, 4};
   StageTiming a1{27, 1, 28};  // the RTL unit: 2 cordic_iterations + 3 cycles
   StageTiming a3{5, 1, 6};
-  // A2: request issue one per clock; the texture memory answers after
-  // memory_latency cycles, moving memory_bytes_per_cycle; responses in order.
+  // A2 issues one texel request per clock and holds the fragments waiting
+  // for their texels in a2_fifo_depth entries.
   int a2_fifo_depth = 24;
+  // The programmable state (pipe_state.hpp): 1 buffer (a draw's state
+  // waits for the pipe to drain the earlier draws) or 2 (written while the
+  // draw before runs); power-table entries per configuration write.
+  int state_buffers = 1;
+  int table_write_rate = 1;
+};
+
+// What surrounds the pipe and may change from run to run of one hardware
+// build: the clock the figures are quoted at, the rasterizer's rate, the
+// texture memory and its cache, and the sink.
+struct EnvironmentParams {
+  double clock_mhz = 400.0;
+  // The rasterizer offers a pipe one fragment every source_interval cycles,
+  // plus seeded one-cycle bubbles with this probability.
+  int source_interval = 1;
+  double source_bubble_probability = 0.0;
+  // The texture memory answers after memory_latency cycles, moving
+  // memory_bytes_per_cycle; responses in order.
   int memory_latency = 20;
   int memory_bytes_per_cycle = 4;
   // Texel cache after Kugler (1998): 0 bytes means no cache.
@@ -95,11 +110,21 @@ struct MicroArchParams {
   int seed = 1;
 };
 
+// The parameter file's "microarchitecture" section: both parts, so that a
+// stage's timing and the memory it waits for are set in one place.
+struct MicroArchParams : PipeParams, EnvironmentParams {};
+
 struct Params {
   HostParams host;
   LightUnitParams light_unit;
   AngularUnitParams angular_unit;
   MicroArchParams microarchitecture;
+
+  // The hardware is everything but the environment (host, light_unit,
+  // angular_unit and the pipe): what a verilated build fixes.
+  const PipeParams& pipe() const { return microarchitecture; }
+  const EnvironmentParams& environment() const { return microarchitecture; }
+  EnvironmentParams& environment() { return microarchitecture; }
 };
 
 // Bytes of one texel word in texture memory: the word's bytes rounded up to

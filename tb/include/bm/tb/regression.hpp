@@ -32,9 +32,6 @@ const std::vector<RtlBuild>& rtl_builds();
 // nullptr, and the reason in `why`, when there is none.
 const RtlBuild* find_rtl_build(const model::Params& p, std::string& why, bool coverage = false);
 
-// `p` with the build's hardware and its own harness-side settings.
-bool same_hardware(const model::Params& a, const model::Params& b);
-
 struct RegressionOptions {
   std::vector<std::uint32_t> x_seeds{1};
   Cycle reset_at = -1;      // reset mid-stream on this cycle, then the whole frame
