@@ -127,8 +127,10 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
       "every method and compares each with Blinn's.");
   add_bump_source_options(*cmd, o.bump);
   cmd->add_option("--scene", o.scene,
-                  "flat (one pixel per texel, frame = identity), plane, sphere or torus")
-      ->check(CLI::IsMember({"flat", "plane", "sphere", "torus"}))
+                  "flat (one pixel per texel, frame = identity), plane, sphere, torus, or banded "
+                  "(the torus as five draws with their own materials; --ambient, --specular and "
+                  "--shininess do not apply)")
+      ->check(CLI::IsMember({"flat", "plane", "sphere", "torus", "banded"}))
       ->capture_default_str();
   cmd->add_option("--method", o.method, "blinn, peercy, angular or all")
       ->check(CLI::IsMember({"blinn", "peercy", "angular", "all"}))

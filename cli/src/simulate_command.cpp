@@ -251,6 +251,12 @@ ordered_json report_json(const SimulationReport& r) {
     j["cache"] = nullptr;
   }
   j["datapath_counters"] = counters_json(s.counters);
+  // The state changes between draws (TIMING.md section 10), summed over pipes.
+  j["state_changes"] = {{"changes", s.state_port.changes},
+                        {"writes", s.state_port.writes},
+                        {"state_buffers", m.state_buffers},
+                        {"port_wait_cycles", s.state_port.wait_cycles},
+                        {"held_fragment_cycles", s.state_held_cycles}};
   if (r.comparison) {
     const ModeComparison& c = *r.comparison;
     j["mode_comparison"] = {{"exact_cycles", c.exact_cycles},
@@ -313,6 +319,13 @@ void print_report(std::ostream& out, const SimulationReport& r) {
         << fixed(100.0 * ratio(static_cast<double>(s.cache_hits), static_cast<double>(lookups)), 2)
         << "% (" << s.cache_hits << " hits, " << s.cache_misses << " misses)\n";
   }
+  if (s.state_port.changes > 0) {
+    out << "  state changes: " << s.state_port.changes << " over the pipes, " << s.state_port.writes
+        << " writes; the configuration port waited " << s.state_port.wait_cycles << " cycles for "
+        << (m.state_buffers == 1 ? "the pipe to drain" : "the other buffer")
+        << ", and draws' first fragments were held " << s.state_held_cycles
+        << " cycles (stall cause: state)\n";
+  }
   const model::DatapathCounters& c = s.counters;
   out << "  datapath saturations: L1 " << c.l1_saturated << ", L2 " << c.l2_saturated
       << ", renormalize " << c.renorm_saturated << ", A3 " << c.a3_saturated
@@ -344,8 +357,10 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
                   "backpressure. Default: the default parameters");
   add_bump_source_options(*cmd, o.render.bump);
   RenderOptions& r = o.render;
-  cmd->add_option("--scene", r.scene, "flat, plane, sphere or torus")
-      ->check(CLI::IsMember({"flat", "plane", "sphere", "torus"}))
+  cmd->add_option("--scene", r.scene,
+                  "flat, plane, sphere, torus, or banded (the torus as five draws with their own "
+                  "materials, and state changes between them)")
+      ->check(CLI::IsMember({"flat", "plane", "sphere", "torus", "banded"}))
       ->capture_default_str();
   auto* light = cmd->add_option("--light", r.light,
                                 "Direction towards a directional light, x,y,z (default upper "

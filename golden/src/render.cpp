@@ -33,22 +33,24 @@ class FragmentShader {
   // Returns the intensity and the length of the interpolated light vector.
   double shade_fragment(const std::array<const MeshVertex*, 3>& v,
                         const std::array<const VertexSetup*, 3>& setup, const Fragment& f,
-                        double& light_length) const {
+                        const Material& material, double& light_length) const {
     const auto& w = f.weights;
     const Vec2 uv = w[0] * v[0]->uv + w[1] * v[1]->uv + w[2] * v[2]->uv;
     int i = 0, j = 0;
     texel_of(uv, bump_.gradients.width, bump_.gradients.height, bump_.edge, i, j);
     light_length = 1.0;
-    if (s_.method == Method::kBlinn) return shade_blinn(v, w, uv, bump_.gradients.at(i, j));
+    if (s_.method == Method::kBlinn) {
+      return shade_blinn(v, w, uv, bump_.gradients.at(i, j), material);
+    }
 
     Vec3 l, h;
     tangent_light(setup, w, uv, l, h, light_length);
     if (s_.method == Method::kPeercy) {
       const Vec3 n = bump_.normals.at(i, j);
-      return shade(dot(n, l), dot(n, h), s_.material);
+      return shade(dot(n, l), dot(n, h), material);
     }
     const Angles& n = bump_.angles.at(i, j);
-    return shade(angular_cosine(n, to_angles(l)), angular_cosine(n, to_angles(h)), s_.material);
+    return shade(angular_cosine(n, to_angles(l)), angular_cosine(n, to_angles(h)), material);
   }
 
  private:
@@ -58,7 +60,7 @@ class FragmentShader {
   }
 
   double shade_blinn(const std::array<const MeshVertex*, 3>& v, const std::array<double, 3>& w,
-                     Vec2 uv, Gradient per_texel) const {
+                     Vec2 uv, Gradient per_texel, const Material& material) const {
     const SurfacePoint sp = evaluate(scene_.mesh.surface, uv.x, uv.y);
     const Gradient g =
         parameter_gradient(per_texel, bump_.gradients.width, bump_.gradients.height, texel_size_);
@@ -72,7 +74,7 @@ class FragmentShader {
     }
     const Vec3 l = light_direction(s_.light, sp.p);
     const Vec3 h = half_vector(l, direction_to_eye(scene_.camera, sp.p));
-    return shade(dot(n, l), dot(n, h), s_.material);
+    return shade(dot(n, l), dot(n, h), material);
   }
 
   void tangent_light(const std::array<const VertexSetup*, 3>& setup, const std::array<double, 3>& w,
@@ -144,6 +146,7 @@ void texel_of(Vec2 uv, int width, int height, Edge edge, int& i, int& j) {
 RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSettings& s) {
   if (s.width < 1 || s.height < 1) throw InputError("image size must be at least 1x1");
   validate(s.material);
+  for (const ScenePart& part : scene.parts) validate(part.material);
   const std::vector<VertexInput> inputs = vertex_inputs(scene, s.light, s.width, s.height);
   const std::vector<VertexSetup> setup = rotate_into_frames(inputs);
   const FragmentShader shader(scene, bump, s);
@@ -160,7 +163,8 @@ RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSet
                                                  &scene.mesh.vertices[tri[2]]};
         const std::array<const VertexSetup*, 3> vs{&setup[tri[0]], &setup[tri[1]], &setup[tri[2]]};
         double light_length = 1.0;
-        r.image.at(f.x, f.y) = shader.shade_fragment(v, vs, f, light_length);
+        r.image.at(f.x, f.y) =
+            shader.shade_fragment(v, vs, f, material_of(scene, t, s.material), light_length);
         r.covered.at(f.x, f.y) = 1;
         r.min_light_length = std::fmin(r.min_light_length, light_length);
         ++r.shaded;

@@ -1,9 +1,17 @@
 #include "bm/golden/scene.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 
 namespace bm::golden {
+
+namespace {
+constexpr int kTorusSegmentsU = 128;
+constexpr int kTorusSegmentsV = 64;
+}  // namespace
 
 Scene make_scene(SceneKind kind, int image_width, int image_height) {
   if (image_width < 1 || image_height < 1) throw InputError("image size must be at least 1x1");
@@ -37,19 +45,42 @@ Scene make_scene(SceneKind kind, int image_width, int image_height) {
       s.mesh = tessellate(sphere_surface(1.5), 96, 48);
       break;
     case SceneKind::kTorus:
-      s.mesh = tessellate(torus_surface(1.6, 0.7), 128, 64);
+    case SceneKind::kBanded:
+      s.mesh = tessellate(torus_surface(1.6, 0.7), kTorusSegmentsU, kTorusSegmentsV);
       c.eye = {0.0, -5.5, 4.5};
       c.fov_y_degrees = 40.0;
       break;
   }
+  if (kind == SceneKind::kBanded) {
+    // Triangles come row by row (v outer, two per quad), so a band of rows
+    // is a range of triangles.
+    const Material bands[] = {{0.05, 0.1, 1.0},
+                              {0.05, 0.2, 7.5},
+                              {0.05, 0.3, 32.0},
+                              {0.05, 0.4, 200.0},
+                              {0.05, 0.5, 1024.0}};
+    const int count = static_cast<int>(std::size(bands));
+    for (int b = 0; b < count; ++b) {
+      s.parts.push_back({b * kTorusSegmentsV / count * 2 * kTorusSegmentsU, bands[b]});
+    }
+  }
   return s;
 }
 
+const Material& material_of(const Scene& scene, int triangle, const Material& settings) {
+  if (scene.parts.empty()) return settings;
+  const auto after =
+      std::upper_bound(scene.parts.begin(), scene.parts.end(), triangle,
+                       [](int t, const ScenePart& part) { return t < part.first_triangle; });
+  return std::prev(after)->material;
+}
+
 namespace {
-constexpr NameTable<SceneKind, 4> kSceneNames{{{SceneKind::kFlat, "flat"},
+constexpr NameTable<SceneKind, 5> kSceneNames{{{SceneKind::kFlat, "flat"},
                                                {SceneKind::kPlane, "plane"},
                                                {SceneKind::kSphere, "sphere"},
-                                               {SceneKind::kTorus, "torus"}}};
+                                               {SceneKind::kTorus, "torus"},
+                                               {SceneKind::kBanded, "banded"}}};
 }  // namespace
 
 std::string to_string(SceneKind kind) { return name_of(kSceneNames, kind); }

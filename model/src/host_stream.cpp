@@ -1,5 +1,7 @@
 #include "bm/model/host_stream.hpp"
 
+#include <algorithm>
+
 #include "bm/golden/fragment_stream.hpp"
 
 namespace bm::model {
@@ -8,6 +10,35 @@ std::array<VertexWord, 3> triangle_words(const HostStream& h, int triangle) {
   const auto& v = h.triangles[static_cast<std::size_t>(triangle)].vertices;
   return {h.vertices[static_cast<std::size_t>(v[0])], h.vertices[static_cast<std::size_t>(v[1])],
           h.vertices[static_cast<std::size_t>(v[2])]};
+}
+
+PipeState initial_state(const HostStream& h) { return {h.coefficients, h.tables.spec}; }
+
+void add_state_change(HostStream& h, std::size_t first_fragment, const PipeState& state,
+                      const Params& p) {
+  if (!h.changes.empty() && first_fragment < h.changes.back().first_fragment) {
+    throw ParamError("state change at fragment " + std::to_string(first_fragment) +
+                     ": before the previous change, at fragment " +
+                     std::to_string(h.changes.back().first_fragment));
+  }
+  if (first_fragment > h.fragments.size()) {
+    throw ParamError("state change at fragment " + std::to_string(first_fragment) +
+                     ": the stream has " + std::to_string(h.fragments.size()) + " fragments");
+  }
+  if (first_fragment > 0 && first_fragment < h.fragments.size() &&
+      h.fragments[first_fragment].triangle == h.fragments[first_fragment - 1].triangle) {
+    throw ParamError("state change at fragment " + std::to_string(first_fragment) +
+                     ": in the middle of triangle " +
+                     std::to_string(h.fragments[first_fragment].triangle));
+  }
+  HostStateChange c;
+  c.first_fragment = first_fragment;
+  c.writes = state_writes(state, p);
+  const PipeState after = applied(initial_state(h), c.writes, p);
+  c.coefficients = after.coefficients;
+  c.tables = h.tables;
+  c.tables.spec = after.spec;
+  h.changes.push_back(std::move(c));
 }
 
 HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& texture,
@@ -19,8 +50,9 @@ HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& t
   h.height = s.height;
   h.edge = edge;
   h.texture = &texture;
-  h.coefficients = quantize_material(s.material, p);
-  h.tables = make_tables(p, s.material.shininess);
+  const golden::Material& first = golden::material_of(scene, 0, s.material);
+  h.coefficients = quantize_material(first, p);
+  h.tables = make_tables(p, first.shininess);
   const std::vector<golden::VertexInput> inputs =
       golden::vertex_inputs(scene, s.light, s.width, s.height);
   const auto& mesh = scene.mesh;
@@ -42,6 +74,18 @@ HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& t
         golden::texel_of(uv, texture.width, texture.height, edge, i, j);
         h.fragments.push_back({t, quantize_fragment(f.weights, i, j, p), f.x, f.y});
       });
+  // Each later part's state ahead of its first visible fragment (fragments
+  // come in triangle order).
+  for (std::size_t i = 1; i < scene.parts.size(); ++i) {
+    const golden::ScenePart& part = scene.parts[i];
+    golden::validate(part.material);
+    const auto at =
+        std::lower_bound(h.fragments.begin(), h.fragments.end(), part.first_triangle,
+                         [](const HostFragment& f, int triangle) { return f.triangle < triangle; });
+    const PipeState state{quantize_material(part.material, p),
+                          make_tables(p, part.material.shininess).spec};
+    add_state_change(h, static_cast<std::size_t>(at - h.fragments.begin()), state, p);
+  }
   return h;
 }
 

@@ -13,6 +13,15 @@ PipeStimulus pipe_stimulus(const model::HostStream& host, const model::Params& p
   }
   s.offers = tlm::offer_cycles(p.microarchitecture, pipe, s.fragments.size());
   s.last.assign(s.fragments.size(), false);
+  s.draw.assign(s.fragments.size(), 0);
+  std::size_t changes = 0;
+  for (std::size_t i = 0; i < s.fragments.size(); ++i) {
+    while (changes < host.changes.size() &&
+           host.changes[changes].first_fragment <= static_cast<std::size_t>(s.fragments[i])) {
+      ++changes;
+    }
+    s.draw[i] = changes;
+  }
   int previous = -1;
   for (std::size_t i = 0; i < s.fragments.size(); ++i) {
     const int t = host.fragments[static_cast<std::size_t>(s.fragments[i])].triangle;

@@ -7,8 +7,11 @@ ShadeUnitModule::ShadeUnitModule(sc_core::sc_module_name name, PipeContext& cont
                        &StageStamps::sink) {}
 
 void ShadeUnitModule::compute(FragmentToken& t) {
-  t.code = model::shade_fragment(t.angles, t.texel, context_.host->coefficients, *context_.params,
-                                 context_.host->tables, context_.counters);
+  // The state of the fragment's draw (the power table and material it reads
+  // in A3, TIMING.md section 10).
+  t.code = model::shade_fragment(t.angles, t.texel,
+                                 model::draw_coefficients(*context_.host, t.draw), *context_.params,
+                                 model::draw_tables(*context_.host, t.draw), context_.counters);
 }
 
 }  // namespace bm::tlm

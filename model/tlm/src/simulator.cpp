@@ -142,6 +142,11 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
       r.cache_misses += pipe->cache->misses();
     }
     add_counters(r.counters, pipe->context.counters);
+    const StatePortStats& sp = pipe->source->state_port();
+    r.state_port.changes += sp.changes;
+    r.state_port.writes += sp.writes;
+    r.state_port.wait_cycles += sp.wait_cycles;
+    r.state_held_cycles += pipe->source->state_held_cycles();
   }
   StageReport sink;
   sink.name = "sink";

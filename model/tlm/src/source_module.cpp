@@ -27,7 +27,8 @@ SourceModule::SourceModule(sc_core::sc_module_name name, PipeContext& context,
       context_(context),
       fragments_(std::move(fragments)),
       batch_size_(batch == 0 ? 1 : batch),
-      progress_(std::move(progress)) {
+      progress_(std::move(progress)),
+      state_port_(context.params->microarchitecture.state_buffers) {
   SC_HAS_PROCESS(SourceModule);
   SC_METHOD(run);
 }
@@ -51,6 +52,30 @@ void SourceModule::transport(std::vector<FragmentToken>& batch) {
   payload_.clear_extension(&extension_);
 }
 
+void SourceModule::flush() {
+  if (batch_.empty()) return;
+  transport(batch_);
+  for (const FragmentToken& t : batch_) state_port_.fragment(t.draw, t.stamps.l2, t.stamps.a3);
+  batch_.clear();
+}
+
+void SourceModule::state_changes_before(std::int64_t index) {
+  const auto& changes = context_.host->changes;
+  if (next_change_ == changes.size() ||
+      changes[next_change_].first_fragment > static_cast<std::size_t>(index)) {
+    return;
+  }
+  // The port's timing needs every earlier fragment's L2 and A3 cycles.
+  flush();
+  while (next_change_ < changes.size() &&
+         changes[next_change_].first_fragment <= static_cast<std::size_t>(index)) {
+    const auto writes = static_cast<std::int64_t>(changes[next_change_].writes.size());
+    not_before_ = state_port_.change(next_change_, writes) + 1;
+    ++next_change_;
+    held_ = true;
+  }
+}
+
 void SourceModule::run() {
   // An SC_METHOD, not a thread: it runs until the quantum keeper asks for a
   // synchronization, then returns with next_trigger() at the local time and
@@ -65,20 +90,26 @@ void SourceModule::run() {
   const auto& host = *context_.host;
   while (next_ < fragments_.size()) {
     const std::size_t k = next_++;
+    state_changes_before(fragments_[k]);
     FragmentToken& t = batch_.emplace_back();
     t.index = fragments_[k];
     t.pipe = context_.pipe;
     t.fragment = &host.fragments[static_cast<std::size_t>(t.index)];
     t.first_of_triangle = t.fragment->triangle != last_triangle_;
     last_triangle_ = t.fragment->triangle;
-    t.stamps.offer = offers_[k];
-    t.ready = offers_[k];
+    t.draw = next_change_;
+    const Cycle offer = std::max(offers_[k], not_before_);
+    if (held_) {
+      state_held_ += offer - offers_[k];
+      held_ = false;
+    }
+    t.stamps.offer = offer;
+    t.ready = offer;
     if (progress_ && (k + 1) % 4096 == 0) progress_(static_cast<std::int64_t>(k + 1));
     if (batch_.size() == batch_size_ || next_ == fragments_.size()) {
-      transport(batch_);
-      batch_.clear();
+      flush();
       // Temporal decoupling: run ahead of SystemC time up to a quantum.
-      keeper_.set(context_.clock.at(offers_[k]) - sc_core::sc_time_stamp());
+      keeper_.set(context_.clock.at(offer) - sc_core::sc_time_stamp());
       if (keeper_.need_sync() && next_ < fragments_.size()) {
         next_trigger(keeper_.get_local_time());
         return;

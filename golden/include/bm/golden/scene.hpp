@@ -5,9 +5,13 @@
 // pixel per texel, with the surface frame equal to the identity (t = +x to the
 // right, b = +y up the image, n = +z towards the viewer), so pixel (i, j)
 // shades texel (i, j). The other scenes are perspective views of a plane, a
-// sphere and a torus with z up, seen from -y.
+// sphere and a torus with z up, seen from -y. `banded` is the torus drawn as
+// five draws, bands of rings around the tube, each with its own material
+// (ambient 0.05, specular weight 0.1 to 0.5, shininess 1, 7.5, 32, 200 and 1024): the
+// multi-material scene, whose state changes between draws.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bm/golden/camera.hpp"
 #include "bm/golden/light.hpp"
@@ -15,14 +19,28 @@
 
 namespace bm::golden {
 
-enum class SceneKind { kFlat, kPlane, kSphere, kTorus };
+enum class SceneKind { kFlat, kPlane, kSphere, kTorus, kBanded };
+
+// A draw of a multi-material scene: the triangles from first_triangle up to
+// the next part's, shaded with `material`.
+struct ScenePart {
+  int first_triangle = 0;
+  Material material;
+};
 
 struct Scene {
   SceneKind kind = SceneKind::kFlat;
   Mesh mesh;
   Camera camera;
   Vec3 default_light;  // a direction towards the light: upper left, towards the viewer
+  // Empty: one draw in the render settings' material. Otherwise in triangle
+  // order, the first at triangle 0; the scene's materials replace the
+  // settings'.
+  std::vector<ScenePart> parts;
 };
+
+// The material triangle t is shaded with.
+const Material& material_of(const Scene& scene, int triangle, const Material& settings);
 
 // image_width x image_height is the output size. For `flat` it must equal the
 // bump map's size (the caller enforces this), and the plane spans it in world

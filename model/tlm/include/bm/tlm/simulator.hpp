@@ -14,6 +14,7 @@
 #include "bm/model/metrics.hpp"
 #include "bm/model/params.hpp"
 #include "bm/tlm/sink_module.hpp"
+#include "bm/tlm/state_port_timer.hpp"
 
 namespace bm::tlm {
 
@@ -57,6 +58,12 @@ struct SimulationResult {
   std::int64_t cache_hits = 0;
   std::int64_t cache_misses = 0;
   model::DatapathCounters counters;
+  // State changes (TIMING.md section 10), summed over pipes: the changes each
+  // pipe executed, their writes, the cycles the configuration port waited
+  // for the drain (or for the other buffer), and the cycles the first
+  // fragment of each draw was held past its offer until the draw's COMMIT.
+  StatePortStats state_port;
+  std::int64_t state_held_cycles = 0;
   model::CodeImage codes;  // the frame, last fragment per pixel in drawing order
   golden::Grid<std::uint8_t> covered;
   FragmentRecords records;  // per fragment, frame order

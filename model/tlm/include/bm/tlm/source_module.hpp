@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bm/tlm/pipe_context.hpp"
+#include "bm/tlm/state_port_timer.hpp"
 
 namespace bm::tlm {
 
@@ -28,9 +29,20 @@ class SourceModule : public sc_core::sc_module {
                std::vector<std::int64_t> fragments, std::size_t batch,
                std::function<void(std::int64_t)> progress);
 
+  // The configuration port's figures (state changes ahead of this pipe's
+  // fragments), and the cycles the first fragment of each draw was held past
+  // its offer waiting for the draw's COMMIT.
+  const StatePortStats& state_port() const { return state_port_.stats(); }
+  std::int64_t state_held_cycles() const { return state_held_; }
+
  private:
   void run();
   void transport(std::vector<FragmentToken>& batch);
+  // Sends the batch, then tells the state port when its fragments entered
+  // L2 and A3.
+  void flush();
+  // The host stream's state changes ahead of fragment `index`.
+  void state_changes_before(std::int64_t index);
 
   PipeContext& context_;
   std::vector<std::int64_t> fragments_;
@@ -42,6 +54,11 @@ class SourceModule : public sc_core::sc_module {
   std::vector<FragmentToken> batch_;
   std::size_t next_ = 0;
   int last_triangle_ = -1;
+  std::size_t next_change_ = 0;  // the host stream's next state change
+  Cycle not_before_ = 0;         // the current draw's COMMIT + 1
+  bool held_ = false;            // the next fragment is its draw's first
+  StatePortTimer state_port_;
+  std::int64_t state_held_ = 0;
   tlm_utils::tlm_quantumkeeper keeper_;
   // One payload for every transaction: constructing one allocates its
   // extension array, which in the exact mode (a transaction per fragment)

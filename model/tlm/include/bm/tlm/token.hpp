@@ -27,6 +27,7 @@ struct FragmentToken {
   int pipe = 0;
   const model::HostFragment* fragment = nullptr;
   bool first_of_triangle = false;  // in this pipe
+  std::size_t draw = 0;            // 0, or 1 + the host stream's change it follows
   Cycle ready = 0;                 // available to the stage it is sent to
   StageStamps stamps;
   model::LightVectors vectors;
