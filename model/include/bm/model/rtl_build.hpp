@@ -37,20 +37,23 @@ inline constexpr int kA3ShadeLatency = 5;        // cosines, combine, narrow, po
 // parameters. `table_dir` is where the table images are (absolute; the
 // values name files in it).
 enum class RtlModule {
-  kTop,            // bm_top: the whole pipe, Pipes of them
-  kL1Rotate,       // bm_l1_rotate
-  kL2Interpolate,  // bm_l2_interpolate
-  kRenormalize,    // bm_renormalize, table mode
-  kRenormNewton,   // bm_renormalize with Newton = 1
-  kA1ToAngles,     // bm_a1_to_angles
-  kCordic,         // bm_cordic_vectoring with A1's theta configuration
-  kCosLookup,      // bm_cos_lookup
-  kA3Shade,        // bm_a3_shade
+  kTop,             // bm_top: the whole pipe, Pipes of them
+  kL1Rotate,        // bm_l1_rotate
+  kL1RotateShared,  // bm_l1_rotate_shared: three rotators, ii 2
+  kL2Interpolate,   // bm_l2_interpolate
+  kL2Angles,        // bm_l2_angles: L2 in the angle domain
+  kRenormalize,     // bm_renormalize, table mode
+  kRenormNewton,    // bm_renormalize with Newton = 1
+  kA1ToAngles,      // bm_a1_to_angles
+  kCordic,          // bm_cordic_vectoring with A1's theta configuration
+  kCosLookup,       // bm_cos_lookup
+  kA3Shade,         // bm_a3_shade
 };
 inline constexpr RtlModule kRtlModules[] = {
-    RtlModule::kTop,         RtlModule::kL1Rotate,     RtlModule::kL2Interpolate,
-    RtlModule::kRenormalize, RtlModule::kRenormNewton, RtlModule::kA1ToAngles,
-    RtlModule::kCordic,      RtlModule::kCosLookup,    RtlModule::kA3Shade};
+    RtlModule::kTop,           RtlModule::kL1Rotate,   RtlModule::kL1RotateShared,
+    RtlModule::kL2Interpolate, RtlModule::kL2Angles,   RtlModule::kRenormalize,
+    RtlModule::kRenormNewton,  RtlModule::kA1ToAngles, RtlModule::kCordic,
+    RtlModule::kCosLookup,     RtlModule::kA3Shade};
 
 // The parameter file's name: <module file stem>.f, e.g. "bm_l1_rotate.f".
 std::string rtl_parameter_file_name(RtlModule m);
