@@ -62,6 +62,7 @@ function(bm_rtl_models target)
   _unit(bm_cordic_vectoring Vbm_cordic_vectoring bm_cordic_vectoring ${stream_args})
   _unit(bm_l1_rotate Vbm_l1_rotate bm_l1_rotate ${stream_args})
   _unit(bm_l2_interpolate Vbm_l2_interpolate bm_l2_interpolate ${stream_args})
+  _unit(bm_l2_angles Vbm_l2_angles bm_l2_angles ${stream_args})
   # Renormalization in both modes that use the table (table, newton).
   _unit(bm_renormalize Vbm_renormalize bm_renormalize ${stream_args})
   _unit(bm_renormalize Vbm_renormalize_newton bm_renormalize_newton ${stream_args})

@@ -23,6 +23,7 @@ set(BM_RTL_TEST_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/cordic_vectoring_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/l1_rotate_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/l2_interpolate_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/l2_angles_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/ports_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/renormalize_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/tables_test.cpp)
@@ -59,6 +60,7 @@ set_tests_properties(rtl.lint PROPERTIES LABELS rtl)
 # about ten minutes and belongs to scripts/synth.
 set(BM_SYNTH_UNITS bm_cordic_vectoring bm_a1_to_angles bm_cos_lookup bm_a3_shade bm_fifo
     bm_credits bm_stage_output bm_credit_stage bm_delay_stage bm_l1_rotate bm_l2_interpolate
+    bm_l2_angles
     bm_pipe_reg bm_padded_stage
     bm_renormalize bm_renormalize_newton bm_a2_fetch)
 add_test(NAME synth.units
