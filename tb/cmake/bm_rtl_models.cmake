@@ -61,6 +61,7 @@ function(bm_rtl_models target)
   _unit(bm_cos_lookup Vbm_cos_lookup bm_cos_lookup ${common_args})
   _unit(bm_cordic_vectoring Vbm_cordic_vectoring bm_cordic_vectoring ${stream_args})
   _unit(bm_l1_rotate Vbm_l1_rotate bm_l1_rotate ${stream_args})
+  _unit(bm_l1_rotate_shared Vbm_l1_rotate_shared bm_l1_rotate_shared ${stream_args})
   _unit(bm_l2_interpolate Vbm_l2_interpolate bm_l2_interpolate ${stream_args})
   _unit(bm_l2_angles Vbm_l2_angles bm_l2_angles ${stream_args})
   # Renormalization in both modes that use the table (table, newton).

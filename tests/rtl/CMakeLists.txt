@@ -22,6 +22,7 @@ set(BM_RTL_TEST_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/cos_lookup_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cordic_vectoring_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/l1_rotate_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/l1_rotate_shared_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/l2_interpolate_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/l2_angles_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/ports_test.cpp
@@ -59,7 +60,8 @@ set_tests_properties(rtl.lint PROPERTIES LABELS rtl)
 # same latch and `check` assertions, in seconds); its full synthesis takes
 # about ten minutes and belongs to scripts/synth.
 set(BM_SYNTH_UNITS bm_cordic_vectoring bm_a1_to_angles bm_cos_lookup bm_a3_shade bm_fifo
-    bm_credits bm_stage_output bm_credit_stage bm_delay_stage bm_l1_rotate bm_l2_interpolate
+    bm_credits bm_stage_output bm_credit_stage bm_delay_stage bm_l1_rotate bm_l1_rotate_shared
+    bm_l2_interpolate
     bm_l2_angles
     bm_pipe_reg bm_padded_stage
     bm_renormalize bm_renormalize_newton bm_a2_fetch)
