@@ -46,32 +46,18 @@ A1Unit unit() {
 int in_frac() { return config().params.light_unit.interp_bits - 2; }
 
 void expect_bit_exact(const std::vector<FxVec3>& inputs, const tb::StreamResult<FxAngles>& result) {
-  ASSERT_TRUE(result.errors.empty()) << join(result.errors);
-  ASSERT_EQ(result.outputs.size(), inputs.size());
   const Config& c = config();
-  Mismatches bad;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const FxAngles want = model::vector_to_angles(inputs[i], in_frac(), c.params, c.tables);
+  const auto reference = [&](const FxVec3& v) {
+    return model::vector_to_angles(v, in_frac(), c.params, c.tables);
+  };
+  expect_each_output(inputs, result, reference, [&](std::size_t i, const FxAngles& want) {
     const FxAngles got = result.outputs[i];
-    if (!(want == got)) {
-      std::ostringstream s;
-      s << "v = (" << inputs[i].x << ", " << inputs[i].y << ", " << inputs[i].z << "): rtl (theta "
-        << got.theta << ", phi " << got.phi << "), model (theta " << want.theta << ", phi "
-        << want.phi << ")";
-      bad.add(s.str());
-    }
-  }
-  EXPECT_EQ(bad.count(), 0) << bad.text();
-}
-
-// Without back-pressure every vector takes exactly the fixed latency and one
-// vector enters per cycle.
-void expect_full_rate(const tb::StreamResult<FxAngles>& result, std::size_t n) {
-  const int latency = unit().latency();
-  for (std::uint64_t l : result.latencies) {
-    ASSERT_EQ(l, static_cast<std::uint64_t>(latency));
-  }
-  EXPECT_EQ(result.cycles, n + static_cast<std::uint64_t>(latency));
+    std::ostringstream s;
+    s << "v = (" << inputs[i].x << ", " << inputs[i].y << ", " << inputs[i].z << "): rtl (theta "
+      << got.theta << ", phi " << got.phi << "), model (theta " << want.theta << ", phi "
+      << want.phi << ")";
+    return s.str();
+  });
 }
 
 std::vector<FxVec3> corner_vectors() {
@@ -162,9 +148,8 @@ TEST(RtlA1ToAngles, DirectedCornersBitExact) {
   tb::StreamHarness<A1Unit> h(unit(), stream_options(seed(11)));
   const auto result = h.run(inputs);
   expect_bit_exact(inputs, result);
-  expect_full_rate(result, inputs.size());
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_steady_rate(result, inputs.size(), unit().latency());
+  expect_clean_finish(h);
 }
 
 TEST(RtlA1ToAngles, RandomVectorsBitExact) {
@@ -172,9 +157,8 @@ TEST(RtlA1ToAngles, RandomVectorsBitExact) {
   tb::StreamHarness<A1Unit> h(unit(), stream_options(seed(13)));
   const auto result = h.run(inputs);
   expect_bit_exact(inputs, result);
-  expect_full_rate(result, inputs.size());
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_steady_rate(result, inputs.size(), unit().latency());
+  expect_clean_finish(h);
 }
 
 TEST(RtlA1ToAngles, RandomStallsKeepEveryVectorInOrder) {
@@ -182,11 +166,8 @@ TEST(RtlA1ToAngles, RandomStallsKeepEveryVectorInOrder) {
   tb::StreamHarness<A1Unit> h(unit(), stream_options(seed(15), 0.7, 0.5, true));
   const auto result = h.run(inputs);
   expect_bit_exact(inputs, result);
-  for (std::uint64_t l : result.latencies) {
-    ASSERT_GE(l, static_cast<std::uint64_t>(unit().latency()));
-  }
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_latency_at_least(result, unit().latency());
+  expect_clean_finish(h);
 }
 
 TEST(RtlA1ToAngles, SinkStallsDoNotCostThroughputOnceReleased) {
@@ -196,7 +177,7 @@ TEST(RtlA1ToAngles, SinkStallsDoNotCostThroughputOnceReleased) {
   tb::StreamHarness<A1Unit> stalled(unit(), stream_options(seed(17), 1.0, 0.1));
   const auto a = stalled.run(std::vector<FxVec3>(inputs.begin(), inputs.begin() + 1000));
   ASSERT_TRUE(a.errors.empty()) << join(a.errors);
-  EXPECT_TRUE(stalled.finish().empty());
+  expect_clean_finish(stalled);
   const auto b = stalled.run(std::vector<FxVec3>(inputs.begin() + 1000, inputs.end()));
   ASSERT_TRUE(b.errors.empty()) << join(b.errors);
 }
@@ -210,9 +191,7 @@ TEST(RtlA1ToAngles, AssertionCatchesInputChangedWhileStalled) {
   // The whole pipeline fills before the unit stops taking.
   const tb::StalledChange r =
       tb::change_input_while_stalled<Vbm_a1_to_angles>(seed(18), offer, change, 1000);
-  ASSERT_TRUE(r.stalled) << "a stalled sink never stalled the unit";
-  EXPECT_TRUE(r.quiet_while_held);
-  EXPECT_TRUE(r.caught);
+  expect_stalled_change_caught(r);
 }
 
 }  // namespace

@@ -46,6 +46,8 @@ std::ostream& operator<<(std::ostream& os, const ShadeOutput& o) {
             << ")";
 }
 
+constexpr int kLatency = 5;  // bm_pkg::A3Latency
+
 struct A3Unit {
   using Model = Vbm_a3_shade;
   using Input = ShadeInput;
@@ -76,8 +78,7 @@ struct A3Unit {
     o.power = tb::unsigned_port(m.power_o, power_bits);
     return o;
   }
-  // bm_pkg::A3Latency.
-  int latency() const { return 5; }
+  int latency() const { return kLatency; }
 };
 
 A3Unit unit() {
@@ -106,25 +107,21 @@ struct Coverage {
 Coverage expect_bit_exact(const std::vector<ShadeInput>& inputs,
                           const tb::StreamResult<ShadeOutput>& result) {
   Coverage cov;
-  EXPECT_TRUE(result.errors.empty()) << join(result.errors);
-  EXPECT_EQ(result.outputs.size(), inputs.size());
-  if (result.outputs.size() != inputs.size()) return cov;
-  Mismatches bad;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const ShadeOutput want = reference(inputs[i]);
-    const ShadeOutput& got = result.outputs[i];
+  const auto counted_reference = [&](const ShadeInput& v) {
+    const ShadeOutput want = reference(v);
     cov.clipped += want.clipped ? 1 : 0;
     cov.dark += want.code == 0 ? 1 : 0;
-    if (!(want == got)) {
-      const ShadeInput& v = inputs[i];
-      std::ostringstream s;
-      s << "n (" << v.n.theta << ", " << v.n.phi << ") l (" << v.l.theta << ", " << v.l.phi
-        << ") h (" << v.h.theta << ", " << v.h.phi << ") ambient " << v.k.ambient << " specular "
-        << v.k.specular << ": rtl " << got << ", model " << want;
-      bad.add(s.str());
-    }
-  }
-  EXPECT_EQ(bad.count(), 0) << bad.text();
+    return want;
+  };
+  expect_each_output(
+      inputs, result, counted_reference, [&](std::size_t i, const ShadeOutput& want) {
+        const ShadeInput& v = inputs[i];
+        std::ostringstream s;
+        s << "n (" << v.n.theta << ", " << v.n.phi << ") l (" << v.l.theta << ", " << v.l.phi
+          << ") h (" << v.h.theta << ", " << v.h.phi << ") ambient " << v.k.ambient << " specular "
+          << v.k.specular << ": rtl " << result.outputs[i] << ", model " << want;
+        return s.str();
+      });
   return cov;
 }
 
@@ -224,10 +221,8 @@ TEST(RtlA3Shade, DirectedExtremesBitExact) {
   const Coverage cov = expect_bit_exact(inputs, result);
   EXPECT_GT(cov.clipped, 0) << "no directed case clips";
   EXPECT_GT(cov.dark, 0) << "no directed case is black";
-  for (std::uint64_t l : result.latencies) ASSERT_EQ(l, 5u);
-  EXPECT_EQ(result.cycles, inputs.size() + 5);
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_steady_rate(result, inputs.size(), kLatency);
+  expect_clean_finish(h);
 }
 
 TEST(RtlA3Shade, RandomAnglesAndCoefficientsBitExact) {
@@ -236,10 +231,8 @@ TEST(RtlA3Shade, RandomAnglesAndCoefficientsBitExact) {
   const auto result = h.run(inputs);
   const Coverage cov = expect_bit_exact(inputs, result);
   EXPECT_GT(cov.clipped, 0);
-  for (std::uint64_t l : result.latencies) ASSERT_EQ(l, 5u);
-  EXPECT_EQ(result.cycles, inputs.size() + 5);
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_steady_rate(result, inputs.size(), kLatency);
+  expect_clean_finish(h);
 }
 
 TEST(RtlA3Shade, RandomStallsKeepEveryFragmentInOrder) {
@@ -247,9 +240,8 @@ TEST(RtlA3Shade, RandomStallsKeepEveryFragmentInOrder) {
   tb::StreamHarness<A3Unit> h(unit(), stream_options(seed(25), 0.6, 0.5, true));
   const auto result = h.run(inputs);
   expect_bit_exact(inputs, result);
-  for (std::uint64_t l : result.latencies) ASSERT_GE(l, 5u);
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_latency_at_least(result, kLatency);
+  expect_clean_finish(h);
 }
 
 TEST(RtlA3Shade, AssertionCatchesInputChangedWhileStalled) {
@@ -259,9 +251,7 @@ TEST(RtlA3Shade, AssertionCatchesInputChangedWhileStalled) {
   const tb::StalledChange r = tb::change_input_while_stalled<Vbm_a3_shade>(
       seed(26), [&](Vbm_a3_shade& io) { u.drive(io, ShadeInput{}); },
       [](Vbm_a3_shade& io) { io.ambient_i ^= 1; });
-  ASSERT_TRUE(r.stalled);
-  EXPECT_TRUE(r.quiet_while_held);
-  EXPECT_TRUE(r.caught);
+  expect_stalled_change_caught(r);
 }
 
 }  // namespace

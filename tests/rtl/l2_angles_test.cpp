@@ -16,6 +16,7 @@
 #include "bm/model/fixed.hpp"
 #include "bm/model/light_unit.hpp"
 #include "bm/tb/stream_harness.hpp"
+#include "l2_cases.hpp"
 #include "rtl_test_support.hpp"
 
 namespace bm::rtl_test {
@@ -25,12 +26,7 @@ using model::FxAngles;
 
 constexpr int kLatency = 3;  // bm_l2_angles' Latency (bm_pkg::L2Latency)
 
-struct Fragment {
-  std::array<FxAngles, 3> l{};  // angles of l'_k, h'_k from A1: theta unsigned, phi signed
-  std::array<FxAngles, 3> h{};
-  std::int64_t w1 = 0;  // u1.W
-  std::int64_t w2 = 0;
-};
+using Fragment = L2Fragment<FxAngles>;  // angles of l'_k, h'_k from A1
 
 struct AnglesOutput {
   FxAngles l;
@@ -39,18 +35,8 @@ struct AnglesOutput {
   bool operator==(const AnglesOutput& o) const { return l == o.l && h == o.h; }
 };
 
-std::ostream& operator<<(std::ostream& os, FxAngles a) {
-  return os << "(" << a.theta << ", " << a.phi << ")";
-}
-
 std::ostream& operator<<(std::ostream& os, const AnglesOutput& o) {
   return os << "l' " << o.l << " h' " << o.h;
-}
-
-std::ostream& operator<<(std::ostream& os, const Fragment& f) {
-  os << "w1 " << f.w1 << " w2 " << f.w2;
-  for (int k = 0; k < 3; ++k) os << "; l'" << k << " " << f.l[k] << " h'" << k << " " << f.h[k];
-  return os;
 }
 
 int angle_bits() { return config().params.angular_unit.angle_bits; }
@@ -88,7 +74,7 @@ L2AnglesUnit unit() { return {angle_bits(), bary_bits() + 1}; }
 
 AnglesOutput reference(const Fragment& f) {
   const model::Params& p = config().params;
-  const std::array<std::int64_t, 3> w{model::first_weight(f.w1, f.w2, p), f.w1, f.w2};
+  const std::array<std::int64_t, 3> w = weights_of(f);
   return {model::interpolate_angles(f.l, w, p), model::interpolate_angles(f.h, w, p)};
 }
 
@@ -115,7 +101,7 @@ void count(const Fragment& f, Coverage& cov) {
   const std::int64_t half_turn = std::int64_t{1} << (angle_bits() - 1);
   const std::int64_t mask = one - 1;
   const std::int64_t tie = one / 2;
-  const std::array<std::int64_t, 3> w{model::first_weight(f.w1, f.w2, config().params), f.w1, f.w2};
+  const std::array<std::int64_t, 3> w = weights_of(f);
   cov.w0_clamped += f.w1 + f.w2 > one ? 1 : 0;
   const AnglesOutput want = reference(f);
   for (const auto* v : {&f.l, &f.h}) {
@@ -138,29 +124,15 @@ void count(const Fragment& f, Coverage& cov) {
 Coverage expect_bit_exact(const std::vector<Fragment>& inputs,
                           const tb::StreamResult<AnglesOutput>& result) {
   Coverage cov;
-  EXPECT_TRUE(result.errors.empty()) << join(result.errors);
-  EXPECT_EQ(result.outputs.size(), inputs.size());
-  if (result.outputs.size() != inputs.size()) return cov;
-  Mismatches bad;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const AnglesOutput want = reference(inputs[i]);
-    count(inputs[i], cov);
-    if (!(want == result.outputs[i])) {
-      std::ostringstream s;
-      s << "fragment " << i << " [" << inputs[i] << "]: rtl [" << result.outputs[i] << "], model ["
-        << want << "]";
-      bad.add(s.str());
-    }
-  }
-  EXPECT_EQ(bad.count(), 0) << bad.text();
+  const auto counted_reference = [&](const Fragment& f) {
+    count(f, cov);
+    return reference(f);
+  };
+  expect_each_output(inputs, result, counted_reference,
+                     [&](std::size_t i, const AnglesOutput& want) {
+                       return describe_mismatch("fragment", i, inputs[i], result.outputs[i], want);
+                     });
   return cov;
-}
-
-// Without back-pressure and with an input every cycle, every fragment takes
-// exactly the latency and one leaves per cycle.
-void expect_full_rate(const tb::StreamResult<AnglesOutput>& result, std::size_t n) {
-  for (std::uint64_t l : result.latencies) ASSERT_EQ(l, static_cast<std::uint64_t>(kLatency));
-  EXPECT_EQ(result.cycles, n + kLatency);
 }
 
 // One vector's hand-computed case: the weights, the angles at the vertices
@@ -302,25 +274,19 @@ TEST(RtlL2Angles, HandComputedWrapCornersAndTies) {
   EXPECT_GT(cov.theta_beyond, 0);
   EXPECT_GT(cov.theta_ties, 0);
   EXPECT_GT(cov.phi_ties, 0);
-  expect_full_rate(result, inputs.size());
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_steady_rate(result, inputs.size(), kLatency);
+  expect_clean_finish(h);
 }
 
 std::vector<Fragment> random_fragments(std::size_t n, std::uint32_t s) {
   const int A = angle_bits();
   const int W = bary_bits();
-  const std::int64_t one = std::int64_t{1} << W;
-  const std::int64_t wmax = 2 * one - 1;
   const std::int64_t pi = std::int64_t{1} << (A - 1);
   std::mt19937_64 rng(s);
   std::uniform_int_distribution<std::int64_t> a1_theta(0, pi);  // what A1 sends
   std::uniform_int_distribution<std::int64_t> any_theta(0, 2 * pi - 1);
   std::uniform_int_distribution<std::int64_t> any_phi(-pi, pi - 1);
   std::uniform_int_distribution<std::int64_t> near(-pi / 8, pi / 8);
-  std::uniform_int_distribution<std::int64_t> any_weight(0, wmax);
-  std::uniform_int_distribution<std::int64_t> unit_weight(0, one);
-  std::uniform_int_distribution<std::int64_t> tiny(-3, 3);
   std::uniform_int_distribution<int> kind(0, 9);
   std::vector<Fragment> out;
   out.reserve(n);
@@ -337,19 +303,7 @@ std::vector<Fragment> random_fragments(std::size_t n, std::uint32_t s) {
         a.phi = k <= 4 ? any_phi(rng) : wrap(centre + near(rng));
       }
     }
-    const int wk = kind(rng);
-    if (wk <= 5) {
-      // A point of the triangle: w1 + w2 <= 1.
-      f.w1 = unit_weight(rng);
-      f.w2 = std::uniform_int_distribution<std::int64_t>(0, one - f.w1)(rng);
-    } else if (wk <= 7) {
-      // Perspective division rounded outside: the sum a few LSB above one.
-      f.w1 = unit_weight(rng);
-      f.w2 = std::clamp<std::int64_t>(one - f.w1 + tiny(rng), 0, wmax);
-    } else {
-      f.w1 = any_weight(rng);
-      f.w2 = any_weight(rng);
-    }
+    random_weights(rng, W, f);
     out.push_back(f);
   }
   return out;
@@ -364,9 +318,8 @@ TEST(RtlL2Angles, RandomTrianglesAndWeightsBackToBackBitExact) {
   EXPECT_GT(cov.arc_wrapped, 1000);
   EXPECT_GT(cov.phi_wrapped, 1000);
   EXPECT_GT(cov.theta_beyond, 100);
-  expect_full_rate(result, inputs.size());
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_steady_rate(result, inputs.size(), kLatency);
+  expect_clean_finish(h);
 }
 
 TEST(RtlL2Angles, BackToBackUnderBackPressureKeepsEveryFragmentInOrder) {
@@ -382,8 +335,7 @@ TEST(RtlL2Angles, BackToBackUnderBackPressureKeepsEveryFragmentInOrder) {
     delayed += l > kLatency ? 1 : 0;
   }
   EXPECT_GT(delayed, inputs.size() / 4) << "the back-pressure hardly stalled the unit";
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_clean_finish(h);
 }
 
 TEST(RtlL2Angles, RandomBubblesAndStallsBitExact) {
@@ -391,9 +343,8 @@ TEST(RtlL2Angles, RandomBubblesAndStallsBitExact) {
   tb::StreamHarness<L2AnglesUnit> h(unit(), stream_options(seed(87), 0.6, 0.5, true));
   const auto result = h.run(inputs);
   expect_bit_exact(inputs, result);
-  for (std::uint64_t l : result.latencies) ASSERT_GE(l, static_cast<std::uint64_t>(kLatency));
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_latency_at_least(result, kLatency);
+  expect_clean_finish(h);
 }
 
 TEST(RtlL2Angles, LatencyIsThreeCycles) {
@@ -404,15 +355,14 @@ TEST(RtlL2Angles, LatencyIsThreeCycles) {
     tb::StreamHarness<L2AnglesUnit> single(unit(), stream_options(seed(89)));
     const auto one = single.run({inputs.front()});
     ASSERT_EQ(one.latencies.size(), 1u);
-    EXPECT_EQ(one.latencies[0], static_cast<std::uint64_t>(kLatency));
-    EXPECT_EQ(one.cycles, 1u + kLatency);
-    EXPECT_TRUE(single.finish().empty());
+    expect_steady_rate(one, 1, kLatency);
+    expect_clean_finish(single);
   }
   tb::StreamHarness<L2AnglesUnit> sparse(unit(), stream_options(seed(90), 0.3, 1.0));
   const auto gaps = sparse.run(inputs);
   expect_bit_exact(inputs, gaps);
   for (std::uint64_t l : gaps.latencies) ASSERT_EQ(l, static_cast<std::uint64_t>(kLatency));
-  EXPECT_TRUE(sparse.finish().empty());
+  expect_clean_finish(sparse);
 }
 
 TEST(RtlL2Angles, AssertionCatchesInputChangedWhileStalled) {
@@ -420,9 +370,7 @@ TEST(RtlL2Angles, AssertionCatchesInputChangedWhileStalled) {
   const tb::StalledChange r = tb::change_input_while_stalled<Vbm_l2_angles>(
       seed(91), [&](Vbm_l2_angles& io) { u.drive(io, Fragment{}); },
       [](Vbm_l2_angles& io) { io.light_phi_i ^= 1; });
-  ASSERT_TRUE(r.stalled);
-  EXPECT_TRUE(r.quiet_while_held);
-  EXPECT_TRUE(r.caught);
+  expect_stalled_change_caught(r);
 }
 
 }  // namespace

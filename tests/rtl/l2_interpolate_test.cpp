@@ -14,6 +14,7 @@
 #include "Vbm_l2_interpolate.h"
 #include "bm/model/light_unit.hpp"
 #include "bm/tb/stream_harness.hpp"
+#include "l2_cases.hpp"
 #include "rtl_test_support.hpp"
 
 namespace bm::rtl_test {
@@ -21,12 +22,7 @@ namespace {
 
 using model::FxVec3;
 
-struct Fragment {
-  std::array<FxVec3, 3> l{};  // l'_k, h'_k from L1: s2.(V - 2)
-  std::array<FxVec3, 3> h{};
-  std::int64_t w1 = 0;  // u1.W
-  std::int64_t w2 = 0;
-};
+using Fragment = L2Fragment<FxVec3>;  // l'_k, h'_k from L1: s2.(V - 2)
 
 struct InterpOutput {
   FxVec3 l;
@@ -38,19 +34,11 @@ struct InterpOutput {
   }
 };
 
-std::ostream& operator<<(std::ostream& os, FxVec3 v) {
-  return os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-}
-
 std::ostream& operator<<(std::ostream& os, const InterpOutput& o) {
   return os << "l' " << o.l << " h' " << o.h << (o.saturated ? " sat" : "");
 }
 
-std::ostream& operator<<(std::ostream& os, const Fragment& f) {
-  os << "w1 " << f.w1 << " w2 " << f.w2;
-  for (int k = 0; k < 3; ++k) os << "; l'" << k << " " << f.l[k] << " h'" << k << " " << f.h[k];
-  return os;
-}
+constexpr int kLatency = 3;  // bm_l2_interpolate's Latency
 
 struct L2Unit {
   using Model = Vbm_l2_interpolate;
@@ -81,8 +69,7 @@ struct L2Unit {
     o.saturated = m.saturated_o != 0;
     return o;
   }
-  // bm_l2_interpolate's Latency.
-  int latency() const { return 3; }
+  int latency() const { return kLatency; }
 };
 
 L2Unit unit() {
@@ -92,7 +79,7 @@ L2Unit unit() {
 
 InterpOutput reference(const Fragment& f) {
   const model::Params& p = config().params;
-  const std::array<std::int64_t, 3> w{model::first_weight(f.w1, f.w2, p), f.w1, f.w2};
+  const std::array<std::int64_t, 3> w = weights_of(f);
   InterpOutput o;
   o.l = model::interpolate(f.l, w, p, &o.saturated);
   o.h = model::interpolate(f.h, w, p, &o.saturated);
@@ -113,7 +100,7 @@ int ties_of(const Fragment& f) {
   if (shift <= 0) return 0;
   const std::int64_t mask = (std::int64_t{1} << shift) - 1;
   const std::int64_t half = std::int64_t{1} << (shift - 1);
-  const std::array<std::int64_t, 3> w{model::first_weight(f.w1, f.w2, p), f.w1, f.w2};
+  const std::array<std::int64_t, 3> w = weights_of(f);
   int n = 0;
   for (const auto* v : {&f.l, &f.h}) {
     std::int64_t acc[3] = {0, 0, 0};
@@ -130,30 +117,19 @@ int ties_of(const Fragment& f) {
 Coverage expect_bit_exact(const std::vector<Fragment>& inputs,
                           const tb::StreamResult<InterpOutput>& result) {
   Coverage cov;
-  EXPECT_TRUE(result.errors.empty()) << join(result.errors);
-  EXPECT_EQ(result.outputs.size(), inputs.size());
-  if (result.outputs.size() != inputs.size()) return cov;
   const std::int64_t one = std::int64_t{1} << config().params.host.bary_frac_bits;
-  Mismatches bad;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    const InterpOutput want = reference(inputs[i]);
+  const auto counted_reference = [&](const Fragment& f) {
+    const InterpOutput want = reference(f);
     cov.saturated += want.saturated ? 1 : 0;
-    cov.w0_clamped += inputs[i].w1 + inputs[i].w2 > one ? 1 : 0;
-    cov.ties += ties_of(inputs[i]);
-    if (!(want == result.outputs[i])) {
-      std::ostringstream s;
-      s << "fragment " << i << " [" << inputs[i] << "]: rtl [" << result.outputs[i] << "], model ["
-        << want << "]";
-      bad.add(s.str());
-    }
-  }
-  EXPECT_EQ(bad.count(), 0) << bad.text();
+    cov.w0_clamped += f.w1 + f.w2 > one ? 1 : 0;
+    cov.ties += ties_of(f);
+    return want;
+  };
+  expect_each_output(inputs, result, counted_reference,
+                     [&](std::size_t i, const InterpOutput& want) {
+                       return describe_mismatch("fragment", i, inputs[i], result.outputs[i], want);
+                     });
   return cov;
-}
-
-void expect_full_rate(const tb::StreamResult<InterpOutput>& result, std::size_t n) {
-  for (std::uint64_t l : result.latencies) ASSERT_EQ(l, 3u);
-  EXPECT_EQ(result.cycles, n + 3);
 }
 
 std::int64_t max_raw(int bits) { return (std::int64_t{1} << (bits - 1)) - 1; }
@@ -250,15 +226,10 @@ std::int64_t quantize(double x, int bits) {
 std::vector<Fragment> random_fragments(std::size_t n, std::uint32_t s) {
   const model::Params& p = config().params;
   const int W = p.host.bary_frac_bits;
-  const std::int64_t one = std::int64_t{1} << W;
-  const std::int64_t wmax = (std::int64_t{1} << (W + 1)) - 1;
   const int vb = p.light_unit.vertex_bits;
   std::mt19937_64 rng(s);
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_int_distribution<std::int64_t> any_vertex(min_raw(vb), max_raw(vb));
-  std::uniform_int_distribution<std::int64_t> any_weight(0, wmax);
-  std::uniform_int_distribution<std::int64_t> unit_weight(0, one);
-  std::uniform_int_distribution<std::int64_t> tiny(-3, 3);
   std::uniform_int_distribution<int> kind(0, 9);
   const auto unit_vector = [&]() {
     double v[3] = {g(rng), g(rng), g(rng)};
@@ -279,19 +250,7 @@ std::vector<Fragment> random_fragments(std::size_t n, std::uint32_t s) {
         f.h[static_cast<std::size_t>(v)] = {any_vertex(rng), any_vertex(rng), any_vertex(rng)};
       }
     }
-    const int wk = kind(rng);
-    if (wk <= 5) {
-      // A point of the triangle: w1 + w2 <= 1.
-      f.w1 = unit_weight(rng);
-      f.w2 = std::uniform_int_distribution<std::int64_t>(0, one - f.w1)(rng);
-    } else if (wk <= 7) {
-      // Perspective division rounded outside: the sum a few LSB above one.
-      f.w1 = unit_weight(rng);
-      f.w2 = std::clamp<std::int64_t>(one - f.w1 + tiny(rng), 0, wmax);
-    } else {
-      f.w1 = any_weight(rng);
-      f.w2 = any_weight(rng);
-    }
+    random_weights(rng, W, f);
     out.push_back(f);
   }
   return out;
@@ -305,9 +264,8 @@ TEST(RtlL2Interpolate, DirectedWeightsVectorsAndTiesBitExact) {
   EXPECT_GT(cov.saturated, 0) << "no directed case saturates";
   EXPECT_GT(cov.w0_clamped, 0);
   EXPECT_GE(cov.ties, 50) << "too few rounding ties";
-  expect_full_rate(result, inputs.size());
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_steady_rate(result, inputs.size(), kLatency);
+  expect_clean_finish(h);
 }
 
 TEST(RtlL2Interpolate, CornerWeightsReturnAVertexAndOppositesCancel) {
@@ -350,9 +308,8 @@ TEST(RtlL2Interpolate, RandomTrianglesAndWeightsBitExact) {
   const Coverage cov = expect_bit_exact(inputs, result);
   EXPECT_GT(cov.saturated, 0);
   EXPECT_GT(cov.w0_clamped, 0);
-  expect_full_rate(result, inputs.size());
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_steady_rate(result, inputs.size(), kLatency);
+  expect_clean_finish(h);
 }
 
 TEST(RtlL2Interpolate, RandomStallsKeepEveryFragmentInOrder) {
@@ -360,9 +317,8 @@ TEST(RtlL2Interpolate, RandomStallsKeepEveryFragmentInOrder) {
   tb::StreamHarness<L2Unit> h(unit(), stream_options(seed(56), 0.6, 0.5, true));
   const auto result = h.run(inputs);
   expect_bit_exact(inputs, result);
-  for (std::uint64_t l : result.latencies) ASSERT_GE(l, 3u);
-  const auto errors = h.finish();
-  EXPECT_TRUE(errors.empty()) << join(errors);
+  expect_latency_at_least(result, kLatency);
+  expect_clean_finish(h);
 }
 
 TEST(RtlL2Interpolate, AssertionCatchesInputChangedWhileStalled) {
@@ -370,9 +326,7 @@ TEST(RtlL2Interpolate, AssertionCatchesInputChangedWhileStalled) {
   const tb::StalledChange r = tb::change_input_while_stalled<Vbm_l2_interpolate>(
       seed(57), [&](Vbm_l2_interpolate& io) { u.drive(io, Fragment{}); },
       [](Vbm_l2_interpolate& io) { io.w2_i ^= 1; });
-  ASSERT_TRUE(r.stalled);
-  EXPECT_TRUE(r.quiet_while_held);
-  EXPECT_TRUE(r.caught);
+  expect_stalled_change_caught(r);
 }
 
 }  // namespace

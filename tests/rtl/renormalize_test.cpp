@@ -59,10 +59,6 @@ struct RenormOutput {
   }
 };
 
-std::ostream& operator<<(std::ostream& os, FxVec3 v) {
-  return os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-}
-
 std::ostream& operator<<(std::ostream& os, const RenormOutput& o) {
   return os << "l " << o.l << " h " << o.h << (o.saturated ? " sat" : "");
 }
