@@ -8,8 +8,8 @@
 //              the ambient weight is aligned to S fraction bits
 //   2 combine  t = (2^E + c_d) c_- + (2^E - c_d) c_+ for l and for h (exact)
 //   3 narrow   dot = sat(round(t, 2E + 1 - S)) for l and h; D = max(0, n'.l);
-//              x = clamp(n'.h, 0, 1) addresses the power table at k and k + 1
-//              (one ROM with two read ports)
+//              x = clamp(n'.h, 0, 1) addresses the power table of the
+//              fragment's copy at k and k + 1 (one RAM with two read ports)
 //   4 power    power = spec[k] + round((spec[k+1] - spec[k]) f, L); the
 //              specular term align(w power, Q + Es - 1 -> S); I = ambient +
 //              D + specular (u3.S, exact)
@@ -21,6 +21,22 @@
 // stages 2 and 3. What later stages need beside the datapath (valid bits,
 // user tag, the weights, the saturation flag) rides in bm_pipe_reg shift
 // registers that advance with it; only the valid bits are reset.
+//
+// Programmable state (bm_state, the pipe's configuration port). With
+// TableWritePort = 1 (as bm_pipe builds it) the power table is StateBuffers
+// RAMs (copies), each of N = 2^SpecAddrBits + 1 entries; copy_i names the
+// fragment's copy, whose table stage 3 reads, and the material (ambient_i,
+// specular_i) is that copy's, chosen by the caller. The write port stores
+// entries windex_i .. windex_i + wcount_i - 1 of copy wcopy_i (entry j from
+// wdata_i[j Es +: Es], up to TableWriteRate a cycle) at the clock edge; a read
+// in the same cycle sees the old entry. The caller writes a copy only while
+// no fragment of that copy is between the accept and the read,
+// bm_pkg::StateReadOffset cycles after it without a stall. Copy 0 starts with
+// SpecFile's content and the others undefined, so with the write port idle
+// (we_i low) and copy_i 0 the unit is the fixed-table A3. With
+// TableWritePort = 0 (the default) the table is SpecFile's ROM and the write
+// port and copy_i are ignored: the unit's stand-alone build, whose test
+// drives neither (their undriven inputs start random).
 //
 // Bit-exact details that follow the C++ datapath:
 // - The interpolation needs no f = 0 case: round(step * 0, L) = 0 in every
@@ -47,6 +63,12 @@ module bm_a3_shade #(
   parameter int unsigned OutputBits     = bm_pkg::DefaultOutputBits,
   parameter int unsigned OutputRounding = bm_pkg::DefaultOutputRounding,
   parameter int unsigned CoefFracBits   = bm_pkg::DefaultCoefFracBits,
+  // The power table: 1, StateBuffers RAMs behind the write port (the pipe);
+  // 0, one ROM of SpecFile, the write port and copy_i ignored (the unit on
+  // its own, whose inputs nobody else drives).
+  parameter bit          TableWritePort = 1'b0,
+  parameter int unsigned StateBuffers   = bm_pkg::DefaultStateBuffers,    // table copies, 1 or 2
+  parameter int unsigned TableWriteRate = bm_pkg::DefaultTableWriteRate,  // entries per write
   parameter int unsigned UserWidth      = 1,
   parameter bit          ExposeTerms    = 1'b0,
   parameter              CosFile        = "bm_cos.memh",
@@ -64,6 +86,7 @@ module bm_a3_shade #(
   input  logic        [AngleBits-1:0]   half_phi_i,
   input  logic        [CoefFracBits:0]  ambient_i,       // u1.Q
   input  logic        [CoefFracBits:0]  specular_i,      // u1.Q
+  input  logic                          copy_i,          // the fragment's state copy
   input  logic        [UserWidth-1:0]   user_i,
   output logic                          valid_o,
   input  logic                          ready_i,
@@ -73,10 +96,19 @@ module bm_a3_shade #(
   output logic signed [ShadeFracBits+1:0] dot_l_o,       // s2.S, ExposeTerms only
   output logic signed [ShadeFracBits+1:0] dot_h_o,       // s2.S, ExposeTerms only
   output logic        [SpecEntryBits-1:0] power_o,       // u1.(Es-1), ExposeTerms only
-  output logic        [UserWidth-1:0]   user_o
+  output logic        [UserWidth-1:0]   user_o,
+  // power-table write port
+  input  logic                          we_i,
+  input  logic                          wcopy_i,
+  input  logic        [SpecAddrBits:0]  windex_i,        // the first entry written, k
+  input  logic [TableWriteRate*SpecEntryBits-1:0] wdata_i,  // entry k + j at [j Es +: Es]
+  input  logic [$clog2(TableWriteRate+1)-1:0]     wcount_i  // entries written, 1 .. TableWriteRate
 );
 
   localparam int unsigned Latency = bm_pkg::A3Latency;
+  // Stage 3 reads the power table: StateReadOffset cycles after the accept.
+  localparam int unsigned TableReadOffset = 2;
+  localparam int unsigned StateReadOffset = bm_pkg::StateReadOffset;
 
   localparam int unsigned E  = CosEntryBits;
   localparam int unsigned S  = ShadeFracBits;
@@ -239,9 +271,74 @@ module bm_a3_shade #(
   // read inside the table.
   assign next_knot = (knot == LastKnot) ? knot : knot + 1'b1;
 
-  logic [Es-1:0] spec_rom [0:SpecEntries-1];
-  initial begin
-    $readmemh(SpecFile, spec_rom);
+  // The power table, read at k and k + 1 for the fragment in stage 3.
+  localparam int unsigned IndexWidth = SpecAddrBits + 1;
+  localparam int unsigned RateWidth  = $clog2(TableWriteRate + 1);
+  logic [Es-1:0] spec_lo, spec_hi;
+
+  if (TableWritePort) begin : g_ram
+    // Block g_table[b] holds copy b, a RAM with one write port per lane of
+    // the write port and two read ports (k, k + 1).
+    logic [TableWriteRate-1:0]            lane_we;     // entry windex_i + j is written
+    logic [TableWriteRate*IndexWidth-1:0] lane_index;  // windex_i + j at field j
+    for (genvar j = 0; j < TableWriteRate; j++) begin : g_lane
+      assign lane_we[j] = we_i & (wcount_i > RateWidth'(j));
+      assign lane_index[j*IndexWidth +: IndexWidth] = windex_i + IndexWidth'(j);
+    end
+
+    logic [StateBuffers*Es-1:0] table_lo, table_hi;  // copy b's entries k, k + 1 at field b
+    for (genvar b = 0; b < StateBuffers; b++) begin : g_table
+      logic          written;
+      logic [Es-1:0] entries [0:SpecEntries-1];
+      if (b == 0) begin : g_initial
+        initial begin
+          $readmemh(SpecFile, entries);
+        end
+      end
+      assign written = StateBuffers == 1 || wcopy_i == 1'(b);
+      // A RAM (prim_ram style): the enabled lanes store at the edge.
+      always_ff @(posedge clk_i) begin
+        for (int unsigned j = 0; j < TableWriteRate; j++) begin
+          if (written && lane_we[j]) begin
+            entries[lane_index[j*IndexWidth +: IndexWidth]] <= wdata_i[j*Es +: Es];
+          end
+        end
+      end
+      assign table_lo[b*Es +: Es] = entries[knot];
+      assign table_hi[b*Es +: Es] = entries[next_knot];
+    end
+
+    // The fragment's copy, carried through stages 1 and 2 to the read.
+    logic copy_q2;
+    bm_pipe_reg #(
+      .Width (1),
+      .Stages(TableReadOffset)  // stages 1 and 2
+    ) u_copy (
+      .clk_i (clk_i),
+      .rst_ni(rst_ni),
+      .en_i  (advance),
+      .data_i(copy_i),
+      .data_o(copy_q2)
+    );
+    if (StateBuffers == 2) begin : g_select_copy
+      assign spec_lo = copy_q2 ? table_lo[Es +: Es] : table_lo[0 +: Es];
+      assign spec_hi = copy_q2 ? table_hi[Es +: Es] : table_hi[0 +: Es];
+    end else begin : g_one_copy
+      logic unused_copy;
+      assign unused_copy = copy_q2 ^ wcopy_i;
+      assign spec_lo     = table_lo;
+      assign spec_hi     = table_hi;
+    end
+  end else begin : g_rom
+    // SpecFile's table, fixed.
+    logic [Es-1:0] spec_rom [0:SpecEntries-1];
+    initial begin
+      $readmemh(SpecFile, spec_rom);
+    end
+    assign spec_lo = spec_rom[knot];
+    assign spec_hi = spec_rom[next_knot];
+    logic unused_write_port;
+    assign unused_write_port = ^{copy_i, we_i, wcopy_i, windex_i, wdata_i, wcount_i};
   end
 
   logic signed [DotWidth-1:0] diffuse_d, diffuse_q;  // D = max(0, n'.l)
@@ -342,8 +439,8 @@ module bm_a3_shade #(
     if (advance) begin
       // 3
       diffuse_d = dot_l[DotWidth-1] ? '0 : dot_l;
-      spec_lo_d = spec_rom[knot];
-      spec_hi_d = spec_rom[next_knot];
+      spec_lo_d = spec_lo;
+      spec_hi_d = spec_hi;
       // 4
       intensity_d = intensity;
       // 5
@@ -478,7 +575,7 @@ module bm_a3_shade #(
 `ifndef SYNTHESIS
   bm_stream_checker #(
     .InWidth ($bits({normal_theta_i, normal_phi_i, light_theta_i, light_phi_i, half_theta_i,
-                     half_phi_i, ambient_i, specular_i, user_i})),
+                     half_phi_i, ambient_i, specular_i, copy_i, user_i})),
     .OutWidth($bits({code_o, dot_saturated_o, clipped_o, dot_l_o, dot_h_o, power_o, user_o})),
     .Limit   (Latency),
     .Unit    ("bm_a3_shade"),
@@ -489,11 +586,25 @@ module bm_a3_shade #(
     .in_valid_i (valid_i),
     .in_ready_i (ready_o),
     .in_data_i  ({normal_theta_i, normal_phi_i, light_theta_i, light_phi_i, half_theta_i,
-                  half_phi_i, ambient_i, specular_i, user_i}),
+                  half_phi_i, ambient_i, specular_i, copy_i, user_i}),
     .out_valid_i(valid_o),
     .out_ready_i(ready_i),
     .out_data_i ({code_o, dot_saturated_o, clipped_o, dot_l_o, dot_h_o, power_o, user_o})
   );
+
+  initial begin
+    if (TableWritePort && StateReadOffset != TableReadOffset) begin
+      $fatal(1, "bm_a3_shade: reads the power table %0d cycles after the accept, not %0d",
+             TableReadOffset, StateReadOffset);
+    end
+    if (StateBuffers != 1 && StateBuffers != 2) begin
+      $fatal(1, "bm_a3_shade: StateBuffers is %0d, not 1 or 2", StateBuffers);
+    end
+  end
+  assert property (@(posedge clk_i) disable iff (!rst_ni)
+      TableWritePort && we_i |-> wcount_i != '0 && wcount_i <= RateWidth'(TableWriteRate) &&
+               32'(windex_i) + 32'(wcount_i) <= SpecEntries)
+    else $error("bm_a3_shade: a table write past the table's %0d entries", SpecEntries);
 `endif
 
 endmodule

@@ -24,6 +24,18 @@
 // p[L1][t] = a[L2][last fragment of t]). Hence frag_ready_o is L2's ready
 // and the set-up's valid, both registered.
 //
+// Programmable state (bm_state; rtl/REGISTERS.md, TIMING.md section 10):
+// the material and the power table are StateBuffers copies that the host
+// writes through the configuration port (cfg_*, PULP stream order; write
+// rate TableWriteRate table entries per write; sticky cfg_error_o). A
+// fragment takes the active copy as it enters L2 and carries its index with
+// its other fields to A3, which takes the copy's material on its accept and
+// reads the copy's power table StateReadOffset cycles later (A3 never stalls
+// inside the pipe). bm_state counts each copy's fragments between those two
+// points; the port is ready only while the copy it writes has none, so no
+// write changes the state of a fragment in flight and no fragment waits for
+// the port: with no writes the pipe's timing is the fixed-state pipe's.
+//
 // The pixel (x, y) rides with the fragment to the sink, for the ROP, with
 // four saturation flags: l2 (L2's interpolation), renorm, a3 (a dot product)
 // and clipped (the output code), the per-fragment events of the datapath's
@@ -80,12 +92,18 @@ module bm_pipe #(
   parameter int unsigned A3Latency        = bm_pkg::DefaultA3StageLatency,
   parameter int unsigned A3Ii             = bm_pkg::DefaultA3Ii,
   parameter int unsigned A3Depth          = bm_pkg::DefaultA3Depth,
+  parameter int unsigned StateBuffers     = bm_pkg::DefaultStateBuffers,    // 1 or 2
+  parameter int unsigned TableWriteRate   = bm_pkg::DefaultTableWriteRate,  // entries per write
   // tables
   parameter              AtanFile         = "bm_atan.memh",
   parameter              GainFile         = "bm_gain.memh",
   parameter              CosFile          = "bm_cos.memh",
   parameter              SpecFile         = "bm_spec.memh",
-  parameter              RsqrtFile        = "bm_rsqrt.memh"
+  parameter              RsqrtFile        = "bm_rsqrt.memh",
+  // The configuration port's widths (a port range that names the package
+  // makes Verilator 5.006 report every package constant left unused).
+  localparam int unsigned CfgAddrBits     = bm_pkg::CfgAddrBits,
+  localparam int unsigned CfgDataBits     = bm_pkg::CfgDataBits
 ) (
   input  logic                        clk_i,
   input  logic                        rst_ni,
@@ -107,10 +125,14 @@ module bm_pipe #(
   input  logic [CoordBits-1:0]        x_i,
   input  logic [CoordBits-1:0]        y_i,
   input  logic                        last_i,
+  // configuration port (bm_state)
+  input  logic                        cfg_valid_i,
+  output logic                        cfg_ready_o,
+  input  logic [CfgAddrBits-1:0]      cfg_addr_i,
+  input  logic [CfgDataBits-1:0]      cfg_data_i,
+  output logic [3:0]                  cfg_error_o,  // sticky until reset
   // constant over a frame
   input  logic [CoordBits-1:0]        tex_width_i,
-  input  logic [CoefFracBits:0]       ambient_i,
-  input  logic [CoefFracBits:0]       specular_i,
   // texture memory
   output logic                        req_valid_o,
   input  logic                        req_ready_i,
@@ -141,11 +163,26 @@ module bm_pipe #(
   localparam int unsigned PixelWidth = 2 * CoordBits;         // x, y
   localparam int unsigned TexelWidth = 2 * CoordBits;         // texel column, row
   localparam int unsigned VecWidth   = 3 * InterpBits;
-  localparam int unsigned L2Width    = 2 * VecWidth + 2 + TexelWidth + PixelWidth;
+  localparam int unsigned FragUserWidth = 1 + TexelWidth + PixelWidth;  // state copy, texel, pixel
+  localparam int unsigned L2Width    = 2 * VecWidth + 2 + FragUserWidth;
   localparam int unsigned AnglesWidth = 4 * AngleBits;        // theta, phi of l' and h'
-  localparam int unsigned A1Width    = AnglesWidth + 2 + TexelWidth + PixelWidth;
-  localparam int unsigned A2UserWidth = AnglesWidth + 2 + PixelWidth;
+  localparam int unsigned A1Width    = AnglesWidth + 2 + FragUserWidth;
+  localparam int unsigned A2UserWidth = AnglesWidth + 2 + 1 + PixelWidth;
   localparam int unsigned A3Width    = OutputBits + 4 + PixelWidth;
+  // Fragments that can be between L2's accept and A3's table read: the
+  // credits of the stages up to A3.
+  localparam int unsigned StateFragments = L2Depth + A1Depth + A2Depth + A3Depth;
+  localparam int unsigned TableRateWidth = $clog2(TableWriteRate + 1);
+
+  // ================================================================ state
+  // Driven by bm_state (below A3): the copy entering fragments take, the
+  // material of the copy of the fragment A3 accepts, the power-table writes.
+  logic                                    frag_copy;
+  logic [CoefFracBits:0]                   state_ambient, state_specular;
+  logic                                    table_we, table_copy;
+  logic [SpecAddrBits:0]                   table_index;
+  logic [TableWriteRate*SpecEntryBits-1:0] table_data;
+  logic [TableRateWidth-1:0]               table_count;
 
   // ================================================================ L1
   logic                    l1_issue, l1_unit_valid;
@@ -209,7 +246,8 @@ module bm_pipe #(
   logic [L2Width-1:0]    l2_unit_data;
   logic                  l2_valid, l2_pop;
   logic [L2Width-1:0]    l2_data;
-  logic [TexelWidth+PixelWidth-1:0] frag_user, interp_user, renorm_user;
+  logic [TexelWidth+PixelWidth-1:0] frag_user;
+  logic [FragUserWidth-1:0] l2_user, interp_user, renorm_user;
   logic                  interp_valid, interp_saturated;
   logic [VecWidth-1:0]   interp_light, interp_half;
   logic                  renorm_valid, renorm_saturated, renorm_l2_saturated;
@@ -221,6 +259,7 @@ module bm_pipe #(
   assign frag_ready_o = l2_ready & setup_valid;
   assign setup_pop    = l2_issue & last_i;
   assign frag_user    = {texel_i_i, texel_j_i, x_i, y_i};
+  assign l2_user      = {frag_copy, frag_user};
 
   bm_padded_stage #(
     .Width      (L2Width),
@@ -246,7 +285,7 @@ module bm_pipe #(
     .VertexBits    (VertexBits),
     .InterpBits    (InterpBits),
     .InterpRounding(InterpRounding),
-    .UserWidth     (TexelWidth + PixelWidth)
+    .UserWidth     (FragUserWidth)
   ) u_l2 (
     .clk_i      (clk_i),
     .rst_ni     (rst_ni),
@@ -256,7 +295,7 @@ module bm_pipe #(
     .half_i     (setup_half),
     .w1_i       (w1_i),
     .w2_i       (w2_i),
-    .user_i     (frag_user),
+    .user_i     (l2_user),
     .valid_o    (interp_valid),
     .ready_i    (1'b1),
     .light_o    (interp_light),
@@ -280,7 +319,7 @@ module bm_pipe #(
       .RenormEntryBits(RenormEntryBits),
       .RenormRounding (RenormRounding),
       .Newton         (Renormalize == bm_pkg::RenormNewton),
-      .UserWidth      (1 + TexelWidth + PixelWidth),
+      .UserWidth      (1 + FragUserWidth),
       .RsqrtFile      (RsqrtFile)
     ) u_renormalize (
       .clk_i      (clk_i),
@@ -305,7 +344,7 @@ module bm_pipe #(
   // ================================================================ A1
   logic [VecWidth-1:0]  a1_in_light, a1_in_half;
   logic [1:0]           a1_in_flags;
-  logic [TexelWidth+PixelWidth-1:0] a1_in_user, a1_light_user;
+  logic [FragUserWidth-1:0] a1_in_user, a1_light_user;
   logic                 a1_ready, a1_issue;
   logic [A1Width-1:0]   a1_unit_data;
   logic                 a1_valid, a1_pop;
@@ -345,7 +384,7 @@ module bm_pipe #(
     .CordicFracBits  (CordicFracBits),
     .CordicGuardBits (CordicGuardBits),
     .CordicRounding  (CordicRounding),
-    .UserWidth       (2 + TexelWidth + PixelWidth),
+    .UserWidth       (2 + FragUserWidth),
     .AtanFile        (AtanFile),
     .GainFile        (GainFile)
   ) u_a1_light (
@@ -397,13 +436,15 @@ module bm_pipe #(
   // ================================================================ A2
   logic [AnglesWidth-1:0] a2_in_angles;
   logic [1:0]             a2_in_flags;
+  logic                   a2_in_copy;
   logic [CoordBits-1:0]   a2_in_texel_i, a2_in_texel_j;
   logic [PixelWidth-1:0]  a2_in_pixel;
   logic                   a2_ready, a2_valid, a2_pop;
   logic [AngleBits-1:0]   a2_normal_theta, a2_normal_phi;
   logic [A2UserWidth-1:0] a2_user;
 
-  assign {a2_in_angles, a2_in_flags, a2_in_texel_i, a2_in_texel_j, a2_in_pixel} = a1_data;
+  assign {a2_in_angles, a2_in_flags, a2_in_copy, a2_in_texel_i, a2_in_texel_j, a2_in_pixel} =
+      a1_data;
   assign a1_pop = a1_valid & a2_ready;
 
   bm_a2_fetch #(
@@ -422,7 +463,7 @@ module bm_pipe #(
     .ready_o       (a2_ready),
     .texel_i_i     (a2_in_texel_i),
     .texel_j_i     (a2_in_texel_j),
-    .user_i        ({a2_in_angles, a2_in_flags, a2_in_pixel}),
+    .user_i        ({a2_in_angles, a2_in_flags, a2_in_copy, a2_in_pixel}),
     .tex_width_i   (tex_width_i),
     .req_valid_o   (req_valid_o),
     .req_ready_i   (req_ready_i),
@@ -440,6 +481,7 @@ module bm_pipe #(
   // ================================================================ A3
   logic [AngleBits-1:0]  a3_light_theta, a3_light_phi, a3_half_theta, a3_half_phi;
   logic [1:0]            a3_in_flags, a3_unit_flags;
+  logic                  a3_in_copy;
   logic [PixelWidth-1:0] a3_in_pixel, a3_unit_pixel;
   logic                  a3_ready, a3_issue;
   logic [A3Width-1:0]    a3_unit_data, a3_data;
@@ -449,8 +491,8 @@ module bm_pipe #(
   logic signed [ShadeFracBits+1:0] unused_a3_dot_l, unused_a3_dot_h;
   logic [SpecEntryBits-1:0]        unused_a3_power;
 
-  assign {a3_light_theta, a3_light_phi, a3_half_theta, a3_half_phi, a3_in_flags, a3_in_pixel} =
-      a2_user;
+  assign {a3_light_theta, a3_light_phi, a3_half_theta, a3_half_phi, a3_in_flags, a3_in_copy,
+          a3_in_pixel} = a2_user;
   assign a2_pop = a2_valid & a3_ready;
 
   bm_padded_stage #(
@@ -483,6 +525,9 @@ module bm_pipe #(
     .OutputBits    (OutputBits),
     .OutputRounding(OutputRounding),
     .CoefFracBits  (CoefFracBits),
+    .TableWritePort(1'b1),
+    .StateBuffers  (StateBuffers),
+    .TableWriteRate(TableWriteRate),
     .UserWidth     (2 + PixelWidth),
     .ExposeTerms   (1'b0),
     .CosFile       (CosFile),
@@ -498,8 +543,9 @@ module bm_pipe #(
     .light_phi_i    (a3_light_phi),
     .half_theta_i   (a3_half_theta),
     .half_phi_i     (a3_half_phi),
-    .ambient_i      (ambient_i),
-    .specular_i     (specular_i),
+    .ambient_i      (state_ambient),
+    .specular_i     (state_specular),
+    .copy_i         (a3_in_copy),
     .user_i         ({a3_in_flags, a3_in_pixel}),
     .valid_o        (a3_unit_valid),
     .ready_i        (1'b1),
@@ -509,11 +555,65 @@ module bm_pipe #(
     .dot_l_o        (unused_a3_dot_l),
     .dot_h_o        (unused_a3_dot_h),
     .power_o        (unused_a3_power),
-    .user_o         ({a3_unit_flags, a3_unit_pixel})
+    .user_o         ({a3_unit_flags, a3_unit_pixel}),
+    .we_i           (table_we),
+    .wcopy_i        (table_copy),
+    .windex_i       (table_index),
+    .wdata_i        (table_data),
+    .wcount_i       (table_count)
   );
 
   assign a3_unit_data = {a3_code, a3_unit_flags, a3_dot_saturated, a3_clipped, a3_unit_pixel};
   assign {code_o, flags_o, x_o, y_o} = a3_data;
+
+  // ================================================================ state
+  // A3's ready_i is tied high, so it reads the power table exactly
+  // StateReadOffset cycles after it accepts a fragment.
+  logic table_read_valid, table_read_copy;
+
+  bm_delay_line #(
+    .Width  (1),
+    .Latency(bm_pkg::StateReadOffset)
+  ) u_table_read (
+    .clk_i  (clk_i),
+    .rst_ni (rst_ni),
+    .valid_i(a3_issue),
+    .data_i (a3_in_copy),
+    .valid_o(table_read_valid),
+    .data_o (table_read_copy)
+  );
+
+  bm_state #(
+    .CoefFracBits  (CoefFracBits),
+    .SpecAddrBits  (SpecAddrBits),
+    .SpecEntryBits (SpecEntryBits),
+    .StateBuffers  (StateBuffers),
+    .TableWriteRate(TableWriteRate),
+    .Triangles     (L1Depth),
+    .Fragments     (StateFragments)
+  ) u_state (
+    .clk_i          (clk_i),
+    .rst_ni         (rst_ni),
+    .cfg_valid_i    (cfg_valid_i),
+    .cfg_ready_o    (cfg_ready_o),
+    .cfg_addr_i     (cfg_addr_i),
+    .cfg_data_i     (cfg_data_i),
+    .cfg_error_o    (cfg_error_o),
+    .tri_accept_i   (l1_issue),
+    .setup_pop_i    (setup_pop),
+    .frag_issue_i   (l2_issue),
+    .frag_copy_o    (frag_copy),
+    .read_valid_i   (table_read_valid),
+    .read_copy_i    (table_read_copy),
+    .material_copy_i(a3_in_copy),
+    .ambient_o      (state_ambient),
+    .specular_o     (state_specular),
+    .table_we_o     (table_we),
+    .table_copy_o   (table_copy),
+    .table_index_o  (table_index),
+    .table_data_o   (table_data),
+    .table_count_o  (table_count)
+  );
 
 `ifndef SYNTHESIS
   // The two A1 units run in lockstep.

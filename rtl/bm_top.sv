@@ -1,8 +1,9 @@
 // The bumpsim pipeline: Pipes identical pipes (bm_pipe), side by side, each
 // with its own triangle and fragment streams, texture memory port and sink
 // (TIMING.md section 1: fragment k of a frame goes to pipe k mod Pipes, and
-// each pipe has its own memory port). The frame constants (texture width,
-// material) are shared.
+// each pipe has its own memory port). Each pipe has its own configuration
+// port (cfg_*, bm_state) for its programmable state (material, power table);
+// the frame constant (texture width) is shared.
 //
 // Every per-pipe port is the pipes' ports side by side: pipe p's field of a
 // port that is W bits wide in bm_pipe is [p W +: W]. The parameters are
@@ -56,12 +57,17 @@ module bm_top #(
   parameter int unsigned A3Latency        = bm_pkg::DefaultA3StageLatency,
   parameter int unsigned A3Ii             = bm_pkg::DefaultA3Ii,
   parameter int unsigned A3Depth          = bm_pkg::DefaultA3Depth,
+  parameter int unsigned StateBuffers     = bm_pkg::DefaultStateBuffers,
+  parameter int unsigned TableWriteRate   = bm_pkg::DefaultTableWriteRate,
   // tables
   parameter              AtanFile         = "bm_atan.memh",
   parameter              GainFile         = "bm_gain.memh",
   parameter              CosFile          = "bm_cos.memh",
   parameter              SpecFile         = "bm_spec.memh",
-  parameter              RsqrtFile        = "bm_rsqrt.memh"
+  parameter              RsqrtFile        = "bm_rsqrt.memh",
+  // bm_pipe's configuration port widths
+  localparam int unsigned CfgAddrBits     = bm_pkg::CfgAddrBits,
+  localparam int unsigned CfgDataBits     = bm_pkg::CfgDataBits
 ) (
   input  logic  clk_i,
   input  logic  rst_ni,
@@ -81,9 +87,12 @@ module bm_top #(
   input  logic [Pipes*CoordBits-1:0] x_i,
   input  logic [Pipes*CoordBits-1:0] y_i,
   input  logic [Pipes-1:0] last_i,
+  input  logic [Pipes-1:0] cfg_valid_i,
+  output logic [Pipes-1:0] cfg_ready_o,
+  input  logic [Pipes*CfgAddrBits-1:0] cfg_addr_i,
+  input  logic [Pipes*CfgDataBits-1:0] cfg_data_i,
+  output logic [Pipes*4-1:0] cfg_error_o,
   input  logic [CoordBits-1:0] tex_width_i,
-  input  logic [CoefFracBits:0] ambient_i,
-  input  logic [CoefFracBits:0] specular_i,
   output logic [Pipes-1:0] req_valid_o,
   input  logic [Pipes-1:0] req_ready_i,
   output logic [Pipes*AddrBits-1:0] req_addr_o,
@@ -143,6 +152,8 @@ module bm_top #(
       .A3Latency       (A3Latency),
       .A3Ii            (A3Ii),
       .A3Depth         (A3Depth),
+      .StateBuffers    (StateBuffers),
+      .TableWriteRate  (TableWriteRate),
       .AtanFile        (AtanFile),
       .GainFile        (GainFile),
       .CosFile         (CosFile),
@@ -167,9 +178,12 @@ module bm_top #(
       .x_i         (x_i[p*CoordBits +: CoordBits]),
       .y_i         (y_i[p*CoordBits +: CoordBits]),
       .last_i      (last_i[p]),
+      .cfg_valid_i (cfg_valid_i[p]),
+      .cfg_ready_o (cfg_ready_o[p]),
+      .cfg_addr_i  (cfg_addr_i[p*CfgAddrBits +: CfgAddrBits]),
+      .cfg_data_i  (cfg_data_i[p*CfgDataBits +: CfgDataBits]),
+      .cfg_error_o (cfg_error_o[p*4 +: 4]),
       .tex_width_i (tex_width_i),
-      .ambient_i   (ambient_i),
-      .specular_i  (specular_i),
       .req_valid_o (req_valid_o[p]),
       .req_ready_i (req_ready_i[p]),
       .req_addr_o  (req_addr_o[p*AddrBits +: AddrBits]),

@@ -63,7 +63,7 @@ set(BM_SYNTH_UNITS bm_cordic_vectoring bm_a1_to_angles bm_cos_lookup bm_a3_shade
     bm_credits bm_stage_output bm_credit_stage bm_delay_stage bm_l1_rotate bm_l1_rotate_shared
     bm_l2_interpolate
     bm_l2_angles
-    bm_pipe_reg bm_padded_stage
+    bm_pipe_reg bm_padded_stage bm_state
     bm_renormalize bm_renormalize_newton bm_a2_fetch)
 add_test(NAME synth.units
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR}
