@@ -19,8 +19,8 @@ namespace bm::cli {
 
 namespace {
 
-const std::vector<std::string> kSceneNames = {"flat",    "plane",  "sphere", "torus",
-                                              "corners", "random", "all"};
+const std::vector<std::string> kSceneNames = {"flat",   "plane",   "sphere", "torus",
+                                              "banded", "corners", "random", "all"};
 
 struct Frame {
   std::string name;
@@ -46,9 +46,15 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
       "RTL regression: frames through the Verilated pipeline against the datapath's values and "
       "the TLM model's cycles; exits 1 on any mismatch");
   cmd->add_option("--scene", o.scenes,
-                  "flat, plane, sphere, torus (the standard scenes), corners (directed corner "
-                  "cases), random (constrained-random words) or all; repeatable (default all)")
+                  "flat, plane, sphere, torus (the standard scenes), banded (five draws with "
+                  "their own materials, state changes between them), corners (directed corner "
+                  "cases), random (constrained-random words and state changes) or all; "
+                  "repeatable (default all)")
       ->check(CLI::IsMember(kSceneNames));
+  cmd->add_option("--shininess", o.shininess,
+                  "Specular exponent in [1, 1024] of the frames' first material, written "
+                  "through the configuration port (banded brings its own)")
+      ->capture_default_str();
   cmd->add_option("--size", o.size, "Image size WxH of the scenes, at most 4096x4096")
       ->capture_default_str();
   cmd->add_option("--params", o.params,
@@ -93,6 +99,8 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
     p.microarchitecture.source_bubble_probability = probability("--bubbles", o.bubbles);
   }
   if (o.pattern_seed >= 0) p.microarchitecture.seed = o.pattern_seed;
+  const double shininess =
+      require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
   model::validate(p);
   std::string why;
   const bool coverage = !o.coverage_dir.empty();
@@ -106,7 +114,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
   std::vector<std::string> wanted;
   for (const std::string& n : names) {
     if (n == "all") {
-      for (const char* s : {"flat", "plane", "sphere", "torus", "corners", "random"}) {
+      for (const char* s : {"flat", "plane", "sphere", "torus", "banded", "corners", "random"}) {
         wanted.push_back(s);
       }
     } else {
@@ -119,15 +127,20 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
   std::vector<model::SceneSetup> scenes;
   bool any_scene = false;
   for (const std::string& n : wanted) any_scene |= n != "corners" && n != "random";
-  if (any_scene) scenes = model::standard_scene_setups(size.width, size.height);
+  if (any_scene) {
+    scenes = model::standard_scene_setups(size.width, size.height);
+    for (model::SceneSetup& s : scenes) s.settings.material.shininess = shininess;
+    scenes.push_back(
+        model::make_scene_setup(golden::SceneKind::kBanded, "bricks", size.width, size.height));
+  }
   for (const std::string& n : wanted) {
     auto f = std::make_unique<Frame>();
     if (n == "corners") {
       f->name = "corners";
-      f->synthetic = tb::corner_frame(p, build->shininess);
+      f->synthetic = tb::corner_frame(p, shininess);
     } else if (n == "random") {
       f->name = "random";
-      f->synthetic = tb::random_frame(p, build->shininess, 1, o.random_triangles);
+      f->synthetic = tb::random_frame(p, shininess, 1, o.random_triangles);
     } else {
       for (const model::SceneSetup& s : scenes) {
         if (s.name.rfind(n + "/", 0) != 0) continue;

@@ -9,8 +9,6 @@
 
 namespace bm::model {
 
-namespace {
-
 SceneSetup make_scene_setup(golden::SceneKind kind, const std::string& map, int width, int height) {
   SceneSetup s;
   s.name = golden::to_string(kind) + "/" + map;
@@ -29,6 +27,8 @@ SceneSetup make_scene_setup(golden::SceneKind kind, const std::string& map, int 
   s.settings.light_vector = golden::LightVector::kInterpolated;
   return s;
 }
+
+namespace {
 
 double mean_squared(const CodeError& e, int output_bits) {
   if (std::isinf(e.psnr_db)) return 0.0;

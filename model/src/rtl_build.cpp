@@ -81,6 +81,8 @@ const std::vector<Conversion>& conversions() {
       {"A3Latency", [](const Params& p) { return p.microarchitecture.a3.latency; }},
       {"A3Ii", [](const Params& p) { return p.microarchitecture.a3.ii; }},
       {"A3Depth", [](const Params& p) { return p.microarchitecture.a3.fifo_depth; }},
+      {"StateBuffers", [](const Params& p) { return p.microarchitecture.state_buffers; }},
+      {"TableWriteRate", [](const Params& p) { return p.microarchitecture.table_write_rate; }},
   };
   return c;
 }
@@ -113,7 +115,7 @@ const std::vector<ModuleSpec>& module_specs() {
         "SpecAddrBits",   "SpecEntryBits",  "OutputBits",       "OutputRounding", "L1Latency",
         "L1Ii",           "L1Depth",        "L2Latency",        "L2Ii",           "L2Depth",
         "A1Latency",      "A1Ii",           "A1Depth",          "A2Depth",        "A3Latency",
-        "A3Ii",           "A3Depth"},
+        "A3Ii",           "A3Depth",        "StateBuffers",     "TableWriteRate"},
        {"AtanFile", "GainFile", "CosFile", "SpecFile", "RsqrtFile"},
        {"bm_atan.memh", "bm_gain.memh", "bm_cos.memh", "bm_spec.memh", "bm_rsqrt.memh"},
        {}},

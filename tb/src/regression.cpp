@@ -93,11 +93,6 @@ RegressionResult run_regression(const RtlBuild& build, const model::HostStream& 
   if (!model::same_hardware(build.params, p)) {
     throw std::invalid_argument("the parameter set is not the hardware of RTL build " + build.name);
   }
-  if (host.tables.spec != model::make_tables(p, build.shininess).spec) {
-    throw std::invalid_argument("RTL build " + build.name + " holds the power table of shininess " +
-                                std::to_string(build.shininess) +
-                                "; the scene's material needs another");
-  }
   const SeedRunner run = runner_of(build.name);
   const std::vector<FragmentResult> values = datapath_results(host, p);
   const std::vector<Cycle> cycles = tlm_sink_cycles(host, p);

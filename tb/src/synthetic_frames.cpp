@@ -1,5 +1,6 @@
 #include "bm/tb/synthetic_frames.hpp"
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -156,6 +157,19 @@ std::unique_ptr<SyntheticFrame> random_frame(const model::Params& p, double shin
   const std::int64_t q = std::int64_t{1} << p.host.coef_frac_bits;
   h.coefficients = {uniform(0, q), uniform(0, q)};
   finish_frame(*f, p, shininess, 1024, pixel / 1024 + 1);
+  // State changes at random triangle boundaries (about one in 40), each a
+  // random material and a power table for a shininess log-uniform in
+  // [1, 1024]; now and then two in a row (an empty draw).
+  std::uniform_real_distribution<double> log_shininess(0.0, std::log(1024.0));
+  for (std::size_t k = 1; k < h.fragments.size(); ++k) {
+    if (h.fragments[k].triangle == h.fragments[k - 1].triangle || uniform(0, 39) != 0) continue;
+    const int count = uniform(0, 7) == 0 ? 2 : 1;
+    for (int i = 0; i < count; ++i) {
+      const double s = std::min(1024.0, std::exp(log_shininess(rng)));
+      model::add_state_change(h, k, {{uniform(0, q), uniform(0, q)}, model::make_tables(p, s).spec},
+                              p);
+    }
+  }
   return f;
 }
 

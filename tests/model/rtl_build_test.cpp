@@ -37,6 +37,12 @@ std::string constant(const std::string& pkg, const std::string& name) {
   return pkg.substr(eq, pkg.find(';', eq) - eq);
 }
 
+TEST(RtlBuild, CommittedRegisterPageIsTheGeneratorsOutput) {
+  EXPECT_EQ(read_file(std::string(BM_RTL_DIR) + "/REGISTERS.md"), register_map_markdown(Params{}))
+      << "rtl/REGISTERS.md differs from the generator: run build/release/bm_rtl_build "
+         "--registers rtl/REGISTERS.md";
+}
+
 TEST(RtlBuild, PackageHoldsTheDefaultsAndCodes) {
   const std::string pkg = rtl_package();
   EXPECT_EQ(constant(pkg, "RoundTruncate"), "0");

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bm/model/params_json.hpp"
+#include "bm/model/pipe_state.hpp"
 #include "bm/model/precision.hpp"
 #include "bm/model/tables.hpp"
 #include "bm/tb/regression.hpp"
@@ -130,8 +131,80 @@ TEST_P(PipelineRegression, ResetInMidFrameThenTheWholeFrame) {
   }
 }
 
+// The multi-material scene: five draws, four state changes through the
+// configuration port (one buffer in default and wide, two in narrow), under
+// backpressure 0.5.
+TEST_P(PipelineRegression, StateChangesBetweenDraws) {
+  const model::SceneSetup s = model::make_scene_setup(golden::SceneKind::kBanded, "bricks", 48, 48);
+  model::Params p = params();
+  p.microarchitecture.sink_ready_probability = 0.5;
+  const model::AngularTexture texture = model::quantize_texture(s.bump.normals, p);
+  const model::HostStream host =
+      model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, p);
+  ASSERT_EQ(host.changes.size(), 4u);
+  expect_clean(build(), host, p);
+}
+
 INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression, ::testing::Values("default", "narrow", "wide"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+// The power table is the host's: one build shades any shininess in [1, 1024].
+TEST(PipelineBuilds, AnyShininessThroughTheConfigurationPort) {
+  const RtlBuild& b = build_named("default");
+  for (double shininess : {1.0, 7.5, 32.0, 200.0, 1024.0}) {
+    SCOPED_TRACE("shininess " + std::to_string(shininess));
+    model::SceneSetup s = model::standard_scene_setups(32, 32)[1];  // plane/ripples
+    s.settings.material.shininess = shininess;
+    const model::AngularTexture texture = model::quantize_texture(s.bump.normals, b.params);
+    const model::HostStream host =
+        model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, b.params);
+    RegressionOptions o;
+    o.x_seeds = {2};
+    expect_clean(b, host, b.params, o);
+  }
+}
+
+// Bad writes set the sticky error bits (rtl/REGISTERS.md) and are dropped:
+// bit 0 an unmapped address, 1 a table index out of range, 2 a value wider
+// than its register, 3 a write while a triangle is pending.
+TEST(PipelineBuilds, ConfigurationErrorsAreFlagged) {
+  const RtlBuild& b = build_named("default");
+  struct Case {
+    model::StateWrite bad;
+    bool mid_triangle;
+    std::string flags;
+  };
+  const Case cases[] = {{{0x0003, 1}, false, "errors 1 "},
+                        {{model::kSpecTableBase + 300, 0}, false, "errors 2 "},
+                        {{model::kRegAmbient, 1u << 11}, false, "errors 4 "},
+                        {{model::kRegAmbient, 5}, true, "errors 8 "}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.flags);
+    const auto f = random_frame(b.params, b.shininess, 4, 12);
+    model::HostStream host = f->host;
+    host.changes.clear();
+    // The change's values are those of the valid writes; the bad one first.
+    std::size_t at = 1;
+    while ((host.fragments[at].triangle != host.fragments[at - 1].triangle) != !c.mid_triangle) {
+      ++at;
+    }
+    model::HostStateChange change;
+    change.first_fragment = at;
+    change.writes = model::state_writes(model::initial_state(host), b.params);
+    change.writes.insert(change.writes.begin(), c.bad);
+    change.coefficients = host.coefficients;
+    change.tables = host.tables;
+    host.changes.push_back(change);
+    Scoreboard board(datapath_results(host, b.params), tlm_sink_cycles(host, b.params), host,
+                     b.params);
+    PipelineHarness<Vbm_top_default> h(host, b.params, board, {});
+    h.run();
+    const HarnessResult r = h.finish();
+    std::string errors;
+    for (const std::string& e : r.errors) errors += e + "\n";
+    EXPECT_NE(errors.find("flagged configuration " + c.flags), std::string::npos) << errors;
+  }
+}
 
 // The scoreboard is not a formality: one fragment expected a cycle late and
 // another with a different code give exactly one mismatch of each kind.
@@ -255,7 +328,9 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                       {"A2Depth", "16"},
                       {"A3Latency", "6"},
                       {"A3Ii", "1"},
-                      {"A3Depth", "7"}};
+                      {"A3Depth", "7"},
+                      {"StateBuffers", "2"},
+                      {"TableWriteRate", "2"}};
   const Values wide{{"Pipes", "1"},
                     {"FrameBits", "24"},
                     {"VectorBits", "24"},
@@ -297,7 +372,9 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                     {"A2Depth", "32"},
                     {"A3Latency", "5"},
                     {"A3Ii", "1"},
-                    {"A3Depth", "6"}};
+                    {"A3Depth", "6"},
+                    {"StateBuffers", "1"},
+                    {"TableWriteRate", "4"}};
   // The default build passes only the tables: the RTL's defaults are bm_pkg's.
   const std::map<std::string, Values> expected{{"default", {}}, {"narrow", narrow}, {"wide", wide}};
   int checked = 0;

@@ -18,7 +18,8 @@ class App;
 namespace bm::cli {
 
 struct RegressOptions {
-  std::vector<std::string> scenes;  // flat, plane, sphere, torus, corners, random, all
+  std::vector<std::string> scenes;  // flat, plane, sphere, torus, banded, corners, random, all
+  std::string shininess = "32";     // the first draw's power table (not banded's)
   std::string size = "128x128";     // the scenes' image size
   std::string params;               // parameter file; empty: defaults
   int seeds = 2;                    // X seeds 1 .. N, whose results must agree

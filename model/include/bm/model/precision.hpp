@@ -29,6 +29,10 @@ struct StudyScene : SceneSetup {
   golden::RenderResult blinn;    // float, exact-frame reference
 };
 
+// One scene with a built-in height map (the name `map` of
+// golden::builtin_height_map) at width x height, as below.
+SceneSetup make_scene_setup(golden::SceneKind kind, const std::string& map, int width, int height);
+
 // flat/bricks, plane/ripples, sphere/bricks and torus/noise at width x height,
 // 256 x 256 maps (flat: the image size), central filter, bump scale 4, wrap,
 // the scene's default light, ambient 0.05, specular 0.3, shininess 32.

@@ -6,13 +6,21 @@
 //   - serves each pipe's texture port with the shared latency model
 //     (texture_port.hpp),
 //   - drives each sink's ready from the shared seeded pattern (TIMING.md
-//     section 7), and
+//     section 7),
+//   - writes each draw's state through the pipe's configuration port
+//     between draws (TIMING.md section 10: the first write on the cycle after
+//     the pipe's last fragment of the draw before, the next ones as they are
+//     taken, and the draw's fragments from the cycle after its COMMIT), and
 //   - hands every fragment out of a sink, with its cycle, to the scoreboard.
-// Cycle 0 is the first cycle after reset, the TLM model's cycle 0.
+// Cycle 0 is the first cycle after reset and the first draw's state, which
+// the harness writes through the port before it (the TLM model's cycle 0:
+// that state is loaded before the frame).
 //
 // Phases: the constructor builds and resets the model and sets the frame
 // constants (setup); run() streams the frame; finish() checks that the pipe
-// drained, stays quiet, and that no assertion fired.
+// drained, stays quiet, that no assertion fired and no configuration error
+// was flagged.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -22,6 +30,7 @@
 
 #include "bm/model/host_stream.hpp"
 #include "bm/model/params.hpp"
+#include "bm/model/pipe_state.hpp"
 #include "bm/tb/clocked_model.hpp"
 #include "bm/tb/pipe_stimulus.hpp"
 #include "bm/tb/ports.hpp"
@@ -55,6 +64,8 @@ struct PortLayout {
   int frame_bits, vector_bits, weight_bits, coef_bits, output_bits, word_bits;
   static constexpr int kCoordBits = 16;
   static constexpr int kAddrBits = 32;
+  static constexpr int kCfgAddrBits = model::kConfigAddrBits;
+  static constexpr int kCfgDataBits = 64;
   explicit PortLayout(const model::Params& p)
       : frame_bits(p.host.frame_bits),
         vector_bits(p.host.vector_bits),
@@ -78,7 +89,9 @@ class PipelineHarness {
         scoreboard_(scoreboard),
         observed_(observed),
         pipes_(p.microarchitecture.pipes),
-        model_(o.x_seed, shifted(o.trace, o.reset_at)) {
+        initial_writes_(model::state_writes(model::initial_state(host), p)),
+        model_(o.x_seed,
+               shifted(o.trace, o.reset_at, static_cast<std::uint64_t>(initial_writes_.size()))) {
     if (static_cast<int>(scoreboard.pipes().size()) != pipes_) {
       throw std::invalid_argument("the scoreboard expects another number of pipes");
     }
@@ -87,10 +100,9 @@ class PipelineHarness {
     }
     Model& io = model_.io();
     put_bits(io.tex_width_i, 0, PortLayout::kCoordBits, host.texture->width);
-    put_bits(io.ambient_i, 0, layout_.coef_bits, host.coefficients.ambient);
-    put_bits(io.specular_i, 0, layout_.coef_bits, host.coefficients.specular);
     idle_inputs();
     model_.reset();
+    load_initial_state();
   }
 
   HarnessResult run() {
@@ -99,6 +111,7 @@ class PipelineHarness {
       stream(nullptr, options_.reset_at);
       idle_inputs();
       model_.reset();
+      load_initial_state();
     }
     result_ = {};
     stream(&scoreboard_, -1);
@@ -125,6 +138,13 @@ class PipelineHarness {
     for (const TexturePort& port : ports_) {
       if (!port.idle()) error("a texture response was still owed at the end");
     }
+    for (int i = 0; i < pipes_; ++i) {
+      const std::int64_t flags = unsigned_bits(io.cfg_error_o, 4 * i, 4);
+      if (flags != 0) {
+        error("pipe " + std::to_string(i) + " flagged configuration errors " +
+              std::to_string(flags) + " (cfg_error_o; rtl/REGISTERS.md)");
+      }
+    }
     if (model_.failed()) error("an RTL assertion failed (see the log)");
     if (!options_.coverage_path.empty()) model_.write_coverage(options_.coverage_path);
     return result_;
@@ -136,6 +156,14 @@ class PipelineHarness {
     std::size_t next_fragment = 0;
     bool triangle_loaded = false;  // the head triangle's words are on the port
     bool fragment_loaded = false;
+    // TIMING.md section 10: the state changes executed, the next write of
+    // the one under way, the cycle a write may come (after the last
+    // fragment's L2 accept or the last COMMIT), and the cycle the current
+    // draw's fragments may come (after its COMMIT).
+    std::size_t changes = 0;
+    std::size_t write = 0;
+    Cycle free = 0;
+    Cycle not_before = 0;
   };
 
   // What each pipe is fed: the scoreboard's pipes, so both agree.
@@ -144,8 +172,11 @@ class PipelineHarness {
   // ClockedModel counts cycles from its construction: a reset takes 2 edges,
   // and with reset_at the first pass and a second reset come before the
   // scored pass, whose cycles the window names.
-  static TraceWindow shifted(TraceWindow w, Cycle reset_at) {
-    const std::uint64_t before = 2 + (reset_at >= 0 ? static_cast<std::uint64_t>(reset_at) + 2 : 0);
+  // Each pass starts with a reset and the first draw's state (`load` cycles).
+  static TraceWindow shifted(TraceWindow w, Cycle reset_at, std::uint64_t load) {
+    const std::uint64_t pass = 2 + load;
+    const std::uint64_t before =
+        pass + (reset_at >= 0 ? static_cast<std::uint64_t>(reset_at) + pass : 0);
     w.first += before;
     w.last += before;
     return w;
@@ -158,12 +189,38 @@ class PipelineHarness {
   void idle_inputs() {
     Model& io = model_.io();
     for (int i = 0; i < pipes_; ++i) {
+      put_bits(io.cfg_valid_i, i, 1, 0);
       put_bits(io.tri_valid_i, i, 1, 0);
       put_bits(io.frag_valid_i, i, 1, 0);
       put_bits(io.resp_valid_i, i, 1, 0);
       put_bits(io.req_ready_i, i, 1, 1);
       put_bits(io.out_ready_i, i, 1, 0);
     }
+  }
+
+  void put_write(int pipe, const model::StateWrite& w) {
+    Model& io = model_.io();
+    put_bits(io.cfg_valid_i, pipe, 1, 1);
+    put_bits(io.cfg_addr_i, pipe * PortLayout::kCfgAddrBits, PortLayout::kCfgAddrBits, w.addr);
+    put_bits(io.cfg_data_i, pipe * PortLayout::kCfgDataBits, PortLayout::kCfgDataBits,
+             static_cast<std::int64_t>(w.data));
+  }
+
+  // The first draw's state, into every pipe, one write per cycle after the
+  // reset (an empty pipe is always ready).
+  void load_initial_state() {
+    Model& io = model_.io();
+    for (const model::StateWrite& w : initial_writes_) {
+      for (int i = 0; i < pipes_; ++i) put_write(i, w);
+      model_.settle();
+      for (int i = 0; i < pipes_; ++i) {
+        if (unsigned_bits(io.cfg_ready_o, i, 1) == 0) {
+          error("pipe " + std::to_string(i) + " was not ready for the first draw's state");
+        }
+      }
+      model_.tick();
+    }
+    for (int i = 0; i < pipes_; ++i) put_bits(io.cfg_valid_i, i, 1, 0);
   }
 
   static std::int64_t component(const model::FxVec3& v, int c) {
@@ -230,9 +287,19 @@ class PipelineHarness {
       for (int i = 0; i < pipes_; ++i) {
         PipeState& st = state[static_cast<std::size_t>(i)];
         const PipeStimulus& s = stimulus()[static_cast<std::size_t>(i)];
+        // A state change is due before the next fragment: its writes, and
+        // no triangle or fragment of the draw it opens.
+        const bool changing =
+            st.next_fragment < s.fragments.size() && st.changes < s.draw[st.next_fragment];
+        if (changing && c >= st.free) {
+          put_write(i, host_.changes[st.changes].writes[st.write]);
+        } else {
+          put_bits(io.cfg_valid_i, i, 1, 0);
+        }
         bool tri_valid = false;
         if (st.next_triangle < s.triangles.size() &&
-            s.offers[s.triangles[st.next_triangle].first] <= c) {
+            s.draw[s.triangles[st.next_triangle].first] <= st.changes &&
+            std::max(s.offers[s.triangles[st.next_triangle].first], st.not_before) <= c) {
           if (!st.triangle_loaded) {
             load_triangle(i, s.triangles[st.next_triangle].triangle);
             st.triangle_loaded = true;
@@ -241,7 +308,8 @@ class PipelineHarness {
         }
         put_bits(io.tri_valid_i, i, 1, tri_valid ? 1 : 0);
         bool frag_valid = false;
-        if (st.next_fragment < s.fragments.size() && s.offers[st.next_fragment] <= c) {
+        if (!changing && st.next_fragment < s.fragments.size() &&
+            std::max(s.offers[st.next_fragment], st.not_before) <= c) {
           if (!st.fragment_loaded) {
             load_fragment(i, st.next_fragment);
             st.fragment_loaded = true;
@@ -296,6 +364,15 @@ class PipelineHarness {
             unsigned_bits(io.frag_ready_o, i, 1) != 0) {
           ++st.next_fragment;
           st.fragment_loaded = false;
+          st.free = std::max(st.free, c + 1);
+        }
+        if (unsigned_bits(io.cfg_valid_i, i, 1) != 0 && unsigned_bits(io.cfg_ready_o, i, 1) != 0) {
+          if (++st.write == host_.changes[st.changes].writes.size()) {
+            ++st.changes;
+            st.write = 0;
+            st.free = c + 1;
+            st.not_before = c + 1;
+          }
         }
         if (unsigned_bits(io.out_valid_o, i, 1) != 0 && unsigned_bits(io.out_ready_i, i, 1) != 0) {
           FragmentResult r;
@@ -326,6 +403,7 @@ class PipelineHarness {
   Scoreboard& scoreboard_;
   std::vector<FragmentResult>* observed_;
   int pipes_;
+  std::vector<model::StateWrite> initial_writes_;
   ClockedModel<Model> model_;
   std::vector<TexturePort> ports_;
   HarnessResult result_;

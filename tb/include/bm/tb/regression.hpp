@@ -21,7 +21,8 @@ namespace bm::tb {
 struct RtlBuild {
   std::string name;
   model::Params params;
-  double shininess = 32.0;  // the power table's
+  double shininess =
+      32.0;  // the power table's content at power-on (the harness writes each frame's)
   std::string table_dir;
   bool coverage = false;  // verilated with line and toggle coverage
 };

@@ -30,7 +30,8 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
 
 // `triangles` triangles of 1 to 16 fragments; every field uniform over its
 // whole range from the seed (frames and vectors of any length, weights in
-// [0, 2], any texel of a random 61 x 47 texture).
+// [0, 2], any texel of a random 61 x 47 texture), and state changes at random
+// triangle boundaries (random materials, shininess in [1, 1024]).
 std::unique_ptr<SyntheticFrame> random_frame(const model::Params& p, double shininess,
                                              std::uint64_t seed, int triangles);
 
