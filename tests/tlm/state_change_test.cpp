@@ -136,10 +136,15 @@ TEST(StateChanges, AFrameOfOneDrawHasNone) {
 
 TEST(StateChanges, StateChangesTravelBetweenTriangles) {
   const model::Params p;
-  Banded b = banded(p, 32);
+  // Large enough that triangles cover several pixels.
+  Banded b = banded(p, 128);
   b.host.changes.clear();
   std::size_t inside = 1;
-  while (b.host.fragments[inside].triangle != b.host.fragments[inside - 1].triangle) ++inside;
+  while (inside < b.host.fragments.size() &&
+         b.host.fragments[inside].triangle != b.host.fragments[inside - 1].triangle) {
+    ++inside;
+  }
+  ASSERT_LT(inside, b.host.fragments.size()) << "no triangle of two fragments";
   const model::PipeState s = model::initial_state(b.host);
   try {
     model::add_state_change(b.host, inside, s, p);
