@@ -78,7 +78,7 @@ module bm_l1_rotate_shared #(
 
   // Cycles from acceptance to valid_o without back-pressure, and between
   // two acceptances at the fastest (the header's schedule).
-  localparam int unsigned Latency = 3;
+  localparam int unsigned Latency = bm_pkg::L1SharedLatency;
   localparam int unsigned Ii      = 2;
   // Triangles accepted and not yet taken, at most: one at the output, one
   // behind it.

@@ -13,7 +13,7 @@
 module bm_padded_stage #(
   parameter int unsigned Width       = 8,
   parameter int unsigned Latency     = 1,  // L >= UnitLatency, the configured
-  parameter int unsigned UnitLatency = 1,  // >= 1, the unit's own
+  parameter int unsigned UnitLatency = 1,  // >= 0, the unit's own
   parameter int unsigned Ii          = 1,  // >= 1
   parameter int unsigned Depth       = 2   // D >= 1; D >= L + 1 for one item per cycle
 ) (

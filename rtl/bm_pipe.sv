@@ -1,9 +1,19 @@
 // One bump-mapping pipe (design.md section 1, TIMING.md section 1):
 //
-//   triangles --> L1 rotate --setup FIFO--+
-//   fragments ----------------------------+--> L2 interpolate [+ renormalize]
-//     --> A1 to angles (l', h') --> A2 texel fetch <--> texture memory
+//   triangles --> L1 rotate [+ A1 per vertex] --setup FIFO--+
+//   fragments ----------------------------------------------+--> L2 interpolate
+//     [+ renormalize] --> A1 to angles (l', h') --> A2 texel fetch <--> texture memory
 //     --> A3 shade --> sink
+//
+// Domain (light_unit.domain) decides what L2 interpolates (DATAPATH.md
+// section 7). Vectors: L1 rotates, L2 interpolates l' and h' (and
+// renormalizes them), A1 converts them to angles per fragment. Angles
+// (Ikedo): L1 rotates and converts every vertex's l' and h' to angles (six
+// A1 units behind the rotator), L2 interpolates theta and phi directly
+// (bm_l2_angles, with the phi wrap), and the A1 stage has nothing left to do
+// but keep its configured latency. L1's rotator is the shared one (three
+// rotators, bm_l1_rotate_shared) when L1Ii >= 2, the full-rate one
+// otherwise.
 //
 // Every stage but A2 is a fixed-latency unit with its ready_i tied high
 // beside a bm_padded_stage: the timing shell bm_credit_stage (TIMING.md
@@ -61,6 +71,7 @@ module bm_pipe #(
   parameter int unsigned InterpBits       = bm_pkg::DefaultInterpBits,
   parameter int unsigned InterpRounding   = bm_pkg::DefaultInterpRounding,
   parameter int unsigned Renormalize      = bm_pkg::RenormOff,
+  parameter int unsigned Domain           = bm_pkg::DefaultDomain,  // DomainVector | DomainAngle
   parameter int unsigned RenormAddrBits   = bm_pkg::DefaultRenormAddrBits,
   parameter int unsigned RenormEntryBits  = bm_pkg::DefaultRenormEntryBits,
   parameter int unsigned RenormRounding   = bm_pkg::DefaultRenormRounding,
@@ -149,24 +160,42 @@ module bm_pipe #(
   output logic [3:0]                  flags_o   // {l2, renorm, a3, clipped}
 );
 
-  // The units' own latencies; each stage pads its unit up to the configured one.
+  // What each stage's unit is, and its own latency (model::rtl_unit_latencies
+  // says the same); each stage pads its unit up to the configured latency.
+  //   L1  the shared rotator (bm_l1_rotate_shared: three rotators, one
+  //       triangle every second cycle) when L1Ii >= 2, else the full-rate
+  //       one (bm_l1_rotate); in the angle domain followed by six A1
+  //       conversions, one per vertex and vector (DATAPATH.md section 7: A1
+  //       runs once per vertex), so the set-up holds angles
+  //   L2  vectors: bm_l2_interpolate [+ bm_renormalize]; angles: bm_l2_angles
+  //   A1  vectors: l' and h' to angles; angles: nothing left to do, the
+  //       stage is a plain delay of A1Latency (the TLM's timing is the
+  //       parameter set's in either domain)
+  localparam bit          Angle    = Domain == bm_pkg::DomainAngle;
+  localparam bit          SharedL1 = L1Ii >= 2;
   localparam int unsigned RenormUnitLatency =
       Renormalize == bm_pkg::RenormOff   ? 0 :
       Renormalize == bm_pkg::RenormTable ? bm_pkg::RenormTableLatency :
                                            bm_pkg::RenormNewtonLatency;
-  localparam int unsigned L1UnitLatency = bm_pkg::L1Latency;
-  localparam int unsigned L2UnitLatency = bm_pkg::L2Latency + RenormUnitLatency;
-  localparam int unsigned A1UnitLatency = 2 * CordicIterations + bm_pkg::A1FixedStages;
-  localparam int unsigned A3UnitLatency = bm_pkg::A3Latency;
+  localparam int unsigned ConvertLatency = 2 * CordicIterations + bm_pkg::A1FixedStages;
+  localparam int unsigned RotateLatency  = SharedL1 ? bm_pkg::L1SharedLatency : bm_pkg::L1Latency;
+  localparam int unsigned L1UnitLatency  = RotateLatency + (Angle ? ConvertLatency : 0);
+  localparam int unsigned L2UnitLatency  = bm_pkg::L2Latency + (Angle ? 0 : RenormUnitLatency);
+  localparam int unsigned A1UnitLatency  = Angle ? 0 : ConvertLatency;
+  localparam int unsigned A3UnitLatency  = bm_pkg::A3Latency;
 
-  localparam int unsigned SetupWidth = 18 * VertexBits;       // l', h' of three vertices
+  localparam int unsigned RotatedWidth = 9 * VertexBits;        // l' (or h') of three vertices
+  localparam int unsigned VertexAnglesWidth = 3 * AngleBits;    // theta (or phi) of three vertices
+  // The set-up: l', h' of the three vertices, as vectors or as angles.
+  localparam int unsigned SetupWidth = Angle ? 4 * VertexAnglesWidth : 2 * RotatedWidth;
   localparam int unsigned PixelWidth = 2 * CoordBits;         // x, y
   localparam int unsigned TexelWidth = 2 * CoordBits;         // texel column, row
   localparam int unsigned VecWidth   = 3 * InterpBits;
   localparam int unsigned FragUserWidth = 1 + TexelWidth + PixelWidth;  // state copy, texel, pixel
-  localparam int unsigned L2Width    = 2 * VecWidth + 2 + FragUserWidth;
   localparam int unsigned AnglesWidth = 4 * AngleBits;        // theta, phi of l' and h'
   localparam int unsigned A1Width    = AnglesWidth + 2 + FragUserWidth;
+  // L2's result: the vectors (A1 converts them) or already the angles.
+  localparam int unsigned L2Width    = Angle ? A1Width : 2 * VecWidth + 2 + FragUserWidth;
   localparam int unsigned A2UserWidth = AnglesWidth + 2 + 1 + PixelWidth;
   localparam int unsigned A3Width    = OutputBits + 4 + PixelWidth;
   // Fragments that can be between L2's accept and A3's table read: the
@@ -186,7 +215,8 @@ module bm_pipe #(
 
   // ================================================================ L1
   logic                    l1_issue, l1_unit_valid;
-  logic [SetupWidth/2-1:0] l1_light, l1_half;
+  logic                    l1_rotated_valid;
+  logic [RotatedWidth-1:0] l1_light, l1_half;
   logic [SetupWidth-1:0]   l1_unit_data;
   logic                    setup_valid, setup_pop;
   logic [SetupWidth-1:0]   setup_data;
@@ -213,48 +243,119 @@ module bm_pipe #(
     .data_o      (setup_data)
   );
 
-  bm_l1_rotate #(
-    .FrameBits     (FrameBits),
-    .VectorBits    (VectorBits),
-    .VertexBits    (VertexBits),
-    .VertexRounding(VertexRounding),
-    .UserWidth     (1)
-  ) u_l1 (
-    .clk_i      (clk_i),
-    .rst_ni     (rst_ni),
-    .valid_i    (l1_issue),
-    .ready_o    (unused_l1_ready),
-    .tangent_i  (tangent_i),
-    .bitangent_i(bitangent_i),
-    .normal_i   (normal_i),
-    .light_i    (light_i),
-    .half_i     (half_i),
-    .user_i     (1'b0),
-    .valid_o    (l1_unit_valid),
-    .ready_i    (1'b1),
-    .light_o    (l1_light),
-    .half_o     (l1_half),
-    .saturated_o(unused_l1_saturated),
-    .user_o     (unused_l1_user)
-  );
+  if (SharedL1) begin : g_l1_shared
+    bm_l1_rotate_shared #(
+      .FrameBits     (FrameBits),
+      .VectorBits    (VectorBits),
+      .VertexBits    (VertexBits),
+      .VertexRounding(VertexRounding),
+      .UserWidth     (1)
+    ) u_l1 (
+      .clk_i      (clk_i),
+      .rst_ni     (rst_ni),
+      .valid_i    (l1_issue),
+      .ready_o    (unused_l1_ready),
+      .tangent_i  (tangent_i),
+      .bitangent_i(bitangent_i),
+      .normal_i   (normal_i),
+      .light_i    (light_i),
+      .half_i     (half_i),
+      .user_i     (1'b0),
+      .valid_o    (l1_rotated_valid),
+      .ready_i    (1'b1),
+      .light_o    (l1_light),
+      .half_o     (l1_half),
+      .saturated_o(unused_l1_saturated),
+      .user_o     (unused_l1_user)
+    );
+  end else begin : g_l1_full
+    bm_l1_rotate #(
+      .FrameBits     (FrameBits),
+      .VectorBits    (VectorBits),
+      .VertexBits    (VertexBits),
+      .VertexRounding(VertexRounding),
+      .UserWidth     (1)
+    ) u_l1 (
+      .clk_i      (clk_i),
+      .rst_ni     (rst_ni),
+      .valid_i    (l1_issue),
+      .ready_o    (unused_l1_ready),
+      .tangent_i  (tangent_i),
+      .bitangent_i(bitangent_i),
+      .normal_i   (normal_i),
+      .light_i    (light_i),
+      .half_i     (half_i),
+      .user_i     (1'b0),
+      .valid_o    (l1_rotated_valid),
+      .ready_i    (1'b1),
+      .light_o    (l1_light),
+      .half_o     (l1_half),
+      .saturated_o(unused_l1_saturated),
+      .user_o     (unused_l1_user)
+    );
+  end
 
-  assign l1_unit_data = {l1_light, l1_half};
+  if (Angle) begin : g_l1_angles
+    // Vector j of the six: l'_j for j < 3, h'_(j-3) otherwise; component c
+    // of vertex k is [(3k + c) V +: V] of l1_light and l1_half alike.
+    logic [2*RotatedWidth-1:0]      rotated;
+    logic [5:0]                     convert_valid;
+    logic [2*VertexAnglesWidth-1:0] convert_theta, convert_phi;
+    assign rotated = {l1_half, l1_light};
+    for (genvar j = 0; j < 6; j++) begin : g_convert
+      logic unused_ready, unused_user;
+      bm_a1_to_angles #(
+        .InBits          (VertexBits),
+        .AngleBits       (AngleBits),
+        .CordicIterations(CordicIterations),
+        .CordicFracBits  (CordicFracBits),
+        .CordicGuardBits (CordicGuardBits),
+        .CordicRounding  (CordicRounding),
+        .UserWidth       (1),
+        .AtanFile        (AtanFile),
+        .GainFile        (GainFile)
+      ) u_convert (
+        .clk_i  (clk_i),
+        .rst_ni (rst_ni),
+        .valid_i(l1_rotated_valid),
+        .ready_o(unused_ready),
+        .x_i    (rotated[(3*j + 0)*VertexBits +: VertexBits]),
+        .y_i    (rotated[(3*j + 1)*VertexBits +: VertexBits]),
+        .z_i    (rotated[(3*j + 2)*VertexBits +: VertexBits]),
+        .user_i (1'b0),
+        .valid_o(convert_valid[j]),
+        .ready_i(1'b1),
+        .theta_o(convert_theta[j*AngleBits +: AngleBits]),
+        .phi_o  (convert_phi[j*AngleBits +: AngleBits]),
+        .user_o (unused_user)
+      );
+    end
+    // The six conversions run in lockstep (asserted below).
+    logic unused_convert_valid;
+    assign unused_convert_valid = ^convert_valid[5:1];
+    assign l1_unit_valid = convert_valid[0];
+    assign l1_unit_data  = {convert_theta[0 +: VertexAnglesWidth],
+                            convert_phi[0 +: VertexAnglesWidth],
+                            convert_theta[VertexAnglesWidth +: VertexAnglesWidth],
+                            convert_phi[VertexAnglesWidth +: VertexAnglesWidth]};
+`ifndef SYNTHESIS
+    assert property (@(posedge clk_i) disable iff (!rst_ni) convert_valid == {6{convert_valid[0]}})
+      else $error("bm_pipe: the per-vertex A1 conversions fell out of step");
+`endif
+  end else begin : g_l1_vectors
+    assign l1_unit_valid = l1_rotated_valid;
+    assign l1_unit_data  = {l1_light, l1_half};
+  end
 
   // ================================================================ L2
-  logic [SetupWidth/2-1:0]          setup_light, setup_half;
   logic                  l2_valid_in, l2_ready, l2_issue;
+  logic                  l2_unit_valid;
   logic [L2Width-1:0]    l2_unit_data;
   logic                  l2_valid, l2_pop;
   logic [L2Width-1:0]    l2_data;
   logic [TexelWidth+PixelWidth-1:0] frag_user;
-  logic [FragUserWidth-1:0] l2_user, interp_user, renorm_user;
-  logic                  interp_valid, interp_saturated;
-  logic [VecWidth-1:0]   interp_light, interp_half;
-  logic                  renorm_valid, renorm_saturated, renorm_l2_saturated;
-  logic [VecWidth-1:0]   renorm_light, renorm_half;
-  logic                  unused_interp_ready;
+  logic [FragUserWidth-1:0] l2_user;
 
-  assign {setup_light, setup_half} = setup_data;
   assign l2_valid_in  = frag_valid_i & setup_valid;
   assign frag_ready_o = l2_ready & setup_valid;
   assign setup_pop    = l2_issue & last_i;
@@ -273,89 +374,136 @@ module bm_pipe #(
     .valid_i     (l2_valid_in),
     .ready_o     (l2_ready),
     .issue_o     (l2_issue),
-    .unit_valid_i(renorm_valid),
+    .unit_valid_i(l2_unit_valid),
     .unit_data_i (l2_unit_data),
     .valid_o     (l2_valid),
     .ready_i     (l2_pop),
     .data_o      (l2_data)
   );
 
-  bm_l2_interpolate #(
-    .BaryFracBits  (BaryFracBits),
-    .VertexBits    (VertexBits),
-    .InterpBits    (InterpBits),
-    .InterpRounding(InterpRounding),
-    .UserWidth     (FragUserWidth)
-  ) u_l2 (
-    .clk_i      (clk_i),
-    .rst_ni     (rst_ni),
-    .valid_i    (l2_issue),
-    .ready_o    (unused_interp_ready),
-    .light_i    (setup_light),
-    .half_i     (setup_half),
-    .w1_i       (w1_i),
-    .w2_i       (w2_i),
-    .user_i     (l2_user),
-    .valid_o    (interp_valid),
-    .ready_i    (1'b1),
-    .light_o    (interp_light),
-    .half_o     (interp_half),
-    .saturated_o(interp_saturated),
-    .user_o     (interp_user)
-  );
+  if (Angle) begin : g_l2_angles
+    logic [VertexAnglesWidth-1:0] setup_light_theta, setup_light_phi;
+    logic [VertexAnglesWidth-1:0] setup_half_theta, setup_half_phi;
+    logic [AngleBits+1:0]         light_theta, half_theta;
+    logic [AngleBits-1:0]         light_phi, half_phi;
+    logic [FragUserWidth-1:0]     angles_user;
+    logic                         unused_ready;
+    logic [3:0]                   unused_theta_high;
 
-  if (Renormalize == bm_pkg::RenormOff) begin : g_no_renormalize
-    assign renorm_valid        = interp_valid;
-    assign renorm_light        = interp_light;
-    assign renorm_half         = interp_half;
-    assign renorm_saturated    = 1'b0;
-    assign renorm_l2_saturated = interp_saturated;
-    assign renorm_user         = interp_user;
-  end else begin : g_renormalize
-    logic unused_renorm_ready;
-    bm_renormalize #(
-      .InterpBits     (InterpBits),
-      .RenormAddrBits (RenormAddrBits),
-      .RenormEntryBits(RenormEntryBits),
-      .RenormRounding (RenormRounding),
-      .Newton         (Renormalize == bm_pkg::RenormNewton),
-      .UserWidth      (1 + FragUserWidth),
-      .RsqrtFile      (RsqrtFile)
-    ) u_renormalize (
+    assign {setup_light_theta, setup_light_phi, setup_half_theta, setup_half_phi} = setup_data;
+
+    bm_l2_angles #(
+      .BaryFracBits  (BaryFracBits),
+      .AngleBits     (AngleBits),
+      .InterpRounding(InterpRounding),
+      .UserWidth     (FragUserWidth)
+    ) u_l2 (
+      .clk_i        (clk_i),
+      .rst_ni       (rst_ni),
+      .valid_i      (l2_issue),
+      .ready_o      (unused_ready),
+      .light_theta_i(setup_light_theta),
+      .light_phi_i  (setup_light_phi),
+      .half_theta_i (setup_half_theta),
+      .half_phi_i   (setup_half_phi),
+      .w1_i         (w1_i),
+      .w2_i         (w2_i),
+      .user_i       (l2_user),
+      .valid_o      (l2_unit_valid),
+      .ready_i      (1'b1),
+      .light_theta_o(light_theta),
+      .light_phi_o  (light_phi),
+      .half_theta_o (half_theta),
+      .half_phi_o   (half_phi),
+      .user_o       (angles_user)
+    );
+
+    // A3 reads theta modulo 2^A (cos(wrap_A(theta_n -+ theta_v)); see
+    // bm_l2_angles' header), so the low A bits are all it needs. No L2 or
+    // renormalization saturation exists in this domain: both flags are 0.
+    assign unused_theta_high = {light_theta[AngleBits +: 2], half_theta[AngleBits +: 2]};
+    assign l2_unit_data = {light_theta[AngleBits-1:0], light_phi, half_theta[AngleBits-1:0],
+                           half_phi, 2'b00, angles_user};
+  end else begin : g_l2_vectors
+    logic [RotatedWidth-1:0]  setup_light, setup_half;
+    logic [FragUserWidth-1:0] interp_user, renorm_user;
+    logic                     interp_valid, interp_saturated;
+    logic [VecWidth-1:0]      interp_light, interp_half;
+    logic                     renorm_saturated, renorm_l2_saturated;
+    logic [VecWidth-1:0]      renorm_light, renorm_half;
+    logic                     unused_interp_ready;
+
+    assign {setup_light, setup_half} = setup_data;
+
+    bm_l2_interpolate #(
+      .BaryFracBits  (BaryFracBits),
+      .VertexBits    (VertexBits),
+      .InterpBits    (InterpBits),
+      .InterpRounding(InterpRounding),
+      .UserWidth     (FragUserWidth)
+    ) u_l2 (
       .clk_i      (clk_i),
       .rst_ni     (rst_ni),
-      .valid_i    (interp_valid),
-      .ready_o    (unused_renorm_ready),
-      .light_i    (interp_light),
-      .half_i     (interp_half),
-      .user_i     ({interp_saturated, interp_user}),
-      .valid_o    (renorm_valid),
+      .valid_i    (l2_issue),
+      .ready_o    (unused_interp_ready),
+      .light_i    (setup_light),
+      .half_i     (setup_half),
+      .w1_i       (w1_i),
+      .w2_i       (w2_i),
+      .user_i     (l2_user),
+      .valid_o    (interp_valid),
       .ready_i    (1'b1),
-      .light_o    (renorm_light),
-      .half_o     (renorm_half),
-      .saturated_o(renorm_saturated),
-      .user_o     ({renorm_l2_saturated, renorm_user})
+      .light_o    (interp_light),
+      .half_o     (interp_half),
+      .saturated_o(interp_saturated),
+      .user_o     (interp_user)
     );
+
+    if (Renormalize == bm_pkg::RenormOff) begin : g_no_renormalize
+      assign l2_unit_valid       = interp_valid;
+      assign renorm_light        = interp_light;
+      assign renorm_half         = interp_half;
+      assign renorm_saturated    = 1'b0;
+      assign renorm_l2_saturated = interp_saturated;
+      assign renorm_user         = interp_user;
+    end else begin : g_renormalize
+      logic unused_renorm_ready;
+      bm_renormalize #(
+        .InterpBits     (InterpBits),
+        .RenormAddrBits (RenormAddrBits),
+        .RenormEntryBits(RenormEntryBits),
+        .RenormRounding (RenormRounding),
+        .Newton         (Renormalize == bm_pkg::RenormNewton),
+        .UserWidth      (1 + FragUserWidth),
+        .RsqrtFile      (RsqrtFile)
+      ) u_renormalize (
+        .clk_i      (clk_i),
+        .rst_ni     (rst_ni),
+        .valid_i    (interp_valid),
+        .ready_o    (unused_renorm_ready),
+        .light_i    (interp_light),
+        .half_i     (interp_half),
+        .user_i     ({interp_saturated, interp_user}),
+        .valid_o    (l2_unit_valid),
+        .ready_i    (1'b1),
+        .light_o    (renorm_light),
+        .half_o     (renorm_half),
+        .saturated_o(renorm_saturated),
+        .user_o     ({renorm_l2_saturated, renorm_user})
+      );
+    end
+
+    assign l2_unit_data = {renorm_light, renorm_half, renorm_l2_saturated, renorm_saturated,
+                           renorm_user};
   end
 
-  assign l2_unit_data = {renorm_light, renorm_half, renorm_l2_saturated, renorm_saturated,
-                         renorm_user};
-
   // ================================================================ A1
-  logic [VecWidth-1:0]  a1_in_light, a1_in_half;
-  logic [1:0]           a1_in_flags;
-  logic [FragUserWidth-1:0] a1_in_user, a1_light_user;
   logic                 a1_ready, a1_issue;
+  logic                 a1_unit_valid;
   logic [A1Width-1:0]   a1_unit_data;
   logic                 a1_valid, a1_pop;
   logic [A1Width-1:0]   a1_data;
-  logic                 a1_light_valid, a1_half_valid;
-  logic [AngleBits-1:0] a1_light_theta, a1_light_phi, a1_half_theta, a1_half_phi;
-  logic [1:0]           a1_light_flags;
-  logic                 unused_a1_light_ready, unused_a1_half_ready, unused_a1_half_valid;
-  logic                 unused_a1_half_user;
 
-  assign {a1_in_light, a1_in_half, a1_in_flags, a1_in_user} = l2_data;
   assign l2_pop = l2_valid & a1_ready;
 
   bm_padded_stage #(
@@ -370,68 +518,88 @@ module bm_pipe #(
     .valid_i     (l2_valid),
     .ready_o     (a1_ready),
     .issue_o     (a1_issue),
-    .unit_valid_i(a1_light_valid),
+    .unit_valid_i(a1_unit_valid),
     .unit_data_i (a1_unit_data),
     .valid_o     (a1_valid),
     .ready_i     (a1_pop),
     .data_o      (a1_data)
   );
 
-  bm_a1_to_angles #(
-    .InBits          (InterpBits),
-    .AngleBits       (AngleBits),
-    .CordicIterations(CordicIterations),
-    .CordicFracBits  (CordicFracBits),
-    .CordicGuardBits (CordicGuardBits),
-    .CordicRounding  (CordicRounding),
-    .UserWidth       (2 + FragUserWidth),
-    .AtanFile        (AtanFile),
-    .GainFile        (GainFile)
-  ) u_a1_light (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .valid_i(a1_issue),
-    .ready_o(unused_a1_light_ready),
-    .x_i    (a1_in_light[0*InterpBits +: InterpBits]),
-    .y_i    (a1_in_light[1*InterpBits +: InterpBits]),
-    .z_i    (a1_in_light[2*InterpBits +: InterpBits]),
-    .user_i ({a1_in_flags, a1_in_user}),
-    .valid_o(a1_light_valid),
-    .ready_i(1'b1),
-    .theta_o(a1_light_theta),
-    .phi_o  (a1_light_phi),
-    .user_o ({a1_light_flags, a1_light_user})
-  );
+  if (Angle) begin : g_a1_delay
+    // L2 gave the angles: the unit is wires, the stage's delay line all of it.
+    assign a1_unit_valid = a1_issue;
+    assign a1_unit_data  = l2_data;
+  end else begin : g_a1_convert
+    logic [VecWidth-1:0]      a1_in_light, a1_in_half;
+    logic [1:0]               a1_in_flags;
+    logic [FragUserWidth-1:0] a1_in_user, a1_light_user;
+    logic                     a1_half_valid;
+    logic [AngleBits-1:0]     a1_light_theta, a1_light_phi, a1_half_theta, a1_half_phi;
+    logic [1:0]               a1_light_flags;
+    logic                     unused_a1_light_ready, unused_a1_half_ready;
+    logic                     unused_a1_half_user;
 
-  bm_a1_to_angles #(
-    .InBits          (InterpBits),
-    .AngleBits       (AngleBits),
-    .CordicIterations(CordicIterations),
-    .CordicFracBits  (CordicFracBits),
-    .CordicGuardBits (CordicGuardBits),
-    .CordicRounding  (CordicRounding),
-    .UserWidth       (1),
-    .AtanFile        (AtanFile),
-    .GainFile        (GainFile)
-  ) u_a1_half (
-    .clk_i  (clk_i),
-    .rst_ni (rst_ni),
-    .valid_i(a1_issue),
-    .ready_o(unused_a1_half_ready),
-    .x_i    (a1_in_half[0*InterpBits +: InterpBits]),
-    .y_i    (a1_in_half[1*InterpBits +: InterpBits]),
-    .z_i    (a1_in_half[2*InterpBits +: InterpBits]),
-    .user_i (1'b0),
-    .valid_o(unused_a1_half_valid),
-    .ready_i(1'b1),
-    .theta_o(a1_half_theta),
-    .phi_o  (a1_half_phi),
-    .user_o (unused_a1_half_user)
-  );
-  assign a1_half_valid = unused_a1_half_valid;
+    assign {a1_in_light, a1_in_half, a1_in_flags, a1_in_user} = l2_data;
 
-  assign a1_unit_data = {a1_light_theta, a1_light_phi, a1_half_theta, a1_half_phi,
-                         a1_light_flags, a1_light_user};
+    bm_a1_to_angles #(
+      .InBits          (InterpBits),
+      .AngleBits       (AngleBits),
+      .CordicIterations(CordicIterations),
+      .CordicFracBits  (CordicFracBits),
+      .CordicGuardBits (CordicGuardBits),
+      .CordicRounding  (CordicRounding),
+      .UserWidth       (2 + FragUserWidth),
+      .AtanFile        (AtanFile),
+      .GainFile        (GainFile)
+    ) u_a1_light (
+      .clk_i  (clk_i),
+      .rst_ni (rst_ni),
+      .valid_i(a1_issue),
+      .ready_o(unused_a1_light_ready),
+      .x_i    (a1_in_light[0*InterpBits +: InterpBits]),
+      .y_i    (a1_in_light[1*InterpBits +: InterpBits]),
+      .z_i    (a1_in_light[2*InterpBits +: InterpBits]),
+      .user_i ({a1_in_flags, a1_in_user}),
+      .valid_o(a1_unit_valid),
+      .ready_i(1'b1),
+      .theta_o(a1_light_theta),
+      .phi_o  (a1_light_phi),
+      .user_o ({a1_light_flags, a1_light_user})
+    );
+
+    bm_a1_to_angles #(
+      .InBits          (InterpBits),
+      .AngleBits       (AngleBits),
+      .CordicIterations(CordicIterations),
+      .CordicFracBits  (CordicFracBits),
+      .CordicGuardBits (CordicGuardBits),
+      .CordicRounding  (CordicRounding),
+      .UserWidth       (1),
+      .AtanFile        (AtanFile),
+      .GainFile        (GainFile)
+    ) u_a1_half (
+      .clk_i  (clk_i),
+      .rst_ni (rst_ni),
+      .valid_i(a1_issue),
+      .ready_o(unused_a1_half_ready),
+      .x_i    (a1_in_half[0*InterpBits +: InterpBits]),
+      .y_i    (a1_in_half[1*InterpBits +: InterpBits]),
+      .z_i    (a1_in_half[2*InterpBits +: InterpBits]),
+      .user_i (1'b0),
+      .valid_o(a1_half_valid),
+      .ready_i(1'b1),
+      .theta_o(a1_half_theta),
+      .phi_o  (a1_half_phi),
+      .user_o (unused_a1_half_user)
+    );
+
+    assign a1_unit_data = {a1_light_theta, a1_light_phi, a1_half_theta, a1_half_phi,
+                           a1_light_flags, a1_light_user};
+`ifndef SYNTHESIS
+    assert property (@(posedge clk_i) disable iff (!rst_ni) a1_unit_valid == a1_half_valid)
+      else $error("bm_pipe: the A1 units of l' and h' fell out of step");
+`endif
+  end
 
   // ================================================================ A2
   logic [AnglesWidth-1:0] a2_in_angles;
@@ -616,9 +784,11 @@ module bm_pipe #(
   );
 
 `ifndef SYNTHESIS
-  // The two A1 units run in lockstep.
-  assert property (@(posedge clk_i) disable iff (!rst_ni) a1_light_valid == a1_half_valid)
-    else $error("bm_pipe: the A1 units of l' and h' fell out of step");
+  initial begin
+    if (Angle && RenormUnitLatency != 0) begin
+      $fatal(1, "bm_pipe: renormalization must be off in the angle domain");
+    end
+  end
   assert property (@(posedge clk_i) disable iff (!rst_ni)
       tri_valid_i && !tri_ready_o |=> tri_valid_i && $stable({tangent_i, bitangent_i, normal_i,
                                                              light_i, half_i}))

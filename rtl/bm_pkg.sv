@@ -17,6 +17,10 @@ package bm_pkg;
   localparam int unsigned RenormTable             = 1;
   localparam int unsigned RenormNewton            = 2;
 
+  // What L2 interpolates (light_unit.domain).
+  localparam int unsigned DomainVector            = 0;
+  localparam int unsigned DomainAngle             = 1;
+
   // host
   localparam int unsigned DefaultFrameBits        = 16;  // host.frame_bits (F)
   localparam int unsigned DefaultVectorBits       = 16;  // host.vector_bits (Vb)
@@ -30,6 +34,7 @@ package bm_pkg;
   localparam int unsigned DefaultVertexRounding   = RoundConvergent;  // light_unit.vertex_rounding
   localparam int unsigned DefaultInterpBits       = 18;  // light_unit.interp_bits (I): A1 input s2.(I-2)
   localparam int unsigned DefaultInterpRounding   = RoundConvergent;  // light_unit.interp_rounding
+  localparam int unsigned DefaultDomain           = DomainVector;  // light_unit.domain
   localparam int unsigned DefaultRenormAddrBits   = 8;  // light_unit.renorm_addr_bits (a)
   localparam int unsigned DefaultRenormEntryBits  = 16;  // light_unit.renorm_entry_bits
   localparam int unsigned DefaultRenormRounding   = RoundConvergent;  // light_unit.renorm_rounding
@@ -50,6 +55,7 @@ package bm_pkg;
 
   // Unit latencies (cycles from acceptance to valid output without stalls).
   localparam int unsigned L1Latency               = 2;  // L1: the exact dot products, their narrowing
+  localparam int unsigned L1SharedLatency         = 3;  // L1 with three rotators: l's products, h's products, h's narrowing
   localparam int unsigned L2Latency               = 3;  // L2: weights, weighted sums, narrowing
   localparam int unsigned RenormTableLatency      = 4;  // |v|^2, table read, v y, narrowing
   localparam int unsigned RenormNewtonLatency     = 7;  // and Newton's y^2, m y^2, correction

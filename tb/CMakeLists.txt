@@ -19,6 +19,7 @@ set(BM_RTL_PIPELINE_CONFIGS
     default=${CMAKE_CURRENT_SOURCE_DIR}/configs/default.json
     narrow=${CMAKE_CURRENT_SOURCE_DIR}/configs/narrow.json
     wide=${CMAKE_CURRENT_SOURCE_DIR}/configs/wide.json
+    angle=${CMAKE_CURRENT_SOURCE_DIR}/configs/angle.json
     CACHE STRING "name=params.json for every verilated pipeline build")
 # Line and toggle coverage of the default build, for scripts/coverage (off:
 # another verilation of the whole pipe).

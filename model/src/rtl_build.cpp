@@ -34,6 +34,7 @@ const std::vector<Conversion>& conversions() {
       {"InterpBits", [](const Params& p) { return p.light_unit.interp_bits; }},
       {"InterpRounding", [](const Params& p) { return rtl_code(p.light_unit.interp_rounding); }},
       {"Renormalize", [](const Params& p) { return rtl_code(p.light_unit.renormalize); }},
+      {"Domain", [](const Params& p) { return rtl_code(p.light_unit.domain); }},
       {"RenormAddrBits", [](const Params& p) { return p.light_unit.renorm_addr_bits; }},
       {"RenormEntryBits", [](const Params& p) { return p.light_unit.renorm_entry_bits; }},
       {"RenormRounding", [](const Params& p) { return rtl_code(p.light_unit.renorm_rounding); }},
@@ -109,7 +110,8 @@ const std::vector<ModuleSpec>& module_specs() {
        "bm_top",
        {"Pipes",          "FrameBits",      "VectorBits",       "BaryFracBits",   "CoefFracBits",
         "TexelThetaBits", "TexelPhiBits",   "TexelBytes",       "VertexBits",     "VertexRounding",
-        "InterpBits",     "InterpRounding", "Renormalize",      "RenormAddrBits", "RenormEntryBits",
+        "InterpBits",     "InterpRounding", "Renormalize",      "Domain",         "RenormAddrBits",
+        "RenormEntryBits",
         "RenormRounding", "AngleBits",      "CordicIterations", "CordicFracBits", "CordicGuardBits",
         "CordicRounding", "CosAddrBits",    "CosEntryBits",     "ShadeFracBits",  "ShadeRounding",
         "SpecAddrBits",   "SpecEntryBits",  "OutputBits",       "OutputRounding", "L1Latency",
@@ -218,16 +220,58 @@ int rtl_code(Renormalize r) {
   return -1;
 }
 
+int rtl_code(Domain d) {
+  switch (d) {
+    case Domain::kVector:
+      return 0;
+    case Domain::kAngle:
+      return 1;
+  }
+  return -1;
+}
+
+RtlUnitLatencies rtl_unit_latencies(const Params& p) {
+  const bool angle = p.light_unit.domain == Domain::kAngle;
+  const int a1 = 2 * p.angular_unit.cordic_iterations + kA1FixedStages;
+  int renorm = 0;
+  if (p.light_unit.renormalize == Renormalize::kTable) renorm = kRenormTableLatency;
+  if (p.light_unit.renormalize == Renormalize::kNewton) {
+    renorm = kRenormTableLatency + kRenormNewtonSteps;
+  }
+  RtlUnitLatencies u;
+  u.l1 = (p.microarchitecture.l1.ii >= 2 ? kL1SharedRotateLatency : kL1RotateLatency) +
+         (angle ? a1 : 0);
+  u.l2 = kL2InterpolateLatency + renorm;
+  u.a1 = angle ? 0 : a1;
+  u.a3 = kA3ShadeLatency;
+  return u;
+}
+
+std::string rtl_pipe_latency_error(const Params& p) {
+  const RtlUnitLatencies u = rtl_unit_latencies(p);
+  const MicroArchParams& a = p.microarchitecture;
+  const std::string domain = p.light_unit.domain == Domain::kAngle ? "angle" : "vector";
+  const auto below = [&](const char* key, int latency, int unit, const char* what) {
+    return "microarchitecture." + std::string(key) + ": " + std::to_string(latency) +
+           " is below " + std::to_string(unit) + ", the latency of the RTL's " + what + " in the " +
+           domain + " domain (a stage pads its unit, it cannot be faster)";
+  };
+  if (a.l1.latency < u.l1) {
+    return below("l1_latency", a.l1.latency, u.l1,
+                 a.l1.ii >= 2 ? "L1 unit (shared rotator)" : "L1 unit (full-rate rotator)");
+  }
+  if (a.l2.latency < u.l2) return below("l2_latency", a.l2.latency, u.l2, "L2 unit");
+  if (a.a1.latency < u.a1) return below("a1_latency", a.a1.latency, u.a1, "A1 unit");
+  if (a.a3.latency < u.a3) return below("a3_latency", a.a3.latency, u.a3, "A3 unit");
+  return "";
+}
+
 std::string rtl_parameter_file_name(RtlModule m) {
   return std::string(spec_of(m).file_stem) + ".f";
 }
 
 std::vector<RtlParameter> rtl_parameters(const Params& p, RtlModule m,
                                          const std::string& table_dir) {
-  if (p.light_unit.domain != Domain::kVector) {
-    throw ParamError("light_unit.domain: '" + to_string(p.light_unit.domain) +
-                     "' has no RTL pipe (the pipe interpolates vectors)");
-  }
   if (table_dir.find_first_of(" \t\n\"\\") != std::string::npos) {
     throw ParamError("'" + table_dir +
                      "': a table directory for the RTL must not contain whitespace, quotes or "
@@ -331,6 +375,9 @@ std::string rtl_package() {
   s += line("RenormOff", std::to_string(rtl_code(Renormalize::kOff)), "");
   s += line("RenormTable", std::to_string(rtl_code(Renormalize::kTable)), "");
   s += line("RenormNewton", std::to_string(rtl_code(Renormalize::kNewton)), "");
+  s += "\n  // What L2 interpolates (light_unit.domain).\n";
+  s += line("DomainVector", std::to_string(rtl_code(Domain::kVector)), "");
+  s += line("DomainAngle", std::to_string(rtl_code(Domain::kAngle)), "");
   s += "\n  // host\n";
   s += line("DefaultFrameBits", v("FrameBits"), "host.frame_bits (F)");
   s += line("DefaultVectorBits", v("VectorBits"), "host.vector_bits (Vb)");
@@ -347,6 +394,8 @@ std::string rtl_package() {
   s += line("DefaultInterpBits", v("InterpBits"), "light_unit.interp_bits (I): A1 input s2.(I-2)");
   s +=
       rounding("DefaultInterpRounding", d.light_unit.interp_rounding, "light_unit.interp_rounding");
+  s += line("DefaultDomain", d.light_unit.domain == Domain::kAngle ? "DomainAngle" : "DomainVector",
+            "light_unit.domain");
   s += line("DefaultRenormAddrBits", v("RenormAddrBits"), "light_unit.renorm_addr_bits (a)");
   s += line("DefaultRenormEntryBits", v("RenormEntryBits"), "light_unit.renorm_entry_bits");
   s +=
@@ -371,6 +420,8 @@ std::string rtl_package() {
   s += "\n  // Unit latencies (cycles from acceptance to valid output without stalls).\n";
   s += line("L1Latency", std::to_string(kL1RotateLatency),
             "L1: the exact dot products, their narrowing");
+  s += line("L1SharedLatency", std::to_string(kL1SharedRotateLatency),
+            "L1 with three rotators: l's products, h's products, h's narrowing");
   s += line("L2Latency", std::to_string(kL2InterpolateLatency),
             "L2: weights, weighted sums, narrowing");
   s += line("RenormTableLatency", std::to_string(kRenormTableLatency),

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "bm/model/params_json.hpp"
+#include "bm/model/rtl_build.hpp"
 #include "bm_rtl_pipelines.hpp"
 
 namespace bm::tb {
@@ -58,10 +59,6 @@ const std::vector<RtlBuild>& rtl_builds() {
 }
 
 const RtlBuild* find_rtl_build(const model::Params& p, std::string& why, bool coverage) {
-  if (p.light_unit.domain != model::Domain::kVector) {
-    why = "light_unit.domain = angle has no RTL (the pipe interpolates vectors)";
-    return nullptr;
-  }
   for (const RtlBuild& b : rtl_builds()) {
     if (b.coverage == coverage && model::same_hardware(b.params, p)) return &b;
   }
@@ -73,10 +70,13 @@ const RtlBuild* find_rtl_build(const model::Params& p, std::string& why, bool co
   }
   why =
       "no RTL build has this parameter set's hardware (widths, table sizes, latencies, depths, "
-      "pipes, renormalization); the builds are:";
+      "pipes, renormalization, domain); the builds are:";
   for (const RtlBuild& b : rtl_builds()) {
     if (!b.coverage) why += " " + b.name;
   }
+  // Hardware no build could have: say so, or a user adds a build in vain.
+  const std::string unbuildable = model::rtl_pipe_latency_error(p);
+  if (!unbuildable.empty()) why += "; and none can be built: " + unbuildable;
   return nullptr;
 }
 

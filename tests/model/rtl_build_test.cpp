@@ -58,6 +58,11 @@ TEST(RtlBuild, PackageHoldsTheDefaultsAndCodes) {
   EXPECT_EQ(constant(pkg, "RenormNewtonLatency"), "7");
   EXPECT_EQ(constant(pkg, "A3Latency"), "5");
   EXPECT_EQ(constant(pkg, "DefaultPipes"), "1");
+  EXPECT_EQ(constant(pkg, "DomainVector"), "0");
+  EXPECT_EQ(constant(pkg, "DomainAngle"), "1");
+  EXPECT_EQ(constant(pkg, "DefaultDomain"), "DomainVector");
+  EXPECT_EQ(constant(pkg, "L1Latency"), "2");
+  EXPECT_EQ(constant(pkg, "L1SharedLatency"), "3");
 }
 
 TEST(RtlBuild, CodesAreTheRtlsIntegers) {
@@ -67,6 +72,33 @@ TEST(RtlBuild, CodesAreTheRtlsIntegers) {
   EXPECT_EQ(rtl_code(Renormalize::kOff), 0);
   EXPECT_EQ(rtl_code(Renormalize::kTable), 1);
   EXPECT_EQ(rtl_code(Renormalize::kNewton), 2);
+  EXPECT_EQ(rtl_code(Domain::kVector), 0);
+  EXPECT_EQ(rtl_code(Domain::kAngle), 1);
+}
+
+// The units bm_pipe builds for a parameter set, by hand: the default L1
+// (ii 2) is the shared rotator (3 cycles), ii 1 the full-rate one (2); the
+// angle domain adds A1's 2 n + 3 to L1 and leaves A1 a delay (0); L2 is 3,
+// plus renormalization's 4 (table) or 7 (newton); A3 is 5.
+TEST(RtlBuild, UnitLatenciesFollowTheHardware) {
+  Params p;
+  RtlUnitLatencies u = rtl_unit_latencies(p);
+  EXPECT_EQ(u.l1, 3);
+  EXPECT_EQ(u.l2, 3);
+  EXPECT_EQ(u.a1, 27);  // 2 * 12 + 3
+  EXPECT_EQ(u.a3, 5);
+  p.microarchitecture.l1.ii = 1;
+  p.light_unit.renormalize = Renormalize::kNewton;
+  u = rtl_unit_latencies(p);
+  EXPECT_EQ(u.l1, 2);
+  EXPECT_EQ(u.l2, 10);
+  p = Params{};
+  p.light_unit.domain = Domain::kAngle;
+  p.angular_unit.cordic_iterations = 10;
+  u = rtl_unit_latencies(p);
+  EXPECT_EQ(u.l1, 26);  // 3 + 2 * 10 + 3
+  EXPECT_EQ(u.l2, 3);
+  EXPECT_EQ(u.a1, 0);
 }
 
 std::string value(const std::vector<RtlParameter>& ps, const std::string& name) {
@@ -115,15 +147,34 @@ TEST(RtlBuild, ParameterFileIsOneGPerLine) {
             "// c\n-GA=1\n-GF=\\\"/x\\\"\n");
 }
 
-TEST(RtlBuild, RefusesHardwareTheRtlLacksAndUnwritableDirectories) {
+TEST(RtlBuild, NamesStagesFasterThanTheirUnits) {
   Params p;
-  p.light_unit.domain = Domain::kAngle;
-  try {
-    rtl_parameters(p, RtlModule::kTop, "/t");
-    FAIL() << "no error";
-  } catch (const ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find("light_unit.domain"), std::string::npos) << e.what();
-  }
+  EXPECT_EQ(rtl_pipe_latency_error(p), "");
+  p.light_unit.domain = Domain::kAngle;  // L1 needs 3 + 27 cycles; 4 are configured
+  EXPECT_EQ(rtl_pipe_latency_error(p),
+            "microarchitecture.l1_latency: 4 is below 30, the latency of the RTL's L1 unit "
+            "(shared rotator) in the angle domain (a stage pads its unit, it cannot be faster)");
+  p.microarchitecture.l1.latency = 30;
+  EXPECT_EQ(rtl_pipe_latency_error(p), "");
+  EXPECT_EQ(value(rtl_parameters(p, RtlModule::kTop, "/t"), "Domain"), "1");
+  p = Params{};
+  p.microarchitecture.l1 = {1, 1, 4};
+  EXPECT_NE(rtl_pipe_latency_error(p).find("l1_latency: 1 is below 2, the latency of the RTL's "
+                                           "L1 unit (full-rate rotator) in the vector domain"),
+            std::string::npos)
+      << rtl_pipe_latency_error(p);
+  p = Params{};
+  p.light_unit.renormalize = Renormalize::kTable;
+  EXPECT_NE(rtl_pipe_latency_error(p).find("l2_latency: 3 is below 7"), std::string::npos);
+  p = Params{};
+  p.microarchitecture.a1.latency = 26;
+  EXPECT_NE(rtl_pipe_latency_error(p).find("a1_latency: 26 is below 27"), std::string::npos);
+  p = Params{};
+  p.microarchitecture.a3.latency = 4;
+  EXPECT_NE(rtl_pipe_latency_error(p).find("a3_latency: 4 is below 5"), std::string::npos);
+}
+
+TEST(RtlBuild, RefusesUnwritableDirectories) {
   EXPECT_THROW(rtl_parameters(Params{}, RtlModule::kTop, "/a b"), ParamError);
   EXPECT_THROW(rtl_parameters(Params{}, RtlModule::kTop, "/a\"b"), ParamError);
 }

@@ -145,7 +145,7 @@ TEST_P(PipelineRegression, StateChangesBetweenDraws) {
   expect_clean(build(), host, p);
 }
 
-INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression, ::testing::Values("default", "narrow", "wide"),
+INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression, ::testing::Values("default", "narrow", "wide", "angle"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 // The power table is the host's: one build shades any shininess in [1, 1024].
@@ -300,6 +300,7 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                       {"InterpBits", "18"},
                       {"InterpRounding", "0"},
                       {"Renormalize", "1"},
+                      {"Domain", "0"},
                       {"RenormAddrBits", "6"},
                       {"RenormEntryBits", "12"},
                       {"RenormRounding", "1"},
@@ -344,6 +345,7 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                     {"InterpBits", "14"},
                     {"InterpRounding", "1"},
                     {"Renormalize", "2"},
+                    {"Domain", "0"},
                     {"RenormAddrBits", "10"},
                     {"RenormEntryBits", "8"},
                     {"RenormRounding", "0"},
@@ -375,8 +377,57 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                     {"A3Depth", "6"},
                     {"StateBuffers", "1"},
                     {"TableWriteRate", "4"}};
+  // tb/configs/angle.json: the defaults but the angle domain, an L1 of 31
+  // cycles (its unit: the shared rotator's 3 and A1's 2 * 12 + 3) with 16
+  // set-ups, and A1 a 2-cycle delay with 3 credits.
+  const Values angle{{"Pipes", "1"},
+                     {"FrameBits", "16"},
+                     {"VectorBits", "16"},
+                     {"BaryFracBits", "16"},
+                     {"CoefFracBits", "10"},
+                     {"TexelThetaBits", "10"},
+                     {"TexelPhiBits", "10"},
+                     {"TexelBytes", "4"},
+                     {"VertexBits", "16"},
+                     {"VertexRounding", "2"},
+                     {"InterpBits", "18"},
+                     {"InterpRounding", "2"},
+                     {"Renormalize", "0"},
+                     {"Domain", "1"},
+                     {"RenormAddrBits", "8"},
+                     {"RenormEntryBits", "16"},
+                     {"RenormRounding", "2"},
+                     {"AngleBits", "12"},
+                     {"CordicIterations", "12"},
+                     {"CordicFracBits", "16"},
+                     {"CordicGuardBits", "4"},
+                     {"CordicRounding", "1"},
+                     {"CosAddrBits", "10"},
+                     {"CosEntryBits", "12"},
+                     {"ShadeFracBits", "12"},
+                     {"ShadeRounding", "1"},
+                     {"SpecAddrBits", "8"},
+                     {"SpecEntryBits", "12"},
+                     {"OutputBits", "8"},
+                     {"OutputRounding", "1"},
+                     {"L1Latency", "31"},
+                     {"L1Ii", "2"},
+                     {"L1Depth", "16"},
+                     {"L2Latency", "3"},
+                     {"L2Ii", "1"},
+                     {"L2Depth", "4"},
+                     {"A1Latency", "2"},
+                     {"A1Ii", "1"},
+                     {"A1Depth", "3"},
+                     {"A2Depth", "24"},
+                     {"A3Latency", "5"},
+                     {"A3Ii", "1"},
+                     {"A3Depth", "6"},
+                     {"StateBuffers", "1"},
+                     {"TableWriteRate", "1"}};
   // The default build passes only the tables: the RTL's defaults are bm_pkg's.
-  const std::map<std::string, Values> expected{{"default", {}}, {"narrow", narrow}, {"wide", wide}};
+  const std::map<std::string, Values> expected{
+      {"default", {}}, {"narrow", narrow}, {"wide", wide}, {"angle", angle}};
   int checked = 0;
   for (const RtlBuild& b : rtl_builds()) {
     if (b.coverage) continue;
@@ -400,7 +451,7 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
     EXPECT_EQ(entries_in(b.table_dir + "/bm_rsqrt.memh"), t.rsqrt);
     ++checked;
   }
-  EXPECT_EQ(checked, 3);
+  EXPECT_EQ(checked, 4);
 }
 
 // A run's harness-side settings may differ from the build's; its hardware
@@ -416,10 +467,20 @@ TEST(PipelineBuilds, FindsTheBuildOfAParameterSetsHardware) {
   p.angular_unit.angle_bits = 11;
   EXPECT_EQ(find_rtl_build(p, why), nullptr);
   EXPECT_NE(why.find("no RTL build"), std::string::npos);
+  // The angle domain has its build (tb/configs/angle.json); the default
+  // hardware in the angle domain is other hardware.
   p = model::Params{};
   p.light_unit.domain = model::Domain::kAngle;
   EXPECT_EQ(find_rtl_build(p, why), nullptr);
-  EXPECT_NE(why.find("angle"), std::string::npos);
+  EXPECT_NE(why.find(" angle"), std::string::npos) << why;  // among the builds named
+  EXPECT_NE(why.find("none can be built: microarchitecture.l1_latency: 4 is below 30"),
+            std::string::npos)
+      << why;
+  p.microarchitecture.l1 = {31, 2, 16};
+  p.microarchitecture.a1 = {2, 1, 3};
+  b = find_rtl_build(p, why);
+  ASSERT_NE(b, nullptr) << why;
+  EXPECT_EQ(b->name, "angle");
 }
 
 }  // namespace

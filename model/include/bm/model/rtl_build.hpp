@@ -22,16 +22,39 @@ struct GeneratedFile {
 // enum-typed parameters).
 int rtl_code(Rounding r);
 int rtl_code(Renormalize r);
+int rtl_code(Domain d);
 
 // The latencies of the RTL units, in cycles from acceptance to a valid output
 // without stalls. A stage's configured latency (PipeParams) may exceed its
 // unit's, never fall short of it.
 inline constexpr int kL1RotateLatency = 2;       // the exact dot products, their narrowing
+inline constexpr int kL1SharedRotateLatency = 3;  // l's products, h's products, h's narrowing
 inline constexpr int kL2InterpolateLatency = 3;  // weights, weighted sums, narrowing
 inline constexpr int kRenormTableLatency = 4;    // |v|^2, table read, v y, narrowing
 inline constexpr int kRenormNewtonSteps = 3;     // y^2, m y^2, the correction
 inline constexpr int kA1FixedStages = 3;         // A1 = 2 cordic_iterations + 3
 inline constexpr int kA3ShadeLatency = 5;        // cosines, combine, narrow, power, code
+
+// The latency of each stage's unit in bm_pipe for a parameter set: L1 is
+// the shared rotator (bm_l1_rotate_shared) when microarchitecture.l1_ii >= 2,
+// else the full-rate one, followed in the angle domain by A1's conversion of
+// every vertex; L2 interpolates (and renormalizes) vectors, or angles; A1 is
+// the per-fragment conversion in the vector domain and a plain delay (0) in
+// the angle domain.
+struct RtlUnitLatencies {
+  int l1 = 0;
+  int l2 = 0;
+  int a1 = 0;
+  int a3 = 0;
+};
+RtlUnitLatencies rtl_unit_latencies(const Params& p);
+
+// Why bm_pipe cannot be built for p: the first stage whose configured latency
+// is below its unit's, naming the key ("microarchitecture.l1_latency: 4 is
+// below 30, ..."); empty when every stage can be built. (bm_padded_stage
+// stops elaboration in that case; a unit-test parameter set may have such
+// stage timing, since it builds only the units.)
+std::string rtl_pipe_latency_error(const Params& p);
 
 // A module the harness verilates, and the parameter set's values of its
 // parameters. `table_dir` is where the table images are (absolute; the
@@ -66,9 +89,9 @@ struct RtlParameter {
 // Every parameter of `m` that the parameter set decides. For the default
 // hardware only the table files (and a module variant's own switch) are
 // given, so that a default build elaborates the RTL's own defaults (bm_pkg,
-// generated from the same defaults). Throws ParamError for hardware the RTL
-// does not have (light_unit.domain = angle), or a table directory that a
-// Verilator parameter file cannot hold (whitespace or quotes).
+// generated from the same defaults). Throws ParamError for a table
+// directory that a Verilator parameter file cannot hold (whitespace or
+// quotes).
 std::vector<RtlParameter> rtl_parameters(const Params& p, RtlModule m,
                                          const std::string& table_dir);
 
