@@ -95,93 +95,89 @@ int value_of(const std::string& name, const Params& p) {
   throw std::logic_error("rtl_build: no conversion for RTL parameter " + name);
 }
 
+struct TableParameter {
+  const char* parameter;  // e.g. "CosFile"
+  const char* file;       // e.g. "bm_cos.memh"
+};
+
 struct ModuleSpec {
   RtlModule module;
   const char* file_stem;
   std::vector<const char*> parameters;  // decided by the parameter set
-  std::vector<const char*> tables;      // <Name>File = <table_dir>/<file>
-  std::vector<const char*> tables_files;
-  std::vector<RtlParameter> variant;  // the variant's own switches
+  std::vector<TableParameter> tables;   // <Name>File = <table_dir>/<file>
+  std::vector<RtlParameter> variant;    // the variant's own switches
 };
 
 const std::vector<ModuleSpec>& module_specs() {
   static const std::vector<ModuleSpec> specs{
       {RtlModule::kTop,
        "bm_top",
-       {"Pipes",          "FrameBits",      "VectorBits",       "BaryFracBits",   "CoefFracBits",
-        "TexelThetaBits", "TexelPhiBits",   "TexelBytes",       "VertexBits",     "VertexRounding",
-        "InterpBits",     "InterpRounding", "Renormalize",      "Domain",         "RenormAddrBits",
-        "RenormEntryBits",
-        "RenormRounding", "AngleBits",      "CordicIterations", "CordicFracBits", "CordicGuardBits",
-        "CordicRounding", "CosAddrBits",    "CosEntryBits",     "ShadeFracBits",  "ShadeRounding",
-        "SpecAddrBits",   "SpecEntryBits",  "OutputBits",       "OutputRounding", "L1Latency",
-        "L1Ii",           "L1Depth",        "L2Latency",        "L2Ii",           "L2Depth",
-        "A1Latency",      "A1Ii",           "A1Depth",          "A2Depth",        "A3Latency",
-        "A3Ii",           "A3Depth",        "StateBuffers",     "TableWriteRate"},
-       {"AtanFile", "GainFile", "CosFile", "SpecFile", "RsqrtFile"},
-       {"bm_atan.memh", "bm_gain.memh", "bm_cos.memh", "bm_spec.memh", "bm_rsqrt.memh"},
+       {"Pipes",           "FrameBits",      "VectorBits",    "BaryFracBits",     "CoefFracBits",
+        "TexelThetaBits",  "TexelPhiBits",   "TexelBytes",    "VertexBits",       "VertexRounding",
+        "InterpBits",      "InterpRounding", "Renormalize",   "Domain",           "RenormAddrBits",
+        "RenormEntryBits", "RenormRounding", "AngleBits",     "CordicIterations", "CordicFracBits",
+        "CordicGuardBits", "CordicRounding", "CosAddrBits",   "CosEntryBits",     "ShadeFracBits",
+        "ShadeRounding",   "SpecAddrBits",   "SpecEntryBits", "OutputBits",       "OutputRounding",
+        "L1Latency",       "L1Ii",           "L1Depth",       "L2Latency",        "L2Ii",
+        "L2Depth",         "A1Latency",      "A1Ii",          "A1Depth",          "A2Depth",
+        "A3Latency",       "A3Ii",           "A3Depth",       "StateBuffers",     "TableWriteRate"},
+       {{"AtanFile", "bm_atan.memh"},
+        {"GainFile", "bm_gain.memh"},
+        {"CosFile", "bm_cos.memh"},
+        {"SpecFile", "bm_spec.memh"},
+        {"RsqrtFile", "bm_rsqrt.memh"}},
        {}},
       {RtlModule::kL1Rotate,
        "bm_l1_rotate",
        {"FrameBits", "VectorBits", "VertexBits", "VertexRounding"},
-       {},
        {},
        {}},
       {RtlModule::kL1RotateShared,
        "bm_l1_rotate_shared",
        {"FrameBits", "VectorBits", "VertexBits", "VertexRounding"},
        {},
-       {},
        {}},
       {RtlModule::kL2Angles,
        "bm_l2_angles",
        {"BaryFracBits", "AngleBits", "InterpRounding"},
-       {},
        {},
        {}},
       {RtlModule::kL2Interpolate,
        "bm_l2_interpolate",
        {"BaryFracBits", "VertexBits", "InterpBits", "InterpRounding"},
        {},
-       {},
        {}},
       {RtlModule::kRenormalize,
        "bm_renormalize",
        {"InterpBits", "RenormAddrBits", "RenormEntryBits", "RenormRounding"},
-       {"RsqrtFile"},
-       {"bm_rsqrt.memh"},
+       {{"RsqrtFile", "bm_rsqrt.memh"}},
        {}},
       {RtlModule::kRenormNewton,
        "bm_renormalize_newton",
        {"InterpBits", "RenormAddrBits", "RenormEntryBits", "RenormRounding"},
-       {"RsqrtFile"},
-       {"bm_rsqrt.memh"},
+       {{"RsqrtFile", "bm_rsqrt.memh"}},
        {{"Newton", "1'b1"}}},
       {RtlModule::kA1ToAngles,
        "bm_a1_to_angles",
        {"InBits", "AngleBits", "CordicIterations", "CordicFracBits", "CordicGuardBits",
         "CordicRounding"},
-       {"AtanFile", "GainFile"},
-       {"bm_atan.memh", "bm_gain.memh"},
+       {{"AtanFile", "bm_atan.memh"}, {"GainFile", "bm_gain.memh"}},
        {}},
       {RtlModule::kCordic,
        "bm_cordic_vectoring",
        {"Width", "Iterations", "AtanBits", "AngleWidth"},
-       {"AtanFile"},
-       {"bm_atan.memh"},
+       {{"AtanFile", "bm_atan.memh"}},
        {}},
       {RtlModule::kCosLookup,
        "bm_cos_lookup",
        {"AngleBits", "CosAddrBits", "CosEntryBits"},
-       {"CosFile"},
-       {"bm_cos.memh"},
+       {{"CosFile", "bm_cos.memh"}},
        {}},
       {RtlModule::kA3Shade,
        "bm_a3_shade",
        {"AngleBits", "CosAddrBits", "CosEntryBits", "ShadeFracBits", "ShadeRounding",
         "SpecAddrBits", "SpecEntryBits", "OutputBits", "OutputRounding", "CoefFracBits"},
-       {"CosFile", "SpecFile"},
-       {"bm_cos.memh", "bm_spec.memh"},
+       {{"CosFile", "bm_cos.memh"}, {"SpecFile", "bm_spec.memh"}},
        {}},
   };
   return specs;
@@ -252,9 +248,9 @@ std::string rtl_pipe_latency_error(const Params& p) {
   const MicroArchParams& a = p.microarchitecture;
   const std::string domain = p.light_unit.domain == Domain::kAngle ? "angle" : "vector";
   const auto below = [&](const char* key, int latency, int unit, const char* what) {
-    return "microarchitecture." + std::string(key) + ": " + std::to_string(latency) +
-           " is below " + std::to_string(unit) + ", the latency of the RTL's " + what + " in the " +
-           domain + " domain (a stage pads its unit, it cannot be faster)";
+    return "microarchitecture." + std::string(key) + ": " + std::to_string(latency) + " is below " +
+           std::to_string(unit) + ", the latency of the RTL's " + what + " in the " + domain +
+           " domain (a stage pads its unit, it cannot be faster)";
   };
   if (a.l1.latency < u.l1) {
     return below("l1_latency", a.l1.latency, u.l1,
@@ -283,8 +279,8 @@ std::vector<RtlParameter> rtl_parameters(const Params& p, RtlModule m,
     for (const char* name : s.parameters) out.push_back({name, std::to_string(value_of(name, p))});
   }
   out.insert(out.end(), s.variant.begin(), s.variant.end());
-  for (std::size_t i = 0; i < s.tables.size(); ++i) {
-    out.push_back({s.tables[i], "\\\"" + table_dir + "/" + s.tables_files[i] + "\\\""});
+  for (const TableParameter& t : s.tables) {
+    out.push_back({t.parameter, "\\\"" + table_dir + "/" + t.file + "\\\""});
   }
   return out;
 }

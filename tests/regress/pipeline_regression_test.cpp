@@ -145,7 +145,8 @@ TEST_P(PipelineRegression, StateChangesBetweenDraws) {
   expect_clean(build(), host, p);
 }
 
-INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression, ::testing::Values("default", "narrow", "wide", "angle"),
+INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression,
+                         ::testing::Values("default", "narrow", "wide", "angle"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 // The power table is the host's: one build shades any shininess in [1, 1024].

@@ -27,13 +27,13 @@ int rtl_code(Domain d);
 // The latencies of the RTL units, in cycles from acceptance to a valid output
 // without stalls. A stage's configured latency (PipeParams) may exceed its
 // unit's, never fall short of it.
-inline constexpr int kL1RotateLatency = 2;       // the exact dot products, their narrowing
+inline constexpr int kL1RotateLatency = 2;        // the exact dot products, their narrowing
 inline constexpr int kL1SharedRotateLatency = 3;  // l's products, h's products, h's narrowing
-inline constexpr int kL2InterpolateLatency = 3;  // weights, weighted sums, narrowing
-inline constexpr int kRenormTableLatency = 4;    // |v|^2, table read, v y, narrowing
-inline constexpr int kRenormNewtonSteps = 3;     // y^2, m y^2, the correction
-inline constexpr int kA1FixedStages = 3;         // A1 = 2 cordic_iterations + 3
-inline constexpr int kA3ShadeLatency = 5;        // cosines, combine, narrow, power, code
+inline constexpr int kL2InterpolateLatency = 3;   // weights, weighted sums, narrowing
+inline constexpr int kRenormTableLatency = 4;     // |v|^2, table read, v y, narrowing
+inline constexpr int kRenormNewtonSteps = 3;      // y^2, m y^2, the correction
+inline constexpr int kA1FixedStages = 3;          // A1 = 2 cordic_iterations + 3
+inline constexpr int kA3ShadeLatency = 5;         // cosines, combine, narrow, power, code
 
 // The latency of each stage's unit in bm_pipe for a parameter set: L1 is
 // the shared rotator (bm_l1_rotate_shared) when microarchitecture.l1_ii >= 2,
