@@ -42,8 +42,10 @@ void check_triangle_limit(const ImportedScene& scene, std::int64_t more,
   const auto total = static_cast<std::int64_t>(scene.triangles.size()) + more;
   if (more > options.max_triangles || total > options.max_triangles) {
     throw ImportError(place.file, place.element,
-                      "the scene has more than " + std::to_string(options.max_triangles) +
-                          " triangles (ImportOptions::max_triangles)");
+                      "the scene would have " + std::to_string(total) +
+                          " triangles, over the limit of " +
+                          std::to_string(options.max_triangles) +
+                          " (ImportOptions::max_triangles)");
   }
 }
 

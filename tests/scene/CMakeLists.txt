@@ -3,5 +3,6 @@
 # value sits next to the data it comes from.
 file(GLOB bm_scene_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bm_scene_tests ${bm_scene_test_sources})
-target_link_libraries(bm_scene_tests PRIVATE bm_scene PNG::PNG GTest::gtest_main bm_warnings)
+target_link_libraries(bm_scene_tests PRIVATE bm_scene PNG::PNG nlohmann_json::nlohmann_json GTest::gtest_main
+                      bm_warnings)
 gtest_discover_tests(bm_scene_tests PROPERTIES LABELS scene DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,8 @@
 // Conventions of every field, whatever the file format:
 // - World space is the file's: glTF's (y up, metres), OBJ's coordinates as they
 //   are. Node transforms are applied; nothing is rescaled or recentred.
+// - Each primitive's vertices follow the previous primitive's, in the order its
+//   kept triangles first use them (vertices no triangle uses are dropped).
 // - Triangles are counter-clockwise seen from their front. A glTF node whose
 //   world matrix has a negative determinant (a mirror) has its triangles'
 //   winding flipped back, as the glTF specification asks.
