@@ -193,6 +193,18 @@ void GltfImporter::import_primitive(std::size_t mesh, std::size_t index, const M
   const int position_accessor = attribute("POSITION");
   if (position_accessor < 0) throw ImportError(file_, element, "has no POSITION attribute");
 
+  // The triangle limit first, from the counts alone, before any array is read.
+  {
+    use.semantic = p.indices >= 0 ? "indices" : "POSITION";
+    const std::size_t count =
+        accessor_count(model_, p.indices >= 0 ? p.indices : position_accessor, use);
+    const std::size_t triangles =
+        mode == TINYGLTF_MODE_TRIANGLES ? count / 3 : (count >= 3 ? count - 2 : 0);
+    check_triangle_limit(scene_, static_cast<std::int64_t>(std::min<std::size_t>(
+                                     triangles, std::size_t{1} << 40)),
+                         options_, ErrorPlace{file_, element});
+  }
+
   PrimitiveGeometry g;
   use.semantic = "POSITION";
   use.type = TINYGLTF_TYPE_VEC3;

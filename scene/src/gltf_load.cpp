@@ -37,7 +37,19 @@ bool file_exists(const std::string& path, void* user) {
   return allowed(context, path) && fs::is_regular_file(fs::path(path), ec);
 }
 
-std::string expand_file_path(const std::string& path, void*) { return path; }
+// tinygltf joins every URI to the base folder (and to "."), absolute ones too;
+// an absolute URI (only ever reached with allow_outside_paths, the check of
+// the JSON refuses it otherwise) is taken back out of the join.
+std::string expand_file_path(const std::string& path, void* user) {
+  const auto& context = *static_cast<const FsContext*>(user);
+  for (const std::string& base : {context.folder.string() + "/", std::string("./")}) {
+    if (path.size() > base.size() && path.compare(0, base.size(), base) == 0 &&
+        path[base.size()] == '/') {
+      return path.substr(base.size());
+    }
+  }
+  return path;
+}
 
 bool read_whole_file_callback(std::vector<unsigned char>* out, std::string* err,
                               const std::string& path, void* user) {

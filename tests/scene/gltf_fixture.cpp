@@ -89,7 +89,10 @@ std::string error_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const ImportError& e) {
-    return e.what();
+    const std::string message = e.what();
+    // Every message is one line.
+    if (message.find_first_of("\r\n") != std::string::npos) return "(not one line) " + message;
+    return message;
   }
   return "";
 }

@@ -33,7 +33,8 @@ Bytes quad_buffer(const QuadSpec& spec = {});
 // The normal map: texel (x, y) = (40x + 10, 40y + 20, 255).
 std::vector<unsigned char> quad_normal_map_png();
 
-// Calls f and returns the ImportError's message ("" when there is none).
+// Calls f and returns the ImportError's message ("" when there is none),
+// prefixed with "(not one line) " if it has a line break.
 std::string error_of(const std::function<void()>& f);
 
 }  // namespace bm::scene::testing
