@@ -71,7 +71,15 @@ void append_primitive(ImportedScene& scene, PrimitiveGeometry g, const Mat4& wor
     if (has_normals && !singular) v.n = golden::normalize(transform_normal(xf, g.normals[i]));
     if (has_tangents && !singular) {
       const auto& t = g.tangents[i];
-      v.t = golden::normalize(transform_direction(world, Vec3{t[0], t[1], t[2]}));
+      // M t stays orthogonal to M^-T n when t is orthogonal to n; files do not
+      // always keep that, so t is made orthogonal to the normal it is used
+      // with (Gram-Schmidt), and replaced when it is parallel to it.
+      const Vec3 along = transform_direction(world, Vec3{t[0], t[1], t[2]});
+      const Vec3 n = has_normals ? v.n : Vec3{};
+      const Vec3 ortho = along - golden::dot(n, along) * n;
+      const double len = golden::length(ortho);
+      v.t = len > 1e-12 * golden::length(along) ? ortho / len
+                                                 : (has_normals ? any_tangent(n) : Vec3{1, 0, 0});
       v.w = (t[3] < 0.0 ? -1.0 : 1.0) * (mirror ? -1.0 : 1.0);
     }
   }
@@ -96,6 +104,13 @@ void append_primitive(ImportedScene& scene, PrimitiveGeometry g, const Mat4& wor
   if (!has_normals) {
     make_flat(vertices, kept);
     ++scene.summary.primitives_with_computed_normals;
+    if (has_tangents) {
+      for (Vertex& v : vertices) {
+        const Vec3 ortho = v.t - golden::dot(v.n, v.t) * v.n;
+        const double len = golden::length(ortho);
+        v.t = len > 1e-12 ? ortho / len : any_tangent(v.n);
+      }
+    }
   } else {
     // Only the vertices the kept triangles use go out.
     std::vector<int> remap(vertices.size(), -1);

@@ -292,6 +292,13 @@ TEST(GltfImport, NonUniformScaleTransformsNormalsByTheInverseTranspose) {
   const double k = 1.0 / std::sqrt(5.0);
   // float(sqrt 0.5) is not exact, but x and z share it, so the ratio is exact.
   for (const Vertex& v : s.vertices) expect_vec(v.n, {k, 0, 2 * k}, 1e-15);
+  // The file's tangent +x, scaled to (2, 0, 0), is not orthogonal to that
+  // normal; Gram-Schmidt: x - (x.n) n with x.n = 1/sqrt5 gives (1 - 1/5, 0, -2/5)
+  // = (4, 0, -2)/5, normalized (2, 0, -1)/sqrt5.
+  for (const Vertex& v : s.vertices) {
+    expect_vec(v.t, {2 * k, 0, -k}, 1e-15);
+    EXPECT_EQ(v.w, 1.0);
+  }
 }
 
 TEST(GltfImport, TwoMaterialsGiveTwoDraws) {

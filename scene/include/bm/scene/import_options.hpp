@@ -8,7 +8,8 @@ namespace bm::scene {
 
 struct ImportOptions {
   // Triangles kept after import (points, lines and degenerate triangles are not
-  // counted), over the whole scene.
+  // counted), over the whole scene. A glTF accessor of more than 3 x
+  // max_triangles elements is refused too, before anything is allocated for it.
   std::int64_t max_triangles = 16'000'000;
   // Width and height of every decoded texture image, in texels.
   int max_texture_side = 16384;

@@ -17,7 +17,8 @@
 //   up) is converted at import: v = 1 - v_obj.
 // - Tangent frame (t, b, n), per vertex, all three unit and world-space:
 //     n: the shading normal;
-//     t: tangent, along the direction in which u grows (dP/du), orthogonal to n;
+//     t: tangent, along the direction in which u grows (dP/du), orthogonal to n
+//        (a file's TANGENT is made orthogonal to n by Gram-Schmidt);
 //     b = w * cross(n, t): the bitangent, pointing UP the image, i.e. where v
 //        decreases (-dP/dv in this UV convention).
 //   w is +1 or -1; w = -1 where the UV mapping is mirrored. This is glTF's TANGENT
