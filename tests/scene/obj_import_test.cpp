@@ -138,6 +138,29 @@ TEST(ObjImport, ComputedNormalsTwoMaterialsAndSkippedElements) {
   for (const Vertex& v : s.vertices) EXPECT_NEAR(golden::dot(v.t, v.n), 0.0, 1e-15);
 }
 
+TEST(ObjImport, TgaNormalMapIsReadTopRowFirst) {
+  TempDir dir;
+  // An uncompressed 24-bit TGA, 1x2, stored bottom-up (descriptor bit 5 clear),
+  // pixels in BGR order: the bottom pixel (10, 20, 30) first, then the top
+  // pixel (200, 100, 50). Row 0 of the result is the top of the image.
+  std::vector<unsigned char> tga(18, 0);
+  tga[2] = 2;   // uncompressed true-colour
+  tga[12] = 1;  // width 1
+  tga[14] = 2;  // height 2
+  tga[16] = 24;
+  for (const unsigned char c : {30, 20, 10, 50, 100, 200}) tga.push_back(c);
+  dir.write("n.tga", tga);
+  dir.write("quad.mtl", "newmtl brick\nnorm -bm 2 n.tga\n");
+  const ImportedScene s = import_scene(dir.write("quad.obj", kQuadObj));
+  const BumpMap& b = *s.materials[0].bump;
+  EXPECT_EQ(b.kind, BumpKind::kNormal);
+  EXPECT_EQ(b.image.channels, 3);
+  EXPECT_DOUBLE_EQ(b.image.at(0, 0, 0), 200.0 / 255.0);
+  EXPECT_DOUBLE_EQ(b.image.at(0, 1, 2), 30.0 / 255.0);
+  EXPECT_EQ(b.wrap_s, TextureWrap::kRepeat);  // no -clamp
+  EXPECT_EQ(b.scale, 2.0);
+}
+
 std::string obj_error(const TempDir& dir, const std::string& obj) {
   const std::string path = dir.write("bad.obj", obj);
   return testing::error_of([&] { import_scene(path); });
