@@ -43,8 +43,7 @@ void check_triangle_limit(const ImportedScene& scene, std::int64_t more,
   if (more > options.max_triangles || total > options.max_triangles) {
     throw ImportError(place.file, place.element,
                       "the scene would have " + std::to_string(total) +
-                          " triangles, over the limit of " +
-                          std::to_string(options.max_triangles) +
+                          " triangles, over the limit of " + std::to_string(options.max_triangles) +
                           " (ImportOptions::max_triangles)");
   }
 }
@@ -63,9 +62,9 @@ void append_primitive(ImportedScene& scene, PrimitiveGeometry g, const Mat4& wor
     Vertex& v = vertices[i];
     v.p = transform_point(world, g.positions[i]);
     if (!golden::is_finite(v.p)) {
-      throw ImportError(place.file, place.element,
-                        "vertex " + std::to_string(i) +
-                            " is not finite after the node transform (overflow)");
+      throw ImportError(
+          place.file, place.element,
+          "vertex " + std::to_string(i) + " is not finite after the node transform (overflow)");
     }
     if (has_uvs) v.uv = g.uvs[i];
     if (has_normals && !singular) v.n = golden::normalize(transform_normal(xf, g.normals[i]));
@@ -79,7 +78,7 @@ void append_primitive(ImportedScene& scene, PrimitiveGeometry g, const Mat4& wor
       const Vec3 ortho = along - golden::dot(n, along) * n;
       const double len = golden::length(ortho);
       v.t = len > 1e-12 * golden::length(along) ? ortho / len
-                                                 : (has_normals ? any_tangent(n) : Vec3{1, 0, 0});
+                                                : (has_normals ? any_tangent(n) : Vec3{1, 0, 0});
       v.w = (t[3] < 0.0 ? -1.0 : 1.0) * (mirror ? -1.0 : 1.0);
     }
   }

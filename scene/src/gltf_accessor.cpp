@@ -14,56 +14,94 @@ std::string accessor_name(int index) { return "accessors[" + std::to_string(inde
 
 int component_count(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
 std::string type_name(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    case TINYGLTF_TYPE_MAT2: return "MAT2";
-    case TINYGLTF_TYPE_MAT3: return "MAT3";
-    case TINYGLTF_TYPE_MAT4: return "MAT4";
-    default: return "type " + std::to_string(type);
+    case TINYGLTF_TYPE_SCALAR:
+      return "SCALAR";
+    case TINYGLTF_TYPE_VEC2:
+      return "VEC2";
+    case TINYGLTF_TYPE_VEC3:
+      return "VEC3";
+    case TINYGLTF_TYPE_VEC4:
+      return "VEC4";
+    case TINYGLTF_TYPE_MAT2:
+      return "MAT2";
+    case TINYGLTF_TYPE_MAT3:
+      return "MAT3";
+    case TINYGLTF_TYPE_MAT4:
+      return "MAT4";
+    default:
+      return "type " + std::to_string(type);
   }
 }
 
 int component_size(int component_type) {
   switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_INT:
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: return 8;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+      return 8;
+    default:
+      return 0;
   }
 }
 
 std::string component_name(int component_type, bool normalized) {
   std::string name;
   switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: name = "BYTE"; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: name = "UNSIGNED_BYTE"; break;
-    case TINYGLTF_COMPONENT_TYPE_SHORT: name = "SHORT"; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: name = "UNSIGNED_SHORT"; break;
-    case TINYGLTF_COMPONENT_TYPE_INT: name = "INT"; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: name = "UNSIGNED_INT"; break;
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: name = "FLOAT"; break;
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: name = "DOUBLE"; break;
-    default: name = "componentType " + std::to_string(component_type);
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      name = "BYTE";
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      name = "UNSIGNED_BYTE";
+      break;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+      name = "SHORT";
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      name = "UNSIGNED_SHORT";
+      break;
+    case TINYGLTF_COMPONENT_TYPE_INT:
+      name = "INT";
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      name = "UNSIGNED_INT";
+      break;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      name = "FLOAT";
+      break;
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+      name = "DOUBLE";
+      break;
+    default:
+      name = "componentType " + std::to_string(component_type);
   }
   return normalized ? "normalized " + name : name;
 }
@@ -103,9 +141,9 @@ AccessorBytes locate(const tinygltf::Model& model, int index, const AccessorUse&
   out.count = a.count;
   const int csize = component_size(a.componentType);
   if (out.components == 0 || csize == 0) {
-    throw ImportError(use.file, name,
-                      "unknown type " + type_name(a.type) + " or " +
-                          component_name(a.componentType, false));
+    throw ImportError(
+        use.file, name,
+        "unknown type " + type_name(a.type) + " or " + component_name(a.componentType, false));
   }
   if (a.count > use.max_count) {
     throw ImportError(use.file, name,
@@ -136,10 +174,9 @@ AccessorBytes locate(const tinygltf::Model& model, int index, const AccessorUse&
   if (view.byteOffset > buffer_size || view.byteLength > buffer_size - view.byteOffset) {
     throw ImportError(use.file, view_name,
                       "bytes " + std::to_string(view.byteOffset) + " to " +
-                          std::to_string(view.byteOffset) + "+" +
-                          std::to_string(view.byteLength) + " lie beyond the end of buffers[" +
-                          std::to_string(view.buffer) + "] (" + std::to_string(buffer_size) +
-                          " bytes)");
+                          std::to_string(view.byteOffset) + "+" + std::to_string(view.byteLength) +
+                          " lie beyond the end of buffers[" + std::to_string(view.buffer) + "] (" +
+                          std::to_string(buffer_size) + " bytes)");
   }
   out.stride = view.byteStride == 0 ? element_size : view.byteStride;
   if (view.byteStride > 252) {
@@ -163,11 +200,11 @@ AccessorBytes locate(const tinygltf::Model& model, int index, const AccessorUse&
                   static_cast<unsigned long long>(out.count - 1) * out.stride + element_size;
     if (need > view.byteLength) {
       throw ImportError(use.file, name,
-                        "needs " + (need == ~0ULL ? std::string("more") : std::to_string(need)) + " bytes of " + view_name +
-                            ", which has " + std::to_string(view.byteLength) +
-                            " (byteOffset " + std::to_string(a.byteOffset) + ", count " +
-                            std::to_string(out.count) + ", stride " +
-                            std::to_string(out.stride) + ")");
+                        "needs " + (need == ~0ULL ? std::string("more") : std::to_string(need)) +
+                            " bytes of " + view_name + ", which has " +
+                            std::to_string(view.byteLength) + " (byteOffset " +
+                            std::to_string(a.byteOffset) + ", count " + std::to_string(out.count) +
+                            ", stride " + std::to_string(out.stride) + ")");
     }
   }
   out.base = buffer.data.data() + view.byteOffset + a.byteOffset;
@@ -230,15 +267,14 @@ std::vector<std::array<double, 4>> read_float_accessor(const tinygltf::Model& mo
   const AccessorBytes bytes = locate(model, index, use);
   const std::string name = accessor_name(index);
   const bool is_float = bytes.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT && !bytes.normalized;
-  const bool is_unorm = bytes.normalized &&
-                        (bytes.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                         bytes.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  const bool is_unorm =
+      bytes.normalized && (bytes.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                           bytes.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
   if (bytes.components != component_count(use.type) ||
       !(is_float || (use.allow_normalized_unsigned && is_unorm))) {
-    const std::string wanted =
-        use.allow_normalized_unsigned
-            ? "FLOAT, normalized UNSIGNED_BYTE or normalized UNSIGNED_SHORT"
-            : "FLOAT";
+    const std::string wanted = use.allow_normalized_unsigned
+                                   ? "FLOAT, normalized UNSIGNED_BYTE or normalized UNSIGNED_SHORT"
+                                   : "FLOAT";
     throw ImportError(use.file, name,
                       use.semantic + " of " + use.user + " must be " + type_name(use.type) +
                           " of " + wanted + ", not " +
@@ -263,13 +299,13 @@ std::vector<std::array<double, 4>> read_float_accessor(const tinygltf::Model& mo
 }
 
 std::vector<std::uint32_t> read_index_accessor(const tinygltf::Model& model, int index,
-                                               const AccessorUse& use,
-                                               std::size_t vertex_count) {
+                                               const AccessorUse& use, std::size_t vertex_count) {
   const AccessorBytes bytes = locate(model, index, use);
   const std::string name = accessor_name(index);
   const int ct = bytes.component_type;
   if (bytes.components != 1 || bytes.normalized ||
-      (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+       ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
        ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
     throw ImportError(use.file, name,
                       "indices of " + use.user +

@@ -37,8 +37,7 @@ bool all_finite(const std::vector<double>& values) {
 
 class GltfImporter {
  public:
-  GltfImporter(const tinygltf::Model& model, const std::string& file,
-               const ImportOptions& options)
+  GltfImporter(const tinygltf::Model& model, const std::string& file, const ImportOptions& options)
       : model_(model), file_(file), options_(options), materials_(model, file, options) {}
 
   ImportedScene run();
@@ -166,13 +165,18 @@ void GltfImporter::import_primitive(std::size_t mesh, std::size_t index, const M
   const std::string element = indexed("meshes", mesh) + "." + indexed("primitives", index);
   const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
   switch (mode) {
-    case TINYGLTF_MODE_POINTS: ++scene_.summary.skipped_point_primitives; return;
+    case TINYGLTF_MODE_POINTS:
+      ++scene_.summary.skipped_point_primitives;
+      return;
     case TINYGLTF_MODE_LINE:
     case TINYGLTF_MODE_LINE_LOOP:
-    case TINYGLTF_MODE_LINE_STRIP: ++scene_.summary.skipped_line_primitives; return;
+    case TINYGLTF_MODE_LINE_STRIP:
+      ++scene_.summary.skipped_line_primitives;
+      return;
     case TINYGLTF_MODE_TRIANGLES:
     case TINYGLTF_MODE_TRIANGLE_STRIP:
-    case TINYGLTF_MODE_TRIANGLE_FAN: break;
+    case TINYGLTF_MODE_TRIANGLE_FAN:
+      break;
     default:
       throw ImportError(file_, element,
                         "mode " + std::to_string(mode) + " is not a glTF primitive mode");
@@ -200,9 +204,9 @@ void GltfImporter::import_primitive(std::size_t mesh, std::size_t index, const M
         accessor_count(model_, p.indices >= 0 ? p.indices : position_accessor, use);
     const std::size_t triangles =
         mode == TINYGLTF_MODE_TRIANGLES ? count / 3 : (count >= 3 ? count - 2 : 0);
-    check_triangle_limit(scene_, static_cast<std::int64_t>(std::min<std::size_t>(
-                                     triangles, std::size_t{1} << 40)),
-                         options_, ErrorPlace{file_, element});
+    check_triangle_limit(
+        scene_, static_cast<std::int64_t>(std::min<std::size_t>(triangles, std::size_t{1} << 40)),
+        options_, ErrorPlace{file_, element});
   }
 
   PrimitiveGeometry g;
@@ -214,9 +218,9 @@ void GltfImporter::import_primitive(std::size_t mesh, std::size_t index, const M
   const std::size_t n = g.positions.size();
   auto check_count = [&](std::size_t count, const std::string& semantic) {
     if (count != n) {
-      throw ImportError(file_, element,
-                        semantic + " has " + std::to_string(count) + " elements, POSITION " +
-                            std::to_string(n));
+      throw ImportError(
+          file_, element,
+          semantic + " has " + std::to_string(count) + " elements, POSITION " + std::to_string(n));
     }
   };
   if (const int a = attribute("NORMAL"); a >= 0) {
@@ -315,8 +319,8 @@ void GltfImporter::read_camera(std::size_t node, int camera, const Mat4& world) 
   const Vec3 eye = transform_point(world, {0, 0, 0});
   const Vec3 forward = transform_direction(world, {0, 0, -1});
   const Vec3 up = transform_direction(world, {0, 1, 0});
-  if (!golden::is_finite(eye) || !(golden::length(forward) > 0.0) ||
-      !(golden::length(up) > 0.0) || !(golden::length(golden::cross(forward, up)) > 0.0)) {
+  if (!golden::is_finite(eye) || !(golden::length(forward) > 0.0) || !(golden::length(up) > 0.0) ||
+      !(golden::length(golden::cross(forward, up)) > 0.0)) {
     throw ImportError(file_, indexed("nodes", node),
                       "the camera's transform is singular (no view direction)");
   }
@@ -340,9 +344,8 @@ void GltfImporter::read_camera(std::size_t node, int camera, const Mat4& world) 
     if (p.aspectRatio > 0.0) out.aspect_ratio = p.aspectRatio;
   } else if (c.type == "orthographic") {
     const auto& o = c.orthographic;
-    if (!(o.xmag != 0.0) || !(o.ymag != 0.0) || !std::isfinite(o.xmag) ||
-        !std::isfinite(o.ymag) || !(o.znear >= 0.0) || !(o.zfar > o.znear) ||
-        !std::isfinite(o.zfar)) {
+    if (!(o.xmag != 0.0) || !(o.ymag != 0.0) || !std::isfinite(o.xmag) || !std::isfinite(o.ymag) ||
+        !(o.znear >= 0.0) || !(o.zfar > o.znear) || !std::isfinite(o.zfar)) {
       throw ImportError(file_, element,
                         "orthographic needs xmag and ymag not zero, znear >= 0, zfar > znear");
     }

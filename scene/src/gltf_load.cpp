@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "bm/scene/import_error.hpp"
@@ -186,7 +185,8 @@ void check_references(const json& root, const FsContext& context, const std::str
   if (views == nullptr) views = &empty_array;
   if (images == nullptr) images = &empty_array;
   for (const auto* list : {buffers, views, images}) {
-    if (!list->is_array()) throw ImportError(file, "", "buffers, bufferViews and images must be arrays");
+    if (!list->is_array())
+      throw ImportError(file, "", "buffers, bufferViews and images must be arrays");
   }
   for (std::size_t i = 0; i < buffers->size(); ++i) {
     check_uri((*buffers)[i], "buffers[" + std::to_string(i) + "]", context, file);
@@ -212,9 +212,9 @@ void check_references(const json& root, const FsContext& context, const std::str
     }
     const std::int64_t offset = integer_member(view, "byteOffset", 0, file, view_element);
     const std::int64_t length = integer_member(view, "byteLength", -1, file, view_element);
-    const std::int64_t buffer_length = integer_member(
-        (*buffers)[static_cast<std::size_t>(buffer_index)], "byteLength", -1, file,
-        "buffers[" + std::to_string(buffer_index) + "]");
+    const std::int64_t buffer_length =
+        integer_member((*buffers)[static_cast<std::size_t>(buffer_index)], "byteLength", -1, file,
+                       "buffers[" + std::to_string(buffer_index) + "]");
     if (length < 0 || buffer_length < 0 || offset > buffer_length ||
         length > buffer_length - offset) {
       throw ImportError(file, view_element,
@@ -236,14 +236,13 @@ tinygltf::Model load_gltf_model(const std::string& path, bool binary,
   }
   const std::vector<unsigned char> bytes = read_whole_file(path, path, "");
   FsContext context{folder_of(path), options.allow_outside_paths};
-  const std::string text =
-      binary ? glb_json(bytes, path) : std::string(bytes.begin(), bytes.end());
+  const std::string text = binary ? glb_json(bytes, path) : std::string(bytes.begin(), bytes.end());
   check_references(parse_json(text, path), context, path);
 
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(tinygltf::FsCallbacks{&file_exists, &expand_file_path,
-                                              &read_whole_file_callback,
-                                              &write_whole_file_callback, &context});
+                                              &read_whole_file_callback, &write_whole_file_callback,
+                                              &context});
   loader.SetImageLoader(&keep_encoded_image, nullptr);
   tinygltf::Model model;
   std::string err;

@@ -4,9 +4,9 @@
 // folder and present, embedded images inside their buffers, which tinygltf
 // does not check), file access only inside the folder, and images kept
 // encoded for texture_image.hpp to decode when a material uses them.
-#include <string>
-
 #include <tiny_gltf.h>
+
+#include <string>
 
 #include "bm/scene/import_options.hpp"
 

@@ -16,9 +16,12 @@ namespace {
 TextureWrap wrap_mode(int code, const std::string& file, const std::string& element,
                       const char* which) {
   switch (code) {
-    case TINYGLTF_TEXTURE_WRAP_REPEAT: return TextureWrap::kRepeat;
-    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return TextureWrap::kClampToEdge;
-    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return TextureWrap::kMirroredRepeat;
+    case TINYGLTF_TEXTURE_WRAP_REPEAT:
+      return TextureWrap::kRepeat;
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+      return TextureWrap::kClampToEdge;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+      return TextureWrap::kMirroredRepeat;
     default:
       throw ImportError(file, element,
                         std::string(which) + " " + std::to_string(code) +
@@ -136,8 +139,8 @@ const TextureImage& GltfMaterialReader::decoded_image(int image_index, const std
   if (image.image.empty()) {
     throw ImportError(file_, image_element, "the image data could not be loaded");
   }
-  return decoded_.emplace(image_index,
-                          decode_texture_image(image.image, file_, image_element, options_))
+  return decoded_
+      .emplace(image_index, decode_texture_image(image.image, file_, image_element, options_))
       .first->second;
 }
 

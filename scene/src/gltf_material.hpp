@@ -1,10 +1,10 @@
 #pragma once
 // glTF materials into SceneMaterial: the Blinn-Phong mapping of
 // pbrMetallicRoughness and the normal texture with its sampler and image.
+#include <tiny_gltf.h>
+
 #include <map>
 #include <string>
-
-#include <tiny_gltf.h>
 
 #include "bm/scene/import_options.hpp"
 #include "bm/scene/imported_scene.hpp"
@@ -23,8 +23,7 @@ class GltfMaterialReader {
   int textures_loaded() const { return static_cast<int>(decoded_.size()); }
 
  private:
-  BumpMap read_normal_texture(const tinygltf::NormalTextureInfo& info,
-                              const std::string& element);
+  BumpMap read_normal_texture(const tinygltf::NormalTextureInfo& info, const std::string& element);
   const TextureImage& decoded_image(int image_index, const std::string& element);
 
   const tinygltf::Model& model_;

@@ -16,10 +16,9 @@ ImportedScene import_scene(const std::string& path, const ImportOptions& options
   if (extension == ".gltf" || extension == ".glb") return import_gltf(path, options);
   if (extension == ".obj") return import_obj(path, options);
   throw ImportError(path, "",
-                    extension.empty()
-                        ? "no file extension; scenes are .gltf, .glb or .obj"
-                        : "extension '" + one_line(extension, 50) +
-                              "' is not a scene format (.gltf, .glb or .obj)");
+                    extension.empty() ? "no file extension; scenes are .gltf, .glb or .obj"
+                                      : "extension '" + one_line(extension, 50) +
+                                            "' is not a scene format (.gltf, .glb or .obj)");
 }
 
 }  // namespace bm::scene

@@ -37,13 +37,12 @@ class MtlReader : public tinyobj::MaterialReader {
       : folder_(std::move(folder)), obj_file_(std::move(obj_file)), options_(options) {}
 
   bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
-                  std::map<std::string, int>* names, std::string* warn,
-                  std::string* err) override {
+                  std::map<std::string, int>* names, std::string* warn, std::string* err) override {
     if (error_) return false;
     try {
-      const fs::path path = resolve_reference(folder_, name, options_.allow_outside_paths,
-                                              obj_file_, "mtllib '" + one_line(name, 100) + "'",
-                                              "mtllib");
+      const fs::path path =
+          resolve_reference(folder_, name, options_.allow_outside_paths, obj_file_,
+                            "mtllib '" + one_line(name, 100) + "'", "mtllib");
       std::ifstream in(path);
       if (!in) {
         throw ImportError(obj_file_, "mtllib '" + one_line(name, 100) + "'",
@@ -80,8 +79,8 @@ class MtlReader : public tinyobj::MaterialReader {
 TextureImage load_texture(const fs::path& mtl_folder, const std::string& name,
                           const std::string& mtl_file, const std::string& element,
                           const ImportOptions& options) {
-  const fs::path path =
-      resolve_reference(mtl_folder, name, options.allow_outside_paths, mtl_file, element, "texture");
+  const fs::path path = resolve_reference(mtl_folder, name, options.allow_outside_paths, mtl_file,
+                                          element, "texture");
   return decode_texture_image(read_whole_file(path, mtl_file, element), mtl_file,
                               element + " '" + one_line(name, 100) + "'", options);
 }
@@ -116,8 +115,7 @@ SceneMaterial convert_material(const tinyobj::material_t& m, const std::string& 
   bump.kind = bump.image.channels >= 3 ? BumpKind::kNormal : BumpKind::kHeight;
   if (has_norm && bump.kind != BumpKind::kNormal) {
     throw ImportError(mtl_file, map_element,
-                      "'" + one_line(name, 100) + "' has " +
-                          std::to_string(bump.image.channels) +
+                      "'" + one_line(name, 100) + "' has " + std::to_string(bump.image.channels) +
                           " channel(s); a normal map must be RGB or RGBA");
   }
   bump.scale = option.bump_multiplier;
@@ -192,9 +190,9 @@ void ObjImporter::import_run(const tinyobj::shape_t& shape, std::size_t first_fa
       face_has_uvs = face_has_uvs && mesh.indices[base + c].texcoord_index >= 0;
     }
     if (m.bump && !face_has_uvs) {
-      throw ImportError(file_, "line " + std::to_string(scan_.face_lines[faces_seen_ + f]),
-                        "the face has no texture coordinates, but its material " + m.name +
-                            " has a bump map");
+      throw ImportError(
+          file_, "line " + std::to_string(scan_.face_lines[faces_seen_ + f]),
+          "the face has no texture coordinates, but its material " + m.name + " has a bump map");
     }
     any_uv = any_uv || face_has_uvs;
     any_computed = any_computed || !face_has_normals;
@@ -228,12 +226,14 @@ void ObjImporter::import_run(const tinyobj::shape_t& shape, std::size_t first_fa
       }
       corner[c] = found->second;
     }
-    for (std::size_t c = 1; c + 1 < n; ++c) g.triangles.push_back({corner[0], corner[c], corner[c + 1]});
+    for (std::size_t c = 1; c + 1 < n; ++c)
+      g.triangles.push_back({corner[0], corner[c], corner[c + 1]});
   }
   g.normals = std::move(normals);
   if (any_uv) g.uvs = std::move(uvs);
   if (any_computed) ++scene_.summary.primitives_with_computed_normals;
-  const ErrorPlace place{file_, "line " + std::to_string(scan_.face_lines[faces_seen_ + first_face])};
+  const ErrorPlace place{file_,
+                         "line " + std::to_string(scan_.face_lines[faces_seen_ + first_face])};
   check_triangle_limit(scene_, static_cast<std::int64_t>(g.triangles.size()), options_, place);
   append_primitive(scene_, std::move(g), Mat4{}, material, options_, place);
 }
@@ -271,7 +271,8 @@ void ObjImporter::import_shape(const tinyobj::shape_t& shape) {
     const std::size_t n = mesh.num_face_vertices[f];
     const std::size_t base = face_offset[f];
     bool has_normals = true;
-    for (std::size_t c = 0; c < n; ++c) has_normals = has_normals && mesh.indices[base + c].normal_index >= 0;
+    for (std::size_t c = 0; c < n; ++c)
+      has_normals = has_normals && mesh.indices[base + c].normal_index >= 0;
     if (has_normals) continue;
     // Twice the polygon's vector area: the sum of its fan triangles' cross products.
     Vec3 area{0, 0, 0};
@@ -318,8 +319,8 @@ ImportedScene ObjImporter::run() {
   for (const auto& shape : shapes) total_faces += shape.mesh.num_face_vertices.size();
   if (total_faces != scan_.face_lines.size()) {
     throw ImportError(file_, "",
-                      "tinyobjloader read " + std::to_string(total_faces) + " faces, the file has " +
-                          std::to_string(scan_.face_lines.size()));
+                      "tinyobjloader read " + std::to_string(total_faces) +
+                          " faces, the file has " + std::to_string(scan_.face_lines.size()));
   }
   for (std::size_t i = 0; i < obj_materials_.size(); ++i) {
     scene_.materials.push_back(convert_material(obj_materials_[i], mtl.source_of(i), options_,

@@ -78,8 +78,7 @@ ObjScan scan_obj(const std::string& text, const std::string& file) {
       for (std::size_t i = 1; i < t.size(); ++i) {
         double v = 0.0;
         if (!parse_number(t[i], &v)) {
-          throw ImportError(file, where,
-                            "'" + one_line(t[i], 40) + "' is not a number");
+          throw ImportError(file, where, "'" + one_line(t[i], 40) + "' is not a number");
         }
         if (!std::isfinite(v)) {
           throw ImportError(file, where, "'" + key + "' has a value that is not finite");
@@ -98,9 +97,9 @@ ObjScan scan_obj(const std::string& text, const std::string& file) {
       const std::size_t corners = t.size() - 1;
       if (corners < 3) throw ImportError(file, where, "a face needs at least 3 corners");
       if (corners > 255) {
-        throw ImportError(file, where,
-                          "a face of " + std::to_string(corners) +
-                              " corners is over the limit of 255");
+        throw ImportError(
+            file, where,
+            "a face of " + std::to_string(corners) + " corners is over the limit of 255");
       }
       for (std::size_t c = 1; c < t.size(); ++c) {
         // i, i/j, i//k, i/j/k
@@ -113,9 +112,9 @@ ObjScan scan_obj(const std::string& text, const std::string& file) {
                               !(parts.size() == 3 && parts[2].empty()) &&
                               !(parts.size() == 2 && parts[1].empty());
         if (!shape_ok) {
-          throw ImportError(file, where,
-                            "face corner '" + one_line(t[c], 40) +
-                                "' is not v, v/vt, v//vn or v/vt/vn");
+          throw ImportError(
+              file, where,
+              "face corner '" + one_line(t[c], 40) + "' is not v, v/vt, v//vn or v/vt/vn");
         }
         const std::size_t counts[3] = {scan.positions, scan.texcoords, scan.normals};
         for (std::size_t k = 0; k < parts.size(); ++k) {

@@ -56,9 +56,9 @@ bool lies_inside(const fs::path& folder, const fs::path& path) {
   return true;
 }
 
-fs::path resolve_reference(const fs::path& folder, const std::string& reference,
-                           bool allow_outside, const std::string& file,
-                           const std::string& element, const std::string& what) {
+fs::path resolve_reference(const fs::path& folder, const std::string& reference, bool allow_outside,
+                           const std::string& file, const std::string& element,
+                           const std::string& what) {
   if (reference.empty()) throw ImportError(file, element, what + " is empty");
   if (reference.find('\0') != std::string::npos) {
     throw ImportError(file, element, what + " contains a NUL character");

@@ -95,8 +95,7 @@ int generate_tangents(std::vector<Vertex>& vertices, std::vector<Triangle>& tria
       const Vec3 projected = s - golden::dot(v.n, s) * v.n;
       const double len = golden::length(projected);
       if (!(len > 0.0) || !std::isfinite(len)) continue;
-      const double angle =
-          corner_angle(v.p, corner[(c + 1) % 3]->p, corner[(c + 2) % 3]->p);
+      const double angle = corner_angle(v.p, corner[(c + 1) % 3]->p, corner[(c + 2) % 3]->p);
       Accumulator& a = acc[static_cast<std::size_t>(group[static_cast<std::size_t>(tri[c])])];
       a.sum[sign] = a.sum[sign] + (angle / len) * projected;
       a.used[sign] = true;

@@ -23,7 +23,7 @@ Mat4 trs(golden::Vec3 translation, std::array<double, 4> rotation, golden::Vec3 
 // The upper 3x3 and what derives from it.
 struct VectorTransform {
   Mat4 matrix;
-  double det = 1.0;        // of the upper 3x3
+  double det = 1.0;         // of the upper 3x3
   double cofactor[3][3]{};  // det * inverse transpose, [row][col]
 };
 

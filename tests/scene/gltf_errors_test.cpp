@@ -46,12 +46,12 @@ TEST_F(GltfErrors, MissingFiles) {
             (dir_.path() / "none.gltf").string() + ": file not found or not a regular file");
   json j = quad_;
   j["buffers"][0]["uri"] = "quad.bin";
-  EXPECT_EQ(error(j), at("buffers[0]: file '" + (dir_.path() / "quad.bin").string() +
-                         "' not found"));
+  EXPECT_EQ(error(j),
+            at("buffers[0]: file '" + (dir_.path() / "quad.bin").string() + "' not found"));
   j = quad_;
   j["images"][0]["uri"] = "maps/normal.png";
-  EXPECT_EQ(error(j), at("images[0]: file '" + (dir_.path() / "maps/normal.png").string() +
-                         "' not found"));
+  EXPECT_EQ(error(j),
+            at("images[0]: file '" + (dir_.path() / "maps/normal.png").string() + "' not found"));
 }
 
 TEST_F(GltfErrors, PathsOutsideTheScenesFolder) {
@@ -197,8 +197,8 @@ TEST_F(GltfErrors, NodesAndScenes) {
 }
 
 TEST_F(GltfErrors, BadGlb) {
-  const std::string glb = dir_.write("scene.glb", std::string("glTX\x02\0\0\0", 8) +
-                                                      std::string(16, '\0'));
+  const std::string glb =
+      dir_.write("scene.glb", std::string("glTX\x02\0\0\0", 8) + std::string(16, '\0'));
   EXPECT_EQ(testing::error_of([&] { import_scene(glb); }),
             glb + ": GLB header: magic is not 'glTF'");
   dir_.write("scene.glb", std::string("glTF\x01\0\0\0", 8) + std::string(16, '\0'));

@@ -47,15 +47,16 @@ json quad_gltf(const QuadSpec& spec) {
       {{"mesh", 0}, {"name", "quad"}},
       {{"camera", 0}, {"translation", {0.0, 0.0, 5.0}}},
   });
-  j["cameras"] = json::array({{{"type", "orthographic"},
-                               {"orthographic",
-                                {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.5}, {"zfar", 10.0}}}}});
+  j["cameras"] = json::array(
+      {{{"type", "orthographic"},
+        {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.5}, {"zfar", 10.0}}}}});
   json attributes = {{"POSITION", 0}};
   if (spec.normals) attributes["NORMAL"] = 1;
   if (spec.uvs) attributes["TEXCOORD_0"] = 2;
   if (spec.tangents) attributes["TANGENT"] = 3;
   j["meshes"] = json::array(
-      {{{"primitives", json::array({{{"attributes", attributes}, {"indices", 4}, {"material", 0}}})}}});
+      {{{"primitives",
+         json::array({{{"attributes", attributes}, {"indices", 4}, {"material", 0}}})}}});
   json material = {{"name", "bumpy"},
                    {"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.5}}}};
   if (spec.normal_texture) {
@@ -65,8 +66,8 @@ json quad_gltf(const QuadSpec& spec) {
     j["images"] = json::array({{{"uri", data_uri("image/png", quad_normal_map_png())}}});
   }
   j["materials"] = json::array({material});
-  j["buffers"] = json::array(
-      {{{"byteLength", buffer.size()}, {"uri", data_uri("application/octet-stream", buffer.data())}}});
+  j["buffers"] = json::array({{{"byteLength", buffer.size()},
+                               {"uri", data_uri("application/octet-stream", buffer.data())}}});
   j["bufferViews"] = json::array({
       {{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
       {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 48}},
@@ -75,8 +76,12 @@ json quad_gltf(const QuadSpec& spec) {
       {{"buffer", 0}, {"byteOffset", 192}, {"byteLength", 12}},
   });
   j["accessors"] = json::array({
-      {{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
-       {"min", {-1.0, -1.0, 0.0}}, {"max", {1.0, 1.0, 0.0}}},
+      {{"bufferView", 0},
+       {"componentType", 5126},
+       {"count", 4},
+       {"type", "VEC3"},
+       {"min", {-1.0, -1.0, 0.0}},
+       {"max", {1.0, 1.0, 0.0}}},
       {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
       {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
       {{"bufferView", 3}, {"componentType", 5126}, {"count", 4}, {"type", "VEC4"}},

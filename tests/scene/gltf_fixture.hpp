@@ -3,10 +3,9 @@
 // thing: a 2x2 quad in the z = 0 plane, facing +z, with a 4x4 RGB normal map
 // embedded as a data: URI and an orthographic camera that it exactly fills.
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "scene_test_files.hpp"
 

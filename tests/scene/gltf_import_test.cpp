@@ -1,11 +1,12 @@
 // glTF import: geometry, frames, materials, camera, hierarchy, draws, .glb.
 // Expected values are worked out by hand in the comments beside them.
+#include "bm/scene/gltf_import.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "bm/golden/camera.hpp"
-#include "bm/scene/gltf_import.hpp"
 #include "bm/scene/import_scene.hpp"
 #include "gltf_fixture.hpp"
 
@@ -178,8 +179,9 @@ TEST(GltfImport, NoUvsIsFineWithoutABumpMapAndAnErrorWithOne) {
   spec.normal_texture = true;
   const std::string path = dir.write("scene.gltf", testing::quad_gltf(spec).dump());
   EXPECT_EQ(testing::error_of([&] { import_scene(path); }),
-            path + ": meshes[0].primitives[0]: its material bumpy has a normal texture on "
-                   "TEXCOORD_0, but the primitive has no TEXCOORD_0 attribute");
+            path +
+                ": meshes[0].primitives[0]: its material bumpy has a normal texture on "
+                "TEXCOORD_0, but the primitive has no TEXCOORD_0 attribute");
 }
 
 // Parent: T (10, 0, 0) * R (90 degrees about z) * S (2); child: matrix
@@ -199,13 +201,12 @@ json triangle_gltf(const json& nodes, const json& scene_nodes) {
   j["asset"] = {{"version", "2.0"}};
   j["scenes"] = json::array({{{"nodes", scene_nodes}}});
   j["nodes"] = nodes;
-  j["meshes"] = json::array({{{"primitives", json::array({{{"attributes",
-                                                             {{"POSITION", 0},
-                                                              {"NORMAL", 1},
-                                                              {"TEXCOORD_0", 2},
-                                                              {"TANGENT", 3}}}}})}}});
-  j["buffers"] = json::array(
-      {{{"byteLength", b.size()}, {"uri", testing::data_uri("application/octet-stream", b.data())}}});
+  j["meshes"] = json::array(
+      {{{"primitives",
+         json::array({{{"attributes",
+                        {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}, {"TANGENT", 3}}}}})}}});
+  j["buffers"] = json::array({{{"byteLength", b.size()},
+                               {"uri", testing::data_uri("application/octet-stream", b.data())}}});
   j["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
                                   {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 36}},
                                   {{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 24}},
@@ -415,8 +416,8 @@ TEST(GltfImport, PerspectiveCameraAndPunctualLights) {
   });
   // Directional light node rotated -90 degrees about x: +z turns into +y, so
   // the light shines down (-y) and v, towards the light, is +y.
-  j["nodes"].push_back({{"rotation", {-h, 0.0, 0.0, h}},
-                        {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  j["nodes"].push_back(
+      {{"rotation", {-h, 0.0, 0.0, h}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
   j["nodes"].push_back({{"translation", {1.0, 2.0, 3.0}},
                         {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
   j["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}});

@@ -124,11 +124,11 @@ TEST(ObjImport, ComputedNormalsTwoMaterialsAndSkippedElements) {
   EXPECT_EQ(s.materials[1].shading.shininess, 1024.0);
   EXPECT_EQ(s.materials[1].shading.specular, 0.0);
   const double k = 1.0 / std::sqrt(6.0);
-  expect_vec(s.vertices[0].n, {0, 0, 1});       // only in the first face
-  expect_vec(s.vertices[1].n, {k, k, 2 * k});   // shared: (1,1,2)/sqrt6
+  expect_vec(s.vertices[0].n, {0, 0, 1});      // only in the first face
+  expect_vec(s.vertices[1].n, {k, k, 2 * k});  // shared: (1,1,2)/sqrt6
   expect_vec(s.vertices[2].n, {k, k, 2 * k});
   const double r = 1.0 / std::sqrt(3.0);
-  expect_vec(s.vertices[5].n, {r, r, r});       // vertex 4, only in the second face
+  expect_vec(s.vertices[5].n, {r, r, r});  // vertex 4, only in the second face
   EXPECT_EQ(s.summary.primitives_with_computed_normals, 2);
   EXPECT_EQ(s.summary.skipped_line_primitives, 1);
   EXPECT_EQ(s.summary.skipped_point_primitives, 1);
@@ -182,12 +182,13 @@ TEST(ObjImport, LineNumberedErrors) {
   EXPECT_EQ(obj_error(dir, "v 0 0 0\nf 0 1 1\n"),
             path + ": line 2: vertex index 0 (OBJ indices start at 1)");
   EXPECT_EQ(obj_error(dir, "vn 0 0 0\n"), path + ": line 1: normal has zero length");
-  EXPECT_EQ(obj_error(dir, "mtllib none.mtl\n"),
-            path + ": mtllib 'none.mtl': file '" + (dir.path() / "none.mtl").string() +
-                "' not found");
+  EXPECT_EQ(
+      obj_error(dir, "mtllib none.mtl\n"),
+      path + ": mtllib 'none.mtl': file '" + (dir.path() / "none.mtl").string() + "' not found");
   EXPECT_EQ(obj_error(dir, "mtllib ../up.mtl\n"),
-            path + ": mtllib '../up.mtl': mtllib '../up.mtl' leaves the scene's folder "
-                   "(ImportOptions::allow_outside_paths)");
+            path +
+                ": mtllib '../up.mtl': mtllib '../up.mtl' leaves the scene's folder "
+                "(ImportOptions::allow_outside_paths)");
 }
 
 TEST(ObjImport, BumpMapErrors) {
@@ -205,13 +206,15 @@ TEST(ObjImport, BumpMapErrors) {
   obj.replace(obj.find("f 1/1/1 2/2/1 3/3/1 4/4/1"), 25, "f 1//1 2//1 3//1 4//1");
   const std::string no_uv = dir.write("no_uv.obj", obj);
   EXPECT_EQ(testing::error_of([&] { import_scene(no_uv); }),
-            no_uv + ": line 13: the face has no texture coordinates, but its material brick "
-                    "has a bump map");
+            no_uv +
+                ": line 13: the face has no texture coordinates, but its material brick "
+                "has a bump map");
   // `norm` must be RGB: the gray height map is refused.
   dir.write("quad.mtl", "newmtl brick\nnorm textures/height.png\n");
   EXPECT_EQ(testing::error_of([&] { import_scene(obj_path); }),
-            mtl_path + ": newmtl brick: norm: 'textures/height.png' has 1 channel(s); a normal "
-                       "map must be RGB or RGBA");
+            mtl_path +
+                ": newmtl brick: norm: 'textures/height.png' has 1 channel(s); a normal "
+                "map must be RGB or RGBA");
   // Not an image at all.
   dir.write("textures/height.png", std::string("not a png"));
   dir.write("quad.mtl", kQuadMtl);

@@ -2,13 +2,12 @@
 #include "scene_test_files.hpp"
 
 #include <png.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
-
-#include <unistd.h>
 
 namespace bm::scene::testing {
 
@@ -70,7 +69,8 @@ std::vector<unsigned char> png_bytes(int width, int height, int channels, int bi
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bits,
                type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  const std::size_t row_samples = static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
+  const std::size_t row_samples =
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
   std::vector<unsigned char> row(row_samples * static_cast<std::size_t>(bits / 8));
   for (int y = 0; y < height; ++y) {
     for (std::size_t i = 0; i < row_samples; ++i) {

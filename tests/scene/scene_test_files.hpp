@@ -50,6 +50,7 @@ class Bytes {
 };
 
 // A .glb of the JSON text and the binary chunk (both padded as GLB requires).
-std::vector<unsigned char> glb_bytes(const std::string& json, const std::vector<unsigned char>& bin);
+std::vector<unsigned char> glb_bytes(const std::string& json,
+                                     const std::vector<unsigned char>& bin);
 
 }  // namespace bm::scene::testing

@@ -1,10 +1,10 @@
 // Tangent generation on its own: a mirror seam splits the shared vertices, and
 // the fallback frame is orthonormal.
+#include "bm/scene/tangents.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "bm/scene/tangents.hpp"
 
 namespace bm::scene {
 namespace {
