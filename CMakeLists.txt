@@ -29,6 +29,7 @@ find_package(PNG REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 
 add_subdirectory(golden)
+add_subdirectory(scene)
 add_subdirectory(model)
 add_subdirectory(cli)
 if(BM_BUILD_RTL)

@@ -21,7 +21,7 @@ add_library(bm_cli_lib STATIC
     src/sweep.cpp
     src/tables_command.cpp)
 target_include_directories(bm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bm_cli_lib PUBLIC bm_golden bm_model bm_tlm PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(bm_cli_lib PUBLIC bm_golden bm_scene bm_model bm_tlm PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE bm_warnings)
 # run_parallel() starts std::threads.
 find_package(Threads REQUIRED)

@@ -21,6 +21,7 @@ target_compile_definitions(bm_model_tests PRIVATE BM_RTL_DIR="${PROJECT_SOURCE_D
 bm_layer_tests(model_oracle model bm_model PkgConfig::SYSTEMC)
 bm_layer_tests(tlm tlm bm_tlm)
 bm_layer_tests(cli cli bm_cli_lib)
+add_subdirectory(scene)
 # RTL against the datapath, one executable per parameter set (label rtl).
 if(BM_BUILD_RTL)
   add_subdirectory(rtl)
