@@ -1,6 +1,7 @@
 #include "bm/golden/frame.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "bm/golden/error.hpp"
 #include "bm/golden/tolerance.hpp"
@@ -68,6 +69,19 @@ Frame orthonormal_frame(Vec3 n, Vec3 tangent, Vec3 bitangent) {
 }
 
 std::vector<Frame> vertex_frames(const Mesh& mesh) {
+  if (!mesh.tangents.empty()) {
+    if (mesh.tangents.size() != mesh.vertices.size()) {
+      throw InputError("mesh has " + std::to_string(mesh.tangents.size()) + " tangents for " +
+                       std::to_string(mesh.vertices.size()) + " vertices");
+    }
+    std::vector<Frame> frames(mesh.vertices.size());
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const Vec3 n = mesh.vertices[k].n;
+      const VertexTangent& vt = mesh.tangents[k];
+      frames[k] = orthonormal_frame(n, vt.t, vt.w * cross(n, vt.t));
+    }
+    return frames;
+  }
   std::vector<Vec3> tangent(mesh.vertices.size());
   std::vector<Vec3> bitangent(mesh.vertices.size());
   for (const auto& tri : mesh.triangles) {

@@ -82,4 +82,13 @@ Mesh tessellate(const Surface& surface, int segments_u, int segments_v) {
   return mesh;
 }
 
+double mesh_area(const Mesh& mesh) {
+  double area = 0.0;
+  for (const auto& tri : mesh.triangles) {
+    const Vec3 p0 = mesh.vertices[tri[0]].p;
+    area += 0.5 * length(cross(mesh.vertices[tri[1]].p - p0, mesh.vertices[tri[2]].p - p0));
+  }
+  return area;
+}
+
 }  // namespace bm::golden

@@ -22,16 +22,49 @@ struct VertexSetup {
   Vec3 h_tangent;
 };
 
+// A triangle of a mesh without a surface, as the piecewise-linear surface it
+// is: P_u and P_v are the UV gradient of its positions. mirrored when
+// P_u x P_v points to its back (the mapping is mirrored there); valid unless
+// it has zero area in positions or texture coordinates.
+struct TrianglePatch {
+  Vec3 pu;
+  Vec3 pv;
+  bool mirrored = false;
+  bool valid = false;
+};
+
+std::vector<TrianglePatch> triangle_patches(const Mesh& mesh) {
+  std::vector<TrianglePatch> out(mesh.triangles.size());
+  for (std::size_t t = 0; t < out.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const std::array<Vec3, 3> p{mesh.vertices[tri[0]].p, mesh.vertices[tri[1]].p,
+                                mesh.vertices[tri[2]].p};
+    const std::array<Vec2, 3> uv{mesh.vertices[tri[0]].uv, mesh.vertices[tri[1]].uv,
+                                 mesh.vertices[tri[2]].uv};
+    try {
+      const TriangleTangents tt = triangle_tangents(p, uv);
+      const Vec3 front = cross(p[1] - p[0], p[2] - p[0]);
+      out[t] = {tt.tangent, tt.bitangent, dot(cross(tt.tangent, tt.bitangent), front) < 0.0, true};
+    } catch (const InputError&) {
+      out[t].valid = false;  // shaded with its interpolated normal, unperturbed
+    }
+  }
+  return out;
+}
+
 class FragmentShader {
  public:
   FragmentShader(const Scene& scene, const BumpTexture& bump, const RenderSettings& s)
       : scene_(scene), bump_(bump), s_(s) {
     const double texels = static_cast<double>(bump.gradients.width) * bump.gradients.height;
-    texel_size_ = std::sqrt(surface_area(scene.mesh.surface) / texels);
+    const double area =
+        scene.mesh.surface ? surface_area(*scene.mesh.surface) : mesh_area(scene.mesh);
+    texel_size_ = std::sqrt(area / texels);
+    if (!scene.mesh.surface) patches_ = triangle_patches(scene.mesh);
   }
 
   // Returns the intensity and the length of the interpolated light vector.
-  double shade_fragment(const std::array<const MeshVertex*, 3>& v,
+  double shade_fragment(int triangle, const std::array<const MeshVertex*, 3>& v,
                         const std::array<const VertexSetup*, 3>& setup, const Fragment& f,
                         const Material& material, double& light_length) const {
     const auto& w = f.weights;
@@ -40,11 +73,11 @@ class FragmentShader {
     texel_of(uv, bump_.gradients.width, bump_.gradients.height, bump_.edge, i, j);
     light_length = 1.0;
     if (s_.method == Method::kBlinn) {
-      return shade_blinn(v, w, uv, bump_.gradients.at(i, j), material);
+      return shade_blinn(triangle, v, w, uv, bump_.gradients.at(i, j), material);
     }
 
     Vec3 l, h;
-    tangent_light(setup, w, uv, l, h, light_length);
+    tangent_light(triangle, v, setup, w, uv, l, h, light_length);
     if (s_.method == Method::kPeercy) {
       const Vec3 n = bump_.normals.at(i, j);
       return shade(dot(n, l), dot(n, h), material);
@@ -59,9 +92,32 @@ class FragmentShader {
     return normalize(w[0] * v[0]->n + w[1] * v[1]->n + w[2] * v[2]->n);
   }
 
-  double shade_blinn(const std::array<const MeshVertex*, 3>& v, const std::array<double, 3>& w,
-                     Vec2 uv, Gradient per_texel, const Material& material) const {
-    const SurfacePoint sp = evaluate(scene_.mesh.surface, uv.x, uv.y);
+  // The surface point at a fragment: the parametric surface evaluated at the
+  // interpolated (u, v), or the triangle's own patch at the interpolated
+  // position. For a mirrored patch n = P_v x P_u, the front, so that eq. 1
+  // is taken with u and v exchanged (blinn_normal(P_v, P_u, F_v, F_u)).
+  // n is zero where the surface point has no frame (a pole, a triangle with
+  // no UV area).
+  SurfacePoint surface_point(int triangle, const std::array<const MeshVertex*, 3>& v,
+                             const std::array<double, 3>& w, Vec2 uv, bool& mirrored) const {
+    mirrored = false;
+    if (scene_.mesh.surface) return evaluate(*scene_.mesh.surface, uv.x, uv.y);
+    const TrianglePatch& patch = patches_[static_cast<std::size_t>(triangle)];
+    SurfacePoint sp;
+    sp.p = w[0] * v[0]->p + w[1] * v[1]->p + w[2] * v[2]->p;
+    if (!patch.valid) return sp;
+    sp.pu = patch.pu;
+    sp.pv = patch.pv;
+    mirrored = patch.mirrored;
+    sp.n = mirrored ? cross(sp.pv, sp.pu) : cross(sp.pu, sp.pv);
+    return sp;
+  }
+
+  double shade_blinn(int triangle, const std::array<const MeshVertex*, 3>& v,
+                     const std::array<double, 3>& w, Vec2 uv, Gradient per_texel,
+                     const Material& material) const {
+    bool mirrored = false;
+    const SurfacePoint sp = surface_point(triangle, v, w, uv, mirrored);
     const Gradient g =
         parameter_gradient(per_texel, bump_.gradients.width, bump_.gradients.height, texel_size_);
     Vec3 n;
@@ -69,6 +125,8 @@ class FragmentShader {
     // single point, where the geometric normal stands in.
     if (length(sp.n) < tol::kZeroLength) {
       n = interpolated_normal(v, w);
+    } else if (mirrored) {
+      n = normalize(blinn_normal(sp.pv, sp.pu, g.fv, g.fu));
     } else {
       n = normalize(blinn_normal(sp.pu, sp.pv, g.fu, g.fv));
     }
@@ -77,12 +135,16 @@ class FragmentShader {
     return shade(dot(n, l), dot(n, h), material);
   }
 
-  void tangent_light(const std::array<const VertexSetup*, 3>& setup, const std::array<double, 3>& w,
+  void tangent_light(int triangle, const std::array<const MeshVertex*, 3>& v,
+                     const std::array<const VertexSetup*, 3>& setup, const std::array<double, 3>& w,
                      Vec2 uv, Vec3& l, Vec3& h, double& light_length) const {
     if (s_.light_vector == LightVector::kExact) {
-      const SurfacePoint sp = evaluate(scene_.mesh.surface, uv.x, uv.y);
+      bool mirrored = false;
+      const SurfacePoint sp = surface_point(triangle, v, w, uv, mirrored);
       if (length(sp.n) >= tol::kZeroLength && length(sp.pu) >= tol::kZeroLength) {
-        const Frame frame = surface_frame(sp.pu, sp.pv);
+        // t along P_u, b along P_v, n the front.
+        Frame frame = surface_frame(sp.pu, sp.pv);
+        if (mirrored) frame.n = -frame.n;
         const Vec3 lw = light_direction(s_.light, sp.p);
         l = to_frame(frame, lw);
         h = to_frame(frame, half_vector(lw, direction_to_eye(scene_.camera, sp.p)));
@@ -105,6 +167,7 @@ class FragmentShader {
   const BumpTexture& bump_;
   const RenderSettings& s_;
   double texel_size_ = 1.0;
+  std::vector<TrianglePatch> patches_;  // meshes without a surface
 };
 
 std::vector<VertexSetup> rotate_into_frames(const std::vector<VertexInput>& in) {
@@ -164,7 +227,7 @@ RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSet
         const std::array<const VertexSetup*, 3> vs{&setup[tri[0]], &setup[tri[1]], &setup[tri[2]]};
         double light_length = 1.0;
         r.image.at(f.x, f.y) =
-            shader.shade_fragment(v, vs, f, material_of(scene, t, s.material), light_length);
+            shader.shade_fragment(t, v, vs, f, material_of(scene, t, s.material), light_length);
         r.covered.at(f.x, f.y) = 1;
         r.min_light_length = std::fmin(r.min_light_length, light_length);
         ++r.shaded;

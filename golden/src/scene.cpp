@@ -15,6 +15,7 @@ constexpr int kTorusSegmentsV = 64;
 
 Scene make_scene(SceneKind kind, int image_width, int image_height) {
   if (image_width < 1 || image_height < 1) throw InputError("image size must be at least 1x1");
+  if (kind == SceneKind::kFile) throw InputError("a file scene is imported, not built");
   Scene s;
   s.kind = kind;
   Camera& c = s.camera;
@@ -50,6 +51,8 @@ Scene make_scene(SceneKind kind, int image_width, int image_height) {
       c.eye = {0.0, -5.5, 4.5};
       c.fov_y_degrees = 40.0;
       break;
+    case SceneKind::kFile:  // refused above
+      break;
   }
   if (kind == SceneKind::kBanded) {
     // Triangles come row by row (v outer, two per quad), so a band of rows
@@ -76,11 +79,12 @@ const Material& material_of(const Scene& scene, int triangle, const Material& se
 }
 
 namespace {
-constexpr NameTable<SceneKind, 5> kSceneNames{{{SceneKind::kFlat, "flat"},
+constexpr NameTable<SceneKind, 6> kSceneNames{{{SceneKind::kFlat, "flat"},
                                                {SceneKind::kPlane, "plane"},
                                                {SceneKind::kSphere, "sphere"},
                                                {SceneKind::kTorus, "torus"},
-                                               {SceneKind::kBanded, "banded"}}};
+                                               {SceneKind::kBanded, "banded"},
+                                               {SceneKind::kFile, "file"}}};
 }  // namespace
 
 std::string to_string(SceneKind kind) { return name_of(kSceneNames, kind); }

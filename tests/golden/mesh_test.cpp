@@ -48,7 +48,7 @@ TEST(Mesh, PlaneCountsPositionsAndNormals) {
   const Mesh m = tessellate(plane_surface(4.0, 2.0), 3, 2);
   ASSERT_EQ(m.vertices.size(), 4u * 3u);
   EXPECT_EQ(m.triangles.size(), 2u * 3u * 2u);
-  EXPECT_EQ(m.surface.kind, SurfaceKind::kPlane);
+  EXPECT_EQ(m.surface->kind, SurfaceKind::kPlane);
   const MeshVertex& corner = m.vertices[index(3, 0, 0)];
   EXPECT_DOUBLE_EQ(corner.p.x, -2.0);
   EXPECT_DOUBLE_EQ(corner.p.y, -1.0);

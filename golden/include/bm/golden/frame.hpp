@@ -44,9 +44,11 @@ TriangleTangents triangle_tangents(const std::array<Vec3, 3>& p, const std::arra
 // if the tangent is parallel to n.
 Frame orthonormal_frame(Vec3 n, Vec3 tangent, Vec3 bitangent);
 
-// Per-vertex frames of a mesh: the triangle tangents (weighted by area, which
-// the unnormalized cross product carries) accumulated at each vertex, then
-// Gram-Schmidt against the vertex normal.
+// Per-vertex frames of a mesh. With mesh.tangents: orthonormal_frame(n, t,
+// w (n x t)) at each vertex. Otherwise the triangle tangents (weighted by
+// area, which the unnormalized cross product carries) accumulated at each
+// vertex, then Gram-Schmidt against the vertex normal. Throws InputError if
+// mesh.tangents is neither empty nor one per vertex.
 std::vector<Frame> vertex_frames(const Mesh& mesh);
 
 // The exact frame of a parametric surface at a point: t = P_u/|P_u|,

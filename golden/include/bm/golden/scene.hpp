@@ -8,7 +8,9 @@
 // sphere and a torus with z up, seen from -y. `banded` is the torus drawn as
 // five draws, bands of rings around the tube, each with its own material
 // (ambient 0.05, specular weight 0.1 to 0.5, shininess 1, 7.5, 32, 200 and 1024): the
-// multi-material scene, whose state changes between draws.
+// multi-material scene, whose state changes between draws. `file` is a scene
+// read from a file (the command line imports it and fills a Scene with a mesh
+// without a surface); make_scene does not build it.
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,7 +21,7 @@
 
 namespace bm::golden {
 
-enum class SceneKind { kFlat, kPlane, kSphere, kTorus, kBanded };
+enum class SceneKind { kFlat, kPlane, kSphere, kTorus, kBanded, kFile };
 
 // A draw of a multi-material scene: the triangles from first_triangle up to
 // the next part's, shaded with `material`.
@@ -44,7 +46,7 @@ const Material& material_of(const Scene& scene, int triangle, const Material& se
 
 // image_width x image_height is the output size. For `flat` it must equal the
 // bump map's size (the caller enforces this), and the plane spans it in world
-// units, so one texel is one world unit.
+// units, so one texel is one world unit. Throws InputError for kFile.
 Scene make_scene(SceneKind kind, int image_width, int image_height);
 
 std::string to_string(SceneKind kind);
