@@ -39,14 +39,18 @@ void add_bump_source_options(CLI::App& command, BumpSourceOptions& o) {
                  .add_option("--bump", o.builtin,
                              "Built-in height map: " + join(golden::builtin_height_map_names()))
                  ->check(CLI::IsMember(golden::builtin_height_map_names()))
+                 ->each([&o](const std::string&) { o.builtin_given = true; })
                  ->capture_default_str();
   hm->excludes(nm)->excludes(bi);
   nm->excludes(bi);
   command.add_option("--filter", o.filter, "Gradient filter for height maps")
       ->check(CLI::IsMember({"forward", "central", "prewitt", "sobel"}))
       ->capture_default_str();
-  command.add_option("--edge", o.edge, "Texture edges: clamp or wrap")
+  command
+      .add_option("--edge", o.edge,
+                  "Texture edges: clamp or wrap (a scene file's map: its sampler's unless given)")
       ->check(CLI::IsMember({"clamp", "wrap"}))
+      ->each([&o](const std::string&) { o.edge_given = true; })
       ->capture_default_str();
   command.add_option("--bump-scale", o.bump_scale,
                      "Heights in [0, 1] times this are texel units (default 4; for normal maps "
@@ -56,6 +60,115 @@ void add_bump_source_options(CLI::App& command, BumpSourceOptions& o) {
 
 bool bump_source_is_file(const BumpSourceOptions& o) {
   return !o.height_map.empty() || !o.normal_map.empty();
+}
+
+bool bump_source_given(const BumpSourceOptions& o) {
+  return bump_source_is_file(o) || o.builtin_given;
+}
+
+namespace {
+
+std::string wrap_name(scene::TextureWrap w) {
+  switch (w) {
+    case scene::TextureWrap::kRepeat:
+      return "repeat";
+    case scene::TextureWrap::kClampToEdge:
+      return "clamp";
+    case scene::TextureWrap::kMirroredRepeat:
+      return "mirrored repeat";
+  }
+  return "?";
+}
+
+// The edge mode golden has for the map's two wrap modes; note says what was
+// approximated.
+golden::Edge map_edge(const scene::BumpMap& map, std::string& note) {
+  const bool clamp_s = map.wrap_s == scene::TextureWrap::kClampToEdge;
+  const bool clamp_t = map.wrap_t == scene::TextureWrap::kClampToEdge;
+  if (clamp_s && clamp_t) return golden::Edge::kClamp;
+  const bool repeat_s = map.wrap_s == scene::TextureWrap::kRepeat;
+  const bool repeat_t = map.wrap_t == scene::TextureWrap::kRepeat;
+  if (!(repeat_s && repeat_t)) {
+    note = " (sampler " + wrap_name(map.wrap_s) + "/" + wrap_name(map.wrap_t) + " drawn as wrap)";
+  }
+  return golden::Edge::kWrap;
+}
+
+// The normal a texel of a normal map encodes, before the map's scale.
+golden::Vec3 texel_normal(const scene::TextureImage& image, int x, int y) {
+  const std::size_t base = (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
+                            static_cast<std::size_t>(x)) *
+                           static_cast<std::size_t>(image.channels);
+  if (image.source_bits == 8) {
+    // c * 257 back to c, decoded as an RGB8 PNG's texel is.
+    auto code = [&](int c) {
+      return static_cast<std::uint8_t>(image.samples[base + static_cast<std::size_t>(c)] / 257);
+    };
+    return golden::decode_rgb8({code(0), code(1), code(2)});
+  }
+  return {2.0 * image.at(x, y, 0) - 1.0, 2.0 * image.at(x, y, 1) - 1.0,
+          2.0 * image.at(x, y, 2) - 1.0};
+}
+
+}  // namespace
+
+BumpSource bump_source_from_map(const scene::BumpMap& map, const std::string& material,
+                                const BumpSourceOptions& o) {
+  if (!o.map_size.empty()) {
+    throw UsageError("--map-size applies to built-in maps; a scene's map has its own size");
+  }
+  const scene::TextureImage& image = map.image;
+  if (image.width < 1 || image.height < 1 || image.width > kMaxImageDimension ||
+      image.height > kMaxImageDimension) {
+    throw golden::InputError("material '" + material + "': bump map " + map.source + " is " +
+                             std::to_string(image.width) + "x" + std::to_string(image.height) +
+                             ", not within 1x1 to " + std::to_string(kMaxImageDimension) + "x" +
+                             std::to_string(kMaxImageDimension));
+  }
+  BumpSource b;
+  std::string note;
+  b.edge = o.edge_given ? *golden::parse_edge(o.edge) : map_edge(map, note);
+  const bool normal_map = map.kind == scene::BumpKind::kNormal;
+  double scale = normal_map ? 1.0 : 4.0;
+  if (!o.bump_scale.empty()) {
+    scale = require_range("--bump-scale", parse_number("--bump-scale", o.bump_scale),
+                          -kMaxBumpScale, kMaxBumpScale);
+  }
+  if (normal_map) {
+    if (image.channels < 3) {
+      throw golden::InputError("material '" + material + "': normal map " + map.source + " has " +
+                               std::to_string(image.channels) + " channel(s), not RGB");
+    }
+    b.gradients = golden::GradientMap(image.width, image.height);
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) {
+        golden::Vec3 n = texel_normal(image, x, y);
+        if (!(n.z > 0.0)) {
+          throw golden::InputError("material '" + material + "': normal map " + map.source +
+                                   " texel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                   ") points into the surface (blue <= half)");
+        }
+        n = {map.scale * n.x, map.scale * n.y, n.z};
+        const golden::Gradient g = golden::gradient_from_normal(n);
+        b.gradients.at(x, y) = {scale * g.fu, scale * g.fv};
+      }
+    }
+    b.description = "material '" + material + "' normal map " + map.source;
+    if (map.scale != 1.0) b.description += " (normal scale " + format_scale(map.scale) + ")";
+  } else {
+    golden::HeightMap h(image.width, image.height);
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) h.at(x, y) = map.scale * image.at(x, y, 0);
+    }
+    b.gradients = golden::gradients(h, *golden::parse_filter(o.filter), b.edge, scale);
+    b.description = "material '" + material + "' height map " + map.source;
+    if (map.scale != 1.0) b.description += " (height scale " + format_scale(map.scale) + ")";
+    b.description += ", " + o.filter;
+  }
+  b.description += " " + std::to_string(b.gradients.width) + "x" +
+                   std::to_string(b.gradients.height) + ", scale " + format_scale(scale) + ", " +
+                   golden::to_string(b.edge) + note;
+  return b;
 }
 
 BumpSource load_bump_source(const BumpSourceOptions& o, Size default_size) {

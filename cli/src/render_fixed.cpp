@@ -56,6 +56,7 @@ void run_render_fixed(const RenderOptions& o, std::ostream& out) {
   write_code_image("--out", o.out, fixed.codes, bits);
 
   const model::DatapathCounters& c = fixed.counters;
+  print_import_summary(out, "bumpsim render --impl fixed", job);
   out << "bumpsim render --impl fixed: " << describe(job, o) << "\n"
       << "  wrote " << o.out << ": " << c.fragments << " fragments, " << c.triangles
       << " triangles, " << std::fixed << std::setprecision(1) << ms << " ms; tables "

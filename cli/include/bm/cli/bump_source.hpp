@@ -6,6 +6,7 @@
 
 #include "bm/cli/option_values.hpp"
 #include "bm/golden/gradient.hpp"
+#include "bm/scene/imported_scene.hpp"
 
 namespace CLI {
 class App;
@@ -21,6 +22,10 @@ struct BumpSourceOptions {
   std::string edge = "wrap";
   std::string bump_scale;  // empty: 4 for height maps, 1 for normal maps
   std::string map_size;    // built-in maps only; empty: the command's default
+  // Set when the command line names them (a scene file's own map and wrap
+  // modes give way to them only then).
+  bool builtin_given = false;
+  bool edge_given = false;
 };
 
 void add_bump_source_options(CLI::App& command, BumpSourceOptions& options);
@@ -37,5 +42,21 @@ BumpSource load_bump_source(const BumpSourceOptions& options, Size default_size)
 
 // True when the options name a file rather than a built-in map.
 bool bump_source_is_file(const BumpSourceOptions& options);
+
+// True when the command line chose the bump map (--height-map, --normal-map
+// or --bump), which then replaces a scene file's.
+bool bump_source_given(const BumpSourceOptions& options);
+
+// A scene file's bump map as gradients, the way load_bump_source reads the
+// same image from a file. Height maps: heights = sample (in [0, 1]) times the
+// map's scale, then --filter and --bump-scale (default 4). Normal maps:
+// n = 2c - 1, x and y times the map's scale (glTF normalTexture.scale), then
+// F = (-n_x/n_z, -n_y/n_z) times --bump-scale (default 1); 8-bit samples
+// decode exactly as an RGB8 PNG does. Edges: --edge when given, else clamp if
+// both of the map's wrap modes clamp, wrap otherwise (mirrored repeat and a
+// mix of modes are approximated by wrap, and the description says so).
+// material names the material in errors and in the description.
+BumpSource bump_source_from_map(const scene::BumpMap& map, const std::string& material,
+                                const BumpSourceOptions& options);
 
 }  // namespace bm::cli

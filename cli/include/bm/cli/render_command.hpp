@@ -2,6 +2,7 @@
 // `bumpsim render`: render a scene with one or every golden method, write the
 // images and print a summary that compares each method with Blinn's.
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #include "bm/cli/bump_source.hpp"
@@ -9,7 +10,8 @@
 
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace bm::cli {
 
@@ -23,6 +25,10 @@ struct RenderOptions {
   std::string ambient = "0";
   std::string specular = "0";
   std::string shininess = "32";
+  // Set when the command line names them: only then do they replace a scene
+  // file's own specular and shininess (--ambient always applies).
+  bool specular_given = false;
+  bool shininess_given = false;
   std::string size;  // empty: 512x512, or the map's size on `flat`
   std::string out = "render.png";
   std::string impl = "golden";  // or "fixed": the bit-accurate datapath
@@ -36,11 +42,28 @@ struct RenderJob {
   golden::BumpTexture texture;
   golden::RenderSettings settings;
   std::string bump_description;
+  // A scene file's one-line import summary; empty for a built-in scene.
+  std::string import_summary;
 };
+
+// True when --scene names a scene file: .gltf, .glb or .obj, in any case.
+bool is_scene_file(const std::string& scene);
+
+// Registers --scene: a built-in scene's name or a scene file.
+CLI::Option* add_scene_option(CLI::App& command, std::string& scene,
+                              const std::string& description);
+
+// A scene file as a golden scene (render_command.cpp documents the mapping):
+// the mesh without a surface, its draws, camera, light and bump map. The
+// options give the image size, the lights, the material overrides and the
+// bump map that replaces the file's.
+RenderJob prepare_file_render(const RenderOptions& options);
 
 RenderJob prepare_render(const RenderOptions& options);
 // One line: scene, size, bump map and light.
 std::string describe(const RenderJob& job, const RenderOptions& options);
+// For a scene file, "<command>: <import summary>\n"; nothing otherwise.
+void print_import_summary(std::ostream& out, const std::string& command, const RenderJob& job);
 
 // Registers the subcommand; the caller runs run_render when it was chosen.
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);
