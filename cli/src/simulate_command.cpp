@@ -357,19 +357,23 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
                   "backpressure. Default: the default parameters");
   add_bump_source_options(*cmd, o.render.bump);
   RenderOptions& r = o.render;
-  cmd->add_option("--scene", r.scene,
-                  "flat, plane, sphere, torus, or banded (the torus as five draws with their own "
-                  "materials, and state changes between them)")
-      ->check(CLI::IsMember({"flat", "plane", "sphere", "torus", "banded"}))
-      ->capture_default_str();
+  add_scene_option(*cmd, r.scene,
+                   "flat, plane, sphere, torus, banded (the torus as five draws with their own "
+                   "materials, and state changes between them), or a scene file .gltf, .glb or "
+                   ".obj (as render draws it)");
   auto* light = cmd->add_option("--light", r.light,
                                 "Direction towards a directional light, x,y,z (default upper "
                                 "left)");
   auto* point = cmd->add_option("--point-light", r.point_light, "Position of a point light, x,y,z");
   light->excludes(point);
   cmd->add_option("--ambient", r.ambient, "Ambient term in [0, 1]")->capture_default_str();
-  cmd->add_option("--specular", r.specular, "Specular weight in [0, 1]")->capture_default_str();
-  cmd->add_option("--shininess", r.shininess, "Specular exponent in [1, 1024]")
+  cmd->add_option("--specular", r.specular,
+                  "Specular weight in [0, 1] (replaces a scene file's when given)")
+      ->each([&r](const std::string&) { r.specular_given = true; })
+      ->capture_default_str();
+  cmd->add_option("--shininess", r.shininess,
+                  "Specular exponent in [1, 1024] (replaces a scene file's when given)")
+      ->each([&r](const std::string&) { r.shininess_given = true; })
       ->capture_default_str();
   cmd->add_option("--size", r.size,
                   "Image size WxH, at most 8192x8192 (default 512x512; on flat the map's size)");
@@ -442,6 +446,7 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                   {"ambient", job.settings.material.ambient},
                   {"specular", job.settings.material.specular},
                   {"shininess", job.settings.material.shininess}};
+  if (!job.import_summary.empty()) report.scene["import"] = job.import_summary;
   report.params = p;
   report.result = run_mode(host, p, mode, err, "simulate");
   if (o.compare_modes) {
@@ -474,6 +479,7 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
     throw;
   }
 
+  print_import_summary(out, "bumpsim simulate", job);
   print_report(out, report);
   if (!o.trace.empty()) {
     out << "  traced cycles " << window.begin << " to " << window.end - 1 << " of "
