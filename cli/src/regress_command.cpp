@@ -1,6 +1,7 @@
 #include "bm/cli/regress_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 #include "bm/cli/number_text.hpp"
 #include "bm/cli/option_values.hpp"
 #include "bm/cli/params_file.hpp"
+#include "bm/cli/render_command.hpp"
 #include "bm/model/params_json.hpp"
 #include "bm/model/precision.hpp"
 #include "bm/tb/regression.hpp"
@@ -48,9 +50,18 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
   cmd->add_option("--scene", o.scenes,
                   "flat, plane, sphere, torus (the standard scenes), banded (five draws with "
                   "their own materials, state changes between them), corners (directed corner "
-                  "cases), random (constrained-random words and state changes) or all; "
-                  "repeatable (default all)")
-      ->check(CLI::IsMember(kSceneNames));
+                  "cases), random (constrained-random words and state changes), all, or a scene "
+                  "file .gltf, .glb or .obj (drawn as render draws it, with its own materials, "
+                  "ambient 0.05); repeatable (default all)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            if (is_scene_file(value) ||
+                std::find(kSceneNames.begin(), kSceneNames.end(), value) != kSceneNames.end()) {
+              return {};
+            }
+            return "'" + value + "' is neither a frame name nor a scene file (.gltf, .glb, .obj)";
+          },
+          "SCENE", "scene"));
   cmd->add_option("--shininess", o.shininess,
                   "Specular exponent in [1, 1024] of the frames' first material, written "
                   "through the configuration port (banded brings its own)")
@@ -126,7 +137,9 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
   std::vector<std::unique_ptr<Frame>> frames;
   std::vector<model::SceneSetup> scenes;
   bool any_scene = false;
-  for (const std::string& n : wanted) any_scene |= n != "corners" && n != "random";
+  for (const std::string& n : wanted) {
+    any_scene |= n != "corners" && n != "random" && !is_scene_file(n);
+  }
   if (any_scene) {
     scenes = model::standard_scene_setups(size.width, size.height);
     for (model::SceneSetup& s : scenes) s.settings.material.shininess = shininess;
@@ -135,7 +148,22 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
   }
   for (const std::string& n : wanted) {
     auto f = std::make_unique<Frame>();
-    if (n == "corners") {
+    if (is_scene_file(n)) {
+      // The standard scenes' set-up (ambient 0.05, the angular method with
+      // interpolated light vectors) with the file's materials, camera, light
+      // and bump map.
+      RenderOptions ro;
+      ro.scene = n;
+      ro.size = o.size;
+      ro.ambient = "0.05";
+      ro.light_vector = "interpolated";
+      RenderJob job = prepare_render(ro);
+      job.settings.method = golden::Method::kAngular;
+      print_import_summary(out, "regress", job);
+      f->name = n;
+      f->texture = model::quantize_texture(job.texture.normals, p);
+      f->host = model::build_host_stream(job.scene, f->texture, job.texture.edge, job.settings, p);
+    } else if (n == "corners") {
       f->name = "corners";
       f->synthetic = tb::corner_frame(p, shininess);
     } else if (n == "random") {
