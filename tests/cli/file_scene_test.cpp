@@ -387,6 +387,39 @@ TEST_F(FileSceneTest, MaterialNormalMapDecodesAsTheNormalMapOption) {
   EXPECT_NE(a.import_summary.find("bump of material 'bumpy'"), std::string::npos);
 }
 
+// An OBJ material's `bump` gray image gives the heights --height-map reads
+// from the same file, and so the same gradients.
+TEST_F(FileSceneTest, ObjBumpMapReadsAsTheHeightMapOption) {
+  Gray8Image heights(8, 4);
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 8; ++i)
+      heights.at(i, j) = static_cast<std::uint8_t>((i * 29 + j * 71) % 256);
+  }
+  write_png(path("h.png"), heights);
+  write("quad.mtl", "newmtl rough\nKs 0.2 0.4 0.6\nNs 12\nbump -clamp on h.png\n");
+  RenderOptions from_file;
+  from_file.scene = write("quad.obj",
+                          "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                          "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl rough\nf 1/1 2/2 3/3 4/4\n");
+  const RenderJob a = prepare_render(from_file);
+  RenderOptions from_option;
+  from_option.scene = "sphere";
+  from_option.bump.height_map = path("h.png");
+  from_option.bump.edge = "clamp";
+  const RenderJob b = prepare_render(from_option);
+  ASSERT_EQ(a.texture.gradients.width, 8);
+  ASSERT_EQ(a.texture.gradients.height, 4);
+  EXPECT_EQ(a.texture.edge, golden::Edge::kClamp);
+  for (std::size_t k = 0; k < a.texture.gradients.data.size(); ++k) {
+    EXPECT_EQ(a.texture.gradients.data[k].fu, b.texture.gradients.data[k].fu) << k;
+    EXPECT_EQ(a.texture.gradients.data[k].fv, b.texture.gradients.data[k].fv) << k;
+  }
+  ASSERT_EQ(a.scene.parts.size(), 1u);
+  EXPECT_DOUBLE_EQ(a.scene.parts[0].material.specular, 0.4);
+  EXPECT_DOUBLE_EQ(a.scene.parts[0].material.shininess, 12.0);
+  EXPECT_NE(a.import_summary.find("2 triangles, 1 draw(s)"), std::string::npos) << a.import_summary;
+}
+
 TEST_F(FileSceneTest, MoreThanOneBumpMapIsSaidAndTheFirstIsUsed) {
   Rgb8Image flat_normal(2, 2, {128, 128, 255});
   Rgb8Image tilted(2, 2, {200, 128, 255});
