@@ -299,16 +299,25 @@ CLI::Option* add_scene_option(CLI::App& command, std::string& scene,
   return command.add_option("--scene", scene, description)->check(check)->capture_default_str();
 }
 
-RenderJob prepare_file_render(const RenderOptions& o) {
-  RenderJob job;
-  job.kind = golden::SceneKind::kFile;
-  image_format_of("--out", o.out);
-  golden::RenderSettings& s = job.settings;
+namespace {
+
+// The light-vector treatment and the material of the command line, checked.
+void parse_shading(const RenderOptions& o, golden::RenderSettings& s) {
   s.light_vector = *golden::parse_light_vector(o.light_vector);
   s.material.ambient = require_range("--ambient", parse_number("--ambient", o.ambient), 0, 1);
   s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
   s.material.shininess =
       require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
+}
+
+}  // namespace
+
+RenderJob prepare_file_render(const RenderOptions& o) {
+  RenderJob job;
+  job.kind = golden::SceneKind::kFile;
+  image_format_of("--out", o.out);
+  golden::RenderSettings& s = job.settings;
+  parse_shading(o, s);
   const Size image =
       o.size.empty() ? Size{512, 512} : parse_size("--size", o.size, kMaxImageDimension);
   s.width = image.width;
@@ -425,11 +434,7 @@ RenderJob prepare_render(const RenderOptions& o) {
   job.kind = *golden::parse_scene(o.scene);
   image_format_of("--out", o.out);
   golden::RenderSettings& s = job.settings;
-  s.light_vector = *golden::parse_light_vector(o.light_vector);
-  s.material.ambient = require_range("--ambient", parse_number("--ambient", o.ambient), 0, 1);
-  s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
-  s.material.shininess =
-      require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
+  parse_shading(o, s);
   if (!o.size.empty()) parse_size("--size", o.size, kMaxImageDimension);
 
   const BumpSource bump = load_bump_source(o.bump, default_map_size(o, job.kind));
