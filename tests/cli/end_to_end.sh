@@ -231,7 +231,10 @@ if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
   echo '{"light_unit": {"domain": "angle"}}' >"$in/regress_angle.json"
   expect_error "regress unbuilt hardware" 2 "no RTL build has this parameter set's hardware" -- \
     regress --scene corners --params "$in/regress_unbuilt.json" --report "$out/r.json"
-  expect_error "regress angle domain" 2 "light_unit.domain = angle has no RTL" -- \
+  # The angle domain at the default L1 latency: no build has it, and none can
+  # (its L1 converts every vertex: 3 + 2 * 12 + 3 cycles).
+  expect_error "regress angle domain" 2 \
+    "none can be built: microarchitecture.l1_latency: 4 is below 30" -- \
     regress --scene corners --params "$in/regress_angle.json"
   expect_error "regress backpressure" 2 "--backpressure: '1.5' is not a probability" -- \
     regress --scene corners --backpressure 1.5
@@ -244,6 +247,15 @@ if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
       "$work/stdout" ||
       fail "regress corners: $(tail -1 "$work/stdout")"
     grep -q '"clean": true' "$out/regress.json" || fail "regress --report does not say clean"
+  fi
+  # The angle build's hardware (tb/configs/angle.json) regresses.
+  echo '{"light_unit": {"domain": "angle"}, "microarchitecture": {"l1_latency": 31,
+    "l1_fifo_depth": 16, "a1_latency": 2, "a1_fifo_depth": 3}}' >"$in/regress_angle_build.json"
+  if expect_ok "regress angle build" regress --scene corners --seeds 1 --backpressure 0.3 \
+    --params "$in/regress_angle_build.json"; then
+    grep -q '^PASS: 720 fragments compared under 1 X seed(s), 0 value mismatches, 0 cycle mismatches' \
+      "$work/stdout" ||
+      fail "regress angle build: $(tail -1 "$work/stdout")"
   fi
 else
   echo "end_to_end: this build has no RTL (BM_BUILD_RTL off), so the regress checks do not run"
