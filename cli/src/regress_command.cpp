@@ -68,6 +68,7 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
       ->capture_default_str();
   cmd->add_option("--size", o.size, "Image size WxH of the scenes, at most 4096x4096")
       ->capture_default_str();
+  add_depth_option(*cmd, o.depth);
   cmd->add_option("--params", o.params,
                   "Parameter file; its hardware (widths, tables, latencies, depths, pipes) must "
                   "be one the RTL was built for (default: the defaults)");
@@ -112,6 +113,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
   if (o.pattern_seed >= 0) p.microarchitecture.seed = o.pattern_seed;
   const double shininess =
       require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
+  const golden::DepthTest depth = *golden::parse_depth_test(o.depth);
   model::validate(p);
   std::string why;
   const bool coverage = !o.coverage_dir.empty();
@@ -145,6 +147,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
     for (model::SceneSetup& s : scenes) s.settings.material.shininess = shininess;
     scenes.push_back(
         model::make_scene_setup(golden::SceneKind::kBanded, "bricks", size.width, size.height));
+    for (model::SceneSetup& s : scenes) s.settings.depth = depth;
   }
   for (const std::string& n : wanted) {
     auto f = std::make_unique<Frame>();
@@ -157,6 +160,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
       ro.size = o.size;
       ro.ambient = "0.05";
       ro.light_vector = "interpolated";
+      ro.depth = o.depth;
       RenderJob job = prepare_render(ro);
       job.settings.method = golden::Method::kAngular;
       print_import_summary(out, "regress", job);

@@ -149,8 +149,8 @@ void print_summary(std::ostream& out, const std::vector<MethodRun>& runs,
 //   default (bricks 256x256). The pipeline holds one texture per frame, so a
 //   scene with more distinct maps is drawn with the first and the import
 //   summary says so.
-// - Back faces are culled for every draw, double-sided materials too (the
-//   summary counts them).
+// - Back faces are culled, except in the draws of double-sided materials,
+//   where they are shaded as the surface's other side (golden::back_side).
 
 constexpr double kOrthographicNear = 1e-6;
 constexpr double kAutoFovDegrees = 40.0;
@@ -221,7 +221,8 @@ std::vector<golden::ScenePart> file_parts(const scene::ImportedScene& imported,
     m.ambient = settings.ambient;
     if (o.specular_given) m.specular = settings.specular;
     if (o.shininess_given) m.shininess = settings.shininess;
-    parts.push_back({d.first_triangle, m});
+    parts.push_back({d.first_triangle, m,
+                     imported.materials.at(static_cast<std::size_t>(d.material)).double_sided});
   }
   return parts;
 }
@@ -266,7 +267,7 @@ std::string import_summary(const scene::ImportedScene& imported, const std::stri
       std::count_if(imported.materials.begin(), imported.materials.end(),
                     [](const scene::SceneMaterial& m) { return m.double_sided; });
   if (double_sided > 0) {
-    out << "; " << double_sided << " double-sided material(s) drawn with back faces culled";
+    out << "; " << double_sided << " double-sided material(s), their back faces drawn";
   }
   return out.str();
 }
@@ -299,11 +300,33 @@ CLI::Option* add_scene_option(CLI::App& command, std::string& scene,
   return command.add_option("--scene", scene, description)->check(check)->capture_default_str();
 }
 
+CLI::Option* add_depth_option(CLI::App& command, std::string& depth) {
+  return command
+      .add_option("--depth", depth,
+                  "Depth test: early (only each pixel's nearest fragment is shaded), late "
+                  "(every fragment is shaded, the nearest written) or none (every fragment "
+                  "shaded and written, the last drawn wins); the summary gives the overdraw")
+      ->check(CLI::IsMember({"early", "late", "none"}))
+      ->capture_default_str();
+}
+
+std::string describe_visibility(const golden::RasterStats& s, golden::DepthTest depth) {
+  std::ostringstream out;
+  out << "depth " << golden::to_string(depth) << ": " << s.fragments << " fragments rasterized, "
+      << s.shaded << " shaded, " << s.covered << " pixels covered, overdraw " << std::fixed
+      << std::setprecision(3) << golden::overdraw(s) << ", " << s.shaded - s.written
+      << " shaded and not written; " << s.culled << " back faces culled, " << s.back_faces
+      << " drawn";
+  return out.str();
+}
+
 namespace {
 
-// The light-vector treatment and the material of the command line, checked.
+// The light-vector treatment, the depth test and the material of the command
+// line, checked.
 void parse_shading(const RenderOptions& o, golden::RenderSettings& s) {
   s.light_vector = *golden::parse_light_vector(o.light_vector);
+  s.depth = *golden::parse_depth_test(o.depth);
   s.material.ambient = require_range("--ambient", parse_number("--ambient", o.ambient), 0, 1);
   s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
   s.material.shininess =
@@ -424,6 +447,7 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
       ->check(CLI::IsMember({"golden", "fixed"}))
       ->capture_default_str();
   cmd->add_option("--params", o.params, "Datapath parameter file (JSON) for --impl fixed");
+  add_depth_option(*cmd, o.depth);
   return cmd;
 }
 
@@ -497,6 +521,7 @@ void run_render(const RenderOptions& o, std::ostream& out) {
   const golden::Image* blinn =
       runs.front().method == golden::Method::kBlinn ? &runs.front().result.image : nullptr;
   print_summary(out, runs, blinn);
+  out << "bumpsim render: " << describe_visibility(runs.front().result.raster, s.depth) << "\n";
 }
 
 }  // namespace bm::cli

@@ -60,7 +60,8 @@ void run_render_fixed(const RenderOptions& o, std::ostream& out) {
   out << "bumpsim render --impl fixed: " << describe(job, o) << "\n"
       << "  wrote " << o.out << ": " << c.fragments << " fragments, " << c.triangles
       << " triangles, " << std::fixed << std::setprecision(1) << ms << " ms; tables "
-      << std::setprecision(0) << model::total_table_bytes(p) << " bytes\n";
+      << std::setprecision(0) << model::total_table_bytes(p) << " bytes\n"
+      << "  " << describe_visibility(fixed.raster, s.depth) << "\n";
   print_error_row(out, "quantization (vs float angular)",
                   model::compare_codes(fixed.codes, model::reference_codes(angular.image, bits),
                                        angular.covered, bits));

@@ -275,8 +275,9 @@ void print_report(std::ostream& out, const SimulationReport& r) {
   const SimulationResult& s = r.result;
   const model::MicroArchParams& m = r.params.microarchitecture;
   const bool loose = s.mode == TimingMode::kLoose;
-  out << "bumpsim simulate: " << r.setup << "\n"
-      << "  " << bm::tlm::to_string(s.mode) << " timing, " << m.pipes
+  out << "bumpsim simulate: " << r.setup << "\n";
+  if (!r.visibility.empty()) out << "  " << r.visibility << "\n";
+  out << "  " << bm::tlm::to_string(s.mode) << " timing, " << m.pipes
       << (m.pipes == 1 ? " pipe" : " pipes") << " at " << fixed(m.clock_mhz, 0) << " MHz\n"
       << "  " << s.fragments << " fragments, " << s.triangles << " triangle set-ups, " << s.cycles
       << " cycles\n"
@@ -377,6 +378,7 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
       ->capture_default_str();
   cmd->add_option("--size", r.size,
                   "Image size WxH, at most 8192x8192 (default 512x512; on flat the map's size)");
+  add_depth_option(*cmd, r.depth);
   cmd->add_option("--mode", o.mode,
                   "exact (every recurrence) or loose (no FIFO credits, temporal decoupling: "
                   "faster, approximate)")
@@ -446,6 +448,16 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                   {"ambient", job.settings.material.ambient},
                   {"specular", job.settings.material.specular},
                   {"shininess", job.settings.material.shininess}};
+  const golden::RasterStats& v = host.raster;
+  report.scene["visibility"] = {{"depth", golden::to_string(job.settings.depth)},
+                                {"rasterized", v.fragments},
+                                {"shaded", v.shaded},
+                                {"written", v.written},
+                                {"covered_pixels", v.covered},
+                                {"overdraw", golden::overdraw(v)},
+                                {"back_faces_culled", v.culled},
+                                {"back_faces_drawn", v.back_faces}};
+  report.visibility = describe_visibility(v, job.settings.depth);
   if (!job.import_summary.empty()) report.scene["import"] = job.import_summary;
   report.params = p;
   report.result = run_mode(host, p, mode, err, "simulate");

@@ -1,5 +1,6 @@
 #include "bm/golden/fragment_stream.hpp"
 
+#include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 
 namespace bm::golden {
@@ -20,19 +21,85 @@ std::vector<VertexInput> vertex_inputs(const Scene& scene, const Light& light, i
   return out;
 }
 
-void for_each_visible_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
-                               int width, int height, RasterStats& stats,
-                               const std::function<void(int, const Fragment&)>& visit) {
-  DepthBuffer depth(width, height);
+Frame back_side(const Frame& f) { return {-f.t, -f.b, -f.n}; }
+
+namespace {
+
+struct Drawn {
+  int triangle;
+  Fragment fragment;
+};
+
+// Rasterizes every triangle in drawing order, culling back faces except in
+// double-sided draws; calls emit(triangle, fragment).
+void rasterize_scene(const Scene& scene, const std::vector<VertexInput>& vertices, int width,
+                     int height, RasterStats& stats,
+                     const std::function<void(int, const Fragment&)>& emit) {
   const auto& triangles = scene.mesh.triangles;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const auto& tri = triangles[t];
     const int index = static_cast<int>(t);
-    rasterize_triangle({vertices[tri[0]].clip, vertices[tri[1]].clip, vertices[tri[2]].clip}, width,
-                       height, CullMode::kBack, stats, [&](const Fragment& f) {
-                         if (depth.test_and_set(f.x, f.y, f.depth)) visit(index, f);
-                       });
+    bool counted = false;
+    rasterize_triangle(
+        {vertices[tri[0]].clip, vertices[tri[1]].clip, vertices[tri[2]].clip}, width, height,
+        double_sided(scene, index) ? CullMode::kNone : CullMode::kBack, stats,
+        [&](const Fragment& f) {
+          if (!f.front && !counted) {
+            ++stats.back_faces;
+            counted = true;
+          }
+          emit(index, f);
+        });
   }
+}
+
+}  // namespace
+
+void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
+                              int width, int height, DepthTest depth, RasterStats& stats,
+                              const std::function<void(int, const Fragment&, bool)>& visit) {
+  DepthBuffer z(width, height);
+  Grid<std::uint8_t> covered(width, height, 0);
+  auto shade = [&](int t, const Fragment& f, bool writes) {
+    ++stats.shaded;
+    if (writes) {
+      ++stats.written;
+      if (!covered.at(f.x, f.y)) {
+        covered.at(f.x, f.y) = 1;
+        ++stats.covered;
+      }
+    }
+    visit(t, f, writes);
+  };
+  if (depth == DepthTest::kEarly) {
+    // The fragments that pass at their time are the candidates; the last to
+    // pass at a pixel is its nearest (the first drawn among equals).
+    std::vector<Drawn> candidates;
+    Grid<int> nearest(width, height, -1);
+    rasterize_scene(scene, vertices, width, height, stats, [&](int t, const Fragment& f) {
+      if (!z.test_and_set(f.x, f.y, f.depth)) return;
+      nearest.at(f.x, f.y) = t;
+      candidates.push_back({t, f});
+    });
+    for (const Drawn& d : candidates) {
+      if (nearest.at(d.fragment.x, d.fragment.y) == d.triangle) shade(d.triangle, d.fragment, true);
+    }
+    return;
+  }
+  rasterize_scene(scene, vertices, width, height, stats, [&](int t, const Fragment& f) {
+    const bool passes = z.test_and_set(f.x, f.y, f.depth);
+    shade(t, f, depth == DepthTest::kNone || passes);
+  });
+}
+
+namespace {
+constexpr NameTable<DepthTest, 3> kDepthNames{
+    {{DepthTest::kEarly, "early"}, {DepthTest::kLate, "late"}, {DepthTest::kNone, "none"}}};
+}  // namespace
+
+std::string to_string(DepthTest d) { return name_of(kDepthNames, d); }
+std::optional<DepthTest> parse_depth_test(const std::string& name) {
+  return value_of(kDepthNames, name);
 }
 
 }  // namespace bm::golden

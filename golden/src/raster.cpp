@@ -108,6 +108,7 @@ struct Setup {
   std::array<int, 3> order;
   Fixed area;                    // twice the area in sub-pixel units squared, > 0
   std::array<bool, 3> top_left;  // of the edge opposite each vertex
+  bool front = true;             // counter-clockwise on screen
 };
 
 // Barycentrics are exact integer ratios in screen space; depth is affine in
@@ -116,6 +117,7 @@ Fragment shade(const Setup& t, int x, int y, const std::array<Fixed, 3>& e) {
   Fragment f;
   f.x = x;
   f.y = y;
+  f.front = t.front;
   std::array<double, 3> q{};
   double sum = 0.0;
   for (int i = 0; i < 3; ++i) {
@@ -170,6 +172,7 @@ bool set_up(CullMode cull, RasterStats& stats, Setup& t) {
     return false;
   }
   const bool front = signed_area > 0;
+  t.front = front;
   if (culled(cull, front)) {
     ++stats.culled;
     return false;
@@ -193,6 +196,10 @@ void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int heigh
   for (int i = 0; i < 3; ++i) t.s[i] = to_screen(v[i], width, height);
   ++stats.triangles_in;  // only now: a rejected triangle leaves the stats alone
   if (set_up(cull, stats, t)) scan(t, width, height, stats, emit);
+}
+
+double overdraw(const RasterStats& s) {
+  return s.covered > 0 ? static_cast<double>(s.shaded) / static_cast<double>(s.covered) : 0.0;
 }
 
 DepthBuffer::DepthBuffer(int width, int height) {

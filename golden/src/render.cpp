@@ -73,11 +73,15 @@ class FragmentShader {
     texel_of(uv, bump_.gradients.width, bump_.gradients.height, bump_.edge, i, j);
     light_length = 1.0;
     if (s_.method == Method::kBlinn) {
-      return shade_blinn(triangle, v, w, uv, bump_.gradients.at(i, j), material);
+      return shade_blinn(triangle, v, w, uv, bump_.gradients.at(i, j), material, f.front);
     }
 
     Vec3 l, h;
     tangent_light(triangle, v, setup, w, uv, l, h, light_length);
+    if (!f.front) {  // the other side: back_side's frame
+      l = -l;
+      h = -h;
+    }
     if (s_.method == Method::kPeercy) {
       const Vec3 n = bump_.normals.at(i, j);
       return shade(dot(n, l), dot(n, h), material);
@@ -115,7 +119,7 @@ class FragmentShader {
 
   double shade_blinn(int triangle, const std::array<const MeshVertex*, 3>& v,
                      const std::array<double, 3>& w, Vec2 uv, Gradient per_texel,
-                     const Material& material) const {
+                     const Material& material, bool front) const {
     bool mirrored = false;
     const SurfacePoint sp = surface_point(triangle, v, w, uv, mirrored);
     const Gradient g =
@@ -130,6 +134,7 @@ class FragmentShader {
     } else {
       n = normalize(blinn_normal(sp.pu, sp.pv, g.fu, g.fv));
     }
+    if (!front) n = -n;  // a back face shows the surface's other side
     const Vec3 l = light_direction(s_.light, sp.p);
     const Vec3 h = half_vector(l, direction_to_eye(scene_.camera, sp.p));
     return shade(dot(n, l), dot(n, h), material);
@@ -218,17 +223,21 @@ RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSet
   r.image = Image(s.width, s.height, 0.0);
   r.covered = Grid<std::uint8_t>(s.width, s.height, 0);
   const auto& triangles = scene.mesh.triangles;
-  for_each_visible_fragment(
-      scene, inputs, s.width, s.height, r.raster, [&](int t, const Fragment& f) {
+  for_each_shaded_fragment(
+      scene, inputs, s.width, s.height, s.depth, r.raster,
+      [&](int t, const Fragment& f, bool writes) {
         const auto& tri = triangles[static_cast<std::size_t>(t)];
         const std::array<const MeshVertex*, 3> v{&scene.mesh.vertices[tri[0]],
                                                  &scene.mesh.vertices[tri[1]],
                                                  &scene.mesh.vertices[tri[2]]};
         const std::array<const VertexSetup*, 3> vs{&setup[tri[0]], &setup[tri[1]], &setup[tri[2]]};
         double light_length = 1.0;
-        r.image.at(f.x, f.y) =
+        const double intensity =
             shader.shade_fragment(t, v, vs, f, material_of(scene, t, s.material), light_length);
-        r.covered.at(f.x, f.y) = 1;
+        if (writes) {
+          r.image.at(f.x, f.y) = intensity;
+          r.covered.at(f.x, f.y) = 1;
+        }
         r.min_light_length = std::fmin(r.min_light_length, light_length);
         ++r.shaded;
       });

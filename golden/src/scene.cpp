@@ -70,12 +70,22 @@ Scene make_scene(SceneKind kind, int image_width, int image_height) {
   return s;
 }
 
-const Material& material_of(const Scene& scene, int triangle, const Material& settings) {
-  if (scene.parts.empty()) return settings;
+namespace {
+// The part triangle t belongs to; scene.parts must not be empty.
+const ScenePart& part_of(const Scene& scene, int triangle) {
   const auto after =
       std::upper_bound(scene.parts.begin(), scene.parts.end(), triangle,
                        [](int t, const ScenePart& part) { return t < part.first_triangle; });
-  return std::prev(after)->material;
+  return *std::prev(after);
+}
+}  // namespace
+
+const Material& material_of(const Scene& scene, int triangle, const Material& settings) {
+  return scene.parts.empty() ? settings : part_of(scene, triangle).material;
+}
+
+bool double_sided(const Scene& scene, int triangle) {
+  return !scene.parts.empty() && part_of(scene, triangle).double_sided;
 }
 
 namespace {

@@ -25,8 +25,10 @@ FixedRenderResult render_fixed(const golden::Scene& scene, const AngularTexture&
   const double length_scale = std::ldexp(1.0, -(p.light_unit.interp_bits - 2));
   shade_stream(h, p, r.counters,
                [&](const HostFragment& f, const LightAngles& light, std::int64_t code) {
-                 r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(code);
-                 r.covered.at(f.x, f.y) = 1;
+                 if (f.writes) {
+                   r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(code);
+                   r.covered.at(f.x, f.y) = 1;
+                 }
                  if (p.light_unit.domain == Domain::kVector) {
                    const FxVec3 l = light.l_vector;
                    const double len = length_scale * std::sqrt(static_cast<double>(l.x) * l.x +

@@ -64,15 +64,32 @@ HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& t
   }
   // At most about one visible fragment per pixel for closed meshes.
   h.fragments.reserve(static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height));
-  golden::for_each_visible_fragment(
-      scene, inputs, s.width, s.height, h.raster, [&](int t, const golden::Fragment& f) {
+  std::vector<int> back(inputs.size(), -1);  // a vertex's other-side copy
+  int remapped = -1;                         // the last triangle given them
+  golden::for_each_shaded_fragment(
+      scene, inputs, s.width, s.height, s.depth, h.raster,
+      [&](int t, const golden::Fragment& f, bool writes) {
         const auto& idx = mesh.triangles[static_cast<std::size_t>(t)];
+        if (!f.front && remapped != t) {
+          for (int k = 0; k < 3; ++k) {
+            const std::size_t v = static_cast<std::size_t>(idx[static_cast<std::size_t>(k)]);
+            if (back[v] < 0) {
+              golden::VertexInput other = inputs[v];
+              other.frame = golden::back_side(other.frame);
+              back[v] = static_cast<int>(h.vertices.size());
+              h.vertices.push_back(quantize_vertex(other, p));
+            }
+            h.triangles[static_cast<std::size_t>(t)].vertices[static_cast<std::size_t>(k)] =
+                back[v];
+          }
+          remapped = t;
+        }
         const golden::Vec2 uv = f.weights[0] * mesh.vertices[idx[0]].uv +
                                 f.weights[1] * mesh.vertices[idx[1]].uv +
                                 f.weights[2] * mesh.vertices[idx[2]].uv;
         int i = 0, j = 0;
         golden::texel_of(uv, texture.width, texture.height, edge, i, j);
-        h.fragments.push_back({t, quantize_fragment(f.weights, i, j, p), f.x, f.y});
+        h.fragments.push_back({t, quantize_fragment(f.weights, i, j, p), f.x, f.y, writes});
       });
   // Each later part's state ahead of its first visible fragment (fragments
   // come in triangle order).

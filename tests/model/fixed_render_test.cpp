@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bm/golden/procedural.hpp"
+#include "bm/model/host_stream.hpp"
 #include "bm/model/metrics.hpp"
 
 namespace bm::model {
@@ -181,6 +182,63 @@ INSTANTIATE_TEST_SUITE_P(Scenes, StandardScene,
                          [](const ::testing::TestParamInfo<SceneCase>& info) {
                            return name(info.param);
                          });
+
+// ------------------------------------------------------------- visibility
+
+// The torus seen from a little above its plane hides the inside of its far
+// side behind the near tube. Early depth shades each pixel's nearest
+// fragment; late shades every fragment and writes the nearest; both leave
+// the same codes, since a fragment's code does not depend on which others
+// are shaded.
+TEST(FixedRenderVisibility, LateShadesTheOverdrawAndWritesWhatEarlyWrites) {
+  golden::Scene scene = golden::make_scene(SceneKind::kTorus, kSize, kSize);
+  scene.camera.eye = {0.0, -6.0, 1.2};
+  const golden::BumpTexture bump = bump_texture(Map::kBricks, 256, 4.0);
+  golden::RenderSettings s = standard_settings(scene);
+  s.depth = golden::DepthTest::kEarly;
+  const Comparison early = render_both(scene, bump, s, Params{});
+  s.depth = golden::DepthTest::kLate;
+  const Comparison late = render_both(scene, bump, s, Params{});
+  s.depth = golden::DepthTest::kNone;
+  const Comparison none = render_both(scene, bump, s, Params{});
+  EXPECT_EQ(early.fixed.raster.shaded, early.fixed.raster.covered);
+  EXPECT_GT(late.fixed.raster.shaded, early.fixed.raster.shaded);
+  EXPECT_EQ(late.fixed.raster.shaded, late.fixed.raster.fragments);
+  EXPECT_EQ(late.fixed.counters.fragments, late.fixed.raster.shaded);
+  EXPECT_LT(late.fixed.raster.written, late.fixed.raster.shaded);
+  EXPECT_GT(golden::overdraw(late.fixed.raster), 1.0);
+  EXPECT_EQ(late.fixed.codes.data, early.fixed.codes.data);
+  EXPECT_EQ(late.fixed.covered.data, early.fixed.covered.data);
+  // Without a depth test the far side drawn later shows through.
+  EXPECT_NE(none.fixed.codes.data, early.fixed.codes.data);
+  EXPECT_GE(late.error.within_one_percent, 99.0);
+  EXPECT_GE(none.error.within_one_percent, 99.0);
+}
+
+// The flat quad seen from behind in a double-sided draw: the host gives its
+// triangles the other side's vertex words, and the datapath meets the
+// accuracy targets against the golden's back-face shading.
+TEST(FixedRenderVisibility, DoubleSidedBackFacesMeetTheTargets) {
+  golden::Scene scene = golden::make_scene(SceneKind::kFlat, kSize, kSize);
+  scene.camera.eye = {0.0, 0.0, -10.0};
+  const golden::BumpTexture bump = bump_texture(Map::kBricks, kSize, 4.0);
+  golden::RenderSettings s = standard_settings(scene);
+  s.light = golden::directional_light({1.0, 1.0, -1.0});
+  scene.parts = {{0, s.material, false}};
+  EXPECT_EQ(render_fixed(scene, bump, s, Params{}).counters.fragments, 0);
+  scene.parts[0].double_sided = true;
+  const Comparison c = render_both(scene, bump, s, Params{});
+  EXPECT_EQ(c.fixed.raster.back_faces, 2);
+  EXPECT_EQ(c.fixed.counters.fragments, kSize * kSize);
+  EXPECT_GE(c.error.within_one_percent, 99.0);
+  EXPECT_GE(c.error.psnr_db, 45.0);
+  const HostStream h = build_host_stream(scene, quantize_texture(bump.normals, Params{}),
+                                         bump.edge, s, Params{});
+  EXPECT_EQ(h.vertices.size(), 2 * scene.mesh.vertices.size());
+  for (const HostTriangle& t : h.triangles) {
+    for (int v : t.vertices) EXPECT_GE(v, static_cast<int>(scene.mesh.vertices.size()));
+  }
+}
 
 // ------------------------------------------------------------- extremes
 

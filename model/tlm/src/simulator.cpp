@@ -165,6 +165,7 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
   r.covered = golden::Grid<std::uint8_t>(host.width, host.height, 0);
   for (std::size_t k = 0; k < host.fragments.size(); ++k) {
     const model::HostFragment& f = host.fragments[k];
+    if (!f.writes) continue;  // rejected by the late depth test
     r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(r.records.codes[k]);
     r.covered.at(f.x, f.y) = 1;
   }

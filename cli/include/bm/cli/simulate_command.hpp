@@ -52,6 +52,7 @@ struct ModeComparison {
 // Everything the summary and the JSON report show.
 struct SimulationReport {
   std::string setup;             // one line: scene, size, bump map, light
+  std::string visibility;        // one line: the depth test and overdraw
   nlohmann::ordered_json scene;  // the same, as JSON
   model::Params params;
   bm::tlm::SimulationResult result;

@@ -1,10 +1,24 @@
 #pragma once
 // The host side of the pipeline, shared by every implementation: per-vertex
 // set-up (clip position, tangent frame, light and half vectors) and the
-// stream of visible fragments in drawing order. A fragment is visible when
-// its triangle faces the camera and it passes the depth test at the time it
-// is drawn (early depth test), so a later, nearer fragment may overwrite it.
+// stream of fragments the bump pipe shades, in drawing order.
+//
+// Triangles are drawn in mesh order. A back-facing triangle is culled unless
+// its draw is double-sided; then it is shaded as the surface's other side
+// (back_side). The depth test (less-than, cleared to the far plane) decides
+// which rasterized fragments are shaded and which shaded results reach the
+// image:
+// - early: only each pixel's nearest fragment is shaded, as a rasterizer with
+//   an early depth test and a depth pre-pass delivers (ties: the first drawn);
+//   every shaded fragment is written.
+// - late: every rasterized fragment is shaded, in drawing order; its result
+//   is written only if it passes the depth test after shading.
+// - none: every rasterized fragment is shaded and written, so the image holds
+//   the last one drawn at each pixel.
+// early and late leave the same image; late shades the overdraw.
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "bm/golden/frame.hpp"
@@ -13,6 +27,8 @@
 #include "bm/golden/scene.hpp"
 
 namespace bm::golden {
+
+enum class DepthTest { kEarly, kLate, kNone };
 
 struct VertexInput {
   ClipVertex clip;
@@ -24,9 +40,20 @@ struct VertexInput {
 std::vector<VertexInput> vertex_inputs(const Scene& scene, const Light& light, int width,
                                        int height);
 
-// Calls visit(triangle index, fragment) for every visible fragment.
-void for_each_visible_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
-                               int width, int height, RasterStats& stats,
-                               const std::function<void(int, const Fragment&)>& visit);
+// The other side of a surface: every axis of the frame reversed. The front's
+// perturbed normal n - F_u t - F_v b becomes its negation, the normal of the
+// same bumps seen from behind (glTF: a visible back face's normals are
+// reversed), and the rotated light and half vectors change sign.
+Frame back_side(const Frame& f);
+
+// Calls visit(triangle index, fragment, writes) for every fragment the bump
+// pipe shades, in drawing order; writes says whether its result reaches the
+// image. Fills stats (raster.hpp), the depth test's counts included.
+void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
+                              int width, int height, DepthTest depth, RasterStats& stats,
+                              const std::function<void(int, const Fragment&, bool)>& visit);
+
+std::string to_string(DepthTest d);
+std::optional<DepthTest> parse_depth_test(const std::string& name);
 
 }  // namespace bm::golden

@@ -20,6 +20,7 @@ struct Fragment {
   // Perspective-correct barycentrics of the triangle's vertices, in input
   // order; they sum to 1.
   std::array<double, 3> weights{};
+  bool front = true;  // the triangle faces the camera (counter-clockwise on screen)
 };
 
 // Front = counter-clockwise on screen with y up (NDC), i.e. as seen in the image.
@@ -30,7 +31,17 @@ struct RasterStats {
   long long culled = 0;
   long long degenerate = 0;  // zero area after snapping
   long long fragments = 0;   // fragments emitted
+  // Filled by the fragment stream (fragment_stream.hpp), not the rasterizer:
+  long long back_faces = 0;  // back-facing triangles drawn (double-sided draws)
+  long long shaded = 0;      // fragments sent into the bump pipe
+  long long written = 0;     // shaded fragments whose result reaches the image
+  long long covered = 0;     // pixels drawn at the end of the frame
 };
+
+// Shaded fragments per covered pixel: 1 with the early depth test on a scene
+// without coincident surfaces, more with late or no depth test; 0 for an
+// empty frame.
+double overdraw(const RasterStats& s);
 
 // Viewport: pixel x = (x_ndc + 1) / 2 * width, pixel row y = (1 - y_ndc) / 2 *
 // height; the centre of pixel (x, y) is at (x + 0.5, y + 0.5). Calls emit for

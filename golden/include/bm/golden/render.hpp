@@ -18,6 +18,7 @@
 #include <string>
 
 #include "bm/golden/angular.hpp"
+#include "bm/golden/fragment_stream.hpp"
 #include "bm/golden/gradient.hpp"
 #include "bm/golden/light.hpp"
 #include "bm/golden/normal_map.hpp"
@@ -43,6 +44,7 @@ struct RenderSettings {
   LightVector light_vector = LightVector::kRenormalized;
   Light light;
   Material material;
+  DepthTest depth = DepthTest::kEarly;
   int width = 512;
   int height = 512;
 };
@@ -50,8 +52,8 @@ struct RenderSettings {
 struct RenderResult {
   Image image;                 // intensities, unclamped; 0 where nothing is drawn
   Grid<std::uint8_t> covered;  // 1 where a fragment was drawn
-  RasterStats raster;
-  long long shaded = 0;  // fragments shaded (depth-test survivors at their time)
+  RasterStats raster;          // with the depth test's counts and overdraw
+  long long shaded = 0;        // fragments shaded (raster.shaded)
   // Smallest |l'| after interpolation and before any renormalization, over
   // the shaded fragments (Kilgard's shortening); 1 for the exact treatment.
   double min_light_length = 1.0;

@@ -28,6 +28,9 @@ enum class SceneKind { kFlat, kPlane, kSphere, kTorus, kBanded, kFile };
 struct ScenePart {
   int first_triangle = 0;
   Material material;
+  // Back faces are drawn, not culled, and shaded as the surface's other side
+  // (fragment_stream.hpp).
+  bool double_sided = false;
 };
 
 struct Scene {
@@ -43,6 +46,8 @@ struct Scene {
 
 // The material triangle t is shaded with.
 const Material& material_of(const Scene& scene, int triangle, const Material& settings);
+// Whether triangle t's draw is double-sided; false for a scene without parts.
+bool double_sided(const Scene& scene, int triangle);
 
 // image_width x image_height is the output size. For `flat` it must equal the
 // bump map's size (the caller enforces this), and the plane spans it in world

@@ -25,6 +25,7 @@ struct HostFragment {
   FragmentWord word;
   int x = 0;  // pixel
   int y = 0;
+  bool writes = true;  // its result reaches the image (the late depth test)
 };
 
 // A state change in the command stream: after the fragments before
@@ -42,7 +43,10 @@ struct HostStream {
   int width = 0;
   int height = 0;
   golden::Edge edge = golden::Edge::kWrap;
-  std::vector<VertexWord> vertices;     // every mesh vertex, quantized once
+  // Every mesh vertex, quantized once, then each vertex of a back-facing
+  // triangle of a double-sided draw again with the frame of its other side
+  // (golden::back_side), which that triangle uses.
+  std::vector<VertexWord> vertices;
   std::vector<HostTriangle> triangles;  // every triangle of the mesh, by index
   std::vector<HostFragment> fragments;
   // The bump texture, not owned: it must outlive the stream (textures are
