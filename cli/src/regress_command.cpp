@@ -207,11 +207,17 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
     }
     ro.wave_path = o.wave_dir + "/regress_" + safe + "_mismatch.fst";
     if (coverage) ro.coverage_prefix = o.coverage_dir + "/" + safe + "_";
-    err << "regress: " << f->name << " (" << f->stream().fragments.size() << " fragments)\n";
+    err << "regress: " << f->name << " (" << f->stream().fragments.size() << " fragments";
+    if (!f->synthetic) err << "; " << describe_visibility(f->host.raster, depth);
+    err << ")\n";
     const tb::RegressionResult r = tb::run_regression(*build, f->stream(), p, ro);
     nlohmann::ordered_json jf;
     jf["frame"] = f->name;
     jf["fragments"] = r.fragments;
+    if (!f->synthetic) {
+      jf["depth"] = golden::to_string(depth);
+      jf["overdraw"] = golden::overdraw(f->host.raster);
+    }
     jf["seeds_agree"] = r.seeds_agree;
     jf["seeds"] = nlohmann::json::array();
     for (const tb::SeedResult& s : r.seeds) {

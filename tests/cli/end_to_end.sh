@@ -257,6 +257,29 @@ if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
       "$work/stdout" ||
       fail "regress angle build: $(tail -1 "$work/stdout")"
   fi
+  # A file scene: two materials, the far quad's UVs mirrored, the near quad
+  # drawn first, so the late depth test shades fragments it does not write.
+  printf 'newmtl near\nNs 200\nKs 0.5 0.5 0.5\nnewmtl far\nNs 10\nKs 0.2 0.2 0.2\n' \
+    >"$in/two.mtl"
+  {
+    echo 'mtllib two.mtl'
+    printf 'v %s\n' '0 -1 0.5' '2 -1 0.5' '2 1 0.5' '0 1 0.5' '-1 -1 0' '1 -1 0' '1 1 0' '-1 1 0'
+    printf 'vt %s\n' '0 0' '1 0' '1 1' '0 1'
+    echo 'vn 0 0 1'
+    echo 'usemtl near'
+    echo 'f 1/1/1 2/2/1 3/3/1'
+    echo 'f 1/1/1 3/3/1 4/4/1'
+    echo 'usemtl far'
+    echo 'f 5/2/1 6/1/1 7/4/1'
+    echo 'f 5/2/1 7/4/1 8/3/1'
+  } >"$in/two.obj"
+  if expect_ok "regress file scene, late depth" regress --scene "$in/two.obj" --depth late \
+    --backpressure 0.5 --size 64x64 --seeds 2; then
+    grep -q '^PASS: .* 0 value mismatches, 0 cycle mismatches' "$work/stdout" ||
+      fail "regress file scene: $(tail -1 "$work/stdout")"
+    grep -q 'depth late: .* overdraw 1\.[0-9]*[1-9]' "$work/stderr" ||
+      fail "regress file scene: no overdraw above 1 in: $(cat "$work/stderr")"
+  fi
 else
   echo "end_to_end: this build has no RTL (BM_BUILD_RTL off), so the regress checks do not run"
   expect_error "regress without the RTL" 1 "bumpsim-regress" -- regress --scene corners
