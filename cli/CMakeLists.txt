@@ -19,7 +19,8 @@ add_library(bm_cli_lib STATIC
     src/simulate_command.cpp
     src/svg_plot.cpp
     src/sweep.cpp
-    src/tables_command.cpp)
+    src/tables_command.cpp
+    src/view_options.cpp)
 target_include_directories(bm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bm_cli_lib PUBLIC bm_golden bm_scene bm_model bm_tlm PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE bm_warnings)

@@ -53,6 +53,12 @@ golden::Vec3 parse_vec3(const std::string& option, const std::string& text) {
           parse_number(option, parts[2])};
 }
 
+std::vector<double> parse_number_list(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  for (const std::string& part : split(text, ',')) out.push_back(parse_number(option, part));
+  return out;
+}
+
 Size parse_size(const std::string& option, const std::string& text, int max_dimension) {
   const std::vector<std::string> parts = split(text, 'x');
   long w = 0, h = 0;

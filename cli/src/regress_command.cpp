@@ -26,7 +26,8 @@ const std::vector<std::string> kSceneNames = {"flat",   "plane",   "sphere", "to
 
 struct Frame {
   std::string name;
-  model::AngularTexture texture;  // scenes; synthetic frames own theirs
+  // Scenes' (shared by the frames of a camera path); synthetic frames own theirs.
+  std::shared_ptr<const model::AngularTexture> texture;
   model::HostStream host;
   std::unique_ptr<tb::SyntheticFrame> synthetic;
   const model::HostStream& stream() const { return synthetic ? synthetic->host : host; }
@@ -68,7 +69,7 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
       ->capture_default_str();
   cmd->add_option("--size", o.size, "Image size WxH of the scenes, at most 4096x4096")
       ->capture_default_str();
-  add_depth_option(*cmd, o.depth);
+  add_view_options(*cmd, o.view);
   cmd->add_option("--params", o.params,
                   "Parameter file; its hardware (widths, tables, latencies, depths, pipes) must "
                   "be one the RTL was built for (default: the defaults)");
@@ -113,7 +114,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
   if (o.pattern_seed >= 0) p.microarchitecture.seed = o.pattern_seed;
   const double shininess =
       require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
-  const golden::DepthTest depth = *golden::parse_depth_test(o.depth);
+  const golden::DepthTest depth = depth_test(o.view);
   model::validate(p);
   std::string why;
   const bool coverage = !o.coverage_dir.empty();
@@ -149,8 +150,24 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
         model::make_scene_setup(golden::SceneKind::kBanded, "bricks", size.width, size.height));
     for (model::SceneSetup& s : scenes) s.settings.depth = depth;
   }
+  // A scene's frames: one per camera of --frames / --orbit / --camera.
+  auto add_scene_frames = [&](const std::string& name, golden::Scene scene,
+                              const golden::BumpTexture& bump,
+                              const golden::RenderSettings& settings) {
+    const auto texture =
+        std::make_shared<const model::AngularTexture>(model::quantize_texture(bump.normals, p));
+    const std::vector<golden::Camera> cameras = frame_cameras(scene, o.view);
+    const int count = static_cast<int>(cameras.size());
+    for (int k = 0; k < count; ++k) {
+      scene.camera = cameras[static_cast<std::size_t>(k)];
+      auto f = std::make_unique<Frame>();
+      f->name = name + (count > 1 ? "@" + std::to_string(k) : "");
+      f->texture = texture;
+      f->host = model::build_host_stream(scene, *texture, bump.edge, settings, p);
+      frames.push_back(std::move(f));
+    }
+  };
   for (const std::string& n : wanted) {
-    auto f = std::make_unique<Frame>();
     if (is_scene_file(n)) {
       // The standard scenes' set-up (ambient 0.05, the angular method with
       // interpolated light vectors) with the file's materials, camera, light
@@ -160,28 +177,22 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
       ro.size = o.size;
       ro.ambient = "0.05";
       ro.light_vector = "interpolated";
-      ro.depth = o.depth;
+      ro.view = o.view;
       RenderJob job = prepare_render(ro);
       job.settings.method = golden::Method::kAngular;
       print_import_summary(out, "regress", job);
+      add_scene_frames(n, std::move(job.scene), job.texture, job.settings);
+    } else if (n == "corners" || n == "random") {
+      auto f = std::make_unique<Frame>();
       f->name = n;
-      f->texture = model::quantize_texture(job.texture.normals, p);
-      f->host = model::build_host_stream(job.scene, f->texture, job.texture.edge, job.settings, p);
-    } else if (n == "corners") {
-      f->name = "corners";
-      f->synthetic = tb::corner_frame(p, shininess);
-    } else if (n == "random") {
-      f->name = "random";
-      f->synthetic = tb::random_frame(p, shininess, 1, o.random_triangles);
+      f->synthetic = n == "corners" ? tb::corner_frame(p, shininess)
+                                    : tb::random_frame(p, shininess, 1, o.random_triangles);
+      frames.push_back(std::move(f));
     } else {
       for (const model::SceneSetup& s : scenes) {
-        if (s.name.rfind(n + "/", 0) != 0) continue;
-        f->name = s.name;
-        f->texture = model::quantize_texture(s.bump.normals, p);
-        f->host = model::build_host_stream(s.scene, f->texture, s.bump.edge, s.settings, p);
+        if (s.name.rfind(n + "/", 0) == 0) add_scene_frames(s.name, s.scene, s.bump, s.settings);
       }
     }
-    frames.push_back(std::move(f));
   }
 
   out << "RTL regression: build " << build->name << ", " << p.microarchitecture.pipes

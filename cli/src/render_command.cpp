@@ -300,33 +300,13 @@ CLI::Option* add_scene_option(CLI::App& command, std::string& scene,
   return command.add_option("--scene", scene, description)->check(check)->capture_default_str();
 }
 
-CLI::Option* add_depth_option(CLI::App& command, std::string& depth) {
-  return command
-      .add_option("--depth", depth,
-                  "Depth test: early (only each pixel's nearest fragment is shaded), late "
-                  "(every fragment is shaded, the nearest written) or none (every fragment "
-                  "shaded and written, the last drawn wins); the summary gives the overdraw")
-      ->check(CLI::IsMember({"early", "late", "none"}))
-      ->capture_default_str();
-}
-
-std::string describe_visibility(const golden::RasterStats& s, golden::DepthTest depth) {
-  std::ostringstream out;
-  out << "depth " << golden::to_string(depth) << ": " << s.fragments << " fragments rasterized, "
-      << s.shaded << " shaded, " << s.covered << " pixels covered, overdraw " << std::fixed
-      << std::setprecision(3) << golden::overdraw(s) << ", " << s.shaded - s.written
-      << " shaded and not written; " << s.culled << " back faces culled, " << s.back_faces
-      << " drawn";
-  return out.str();
-}
-
 namespace {
 
 // The light-vector treatment, the depth test and the material of the command
 // line, checked.
 void parse_shading(const RenderOptions& o, golden::RenderSettings& s) {
   s.light_vector = *golden::parse_light_vector(o.light_vector);
-  s.depth = *golden::parse_depth_test(o.depth);
+  s.depth = depth_test(o.view);
   s.material.ambient = require_range("--ambient", parse_number("--ambient", o.ambient), 0, 1);
   s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
   s.material.shininess =
@@ -447,7 +427,7 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
       ->check(CLI::IsMember({"golden", "fixed"}))
       ->capture_default_str();
   cmd->add_option("--params", o.params, "Datapath parameter file (JSON) for --impl fixed");
-  add_depth_option(*cmd, o.depth);
+  add_view_options(*cmd, o.view);
   return cmd;
 }
 
@@ -489,39 +469,61 @@ void run_render(const RenderOptions& o, std::ostream& out) {
   }
   if (!o.params.empty()) throw UsageError("--params applies to --impl fixed");
   RenderJob job = prepare_render(o);
-  const golden::Scene& scene = job.scene;
-  const golden::BumpTexture& texture = job.texture;
+  const std::vector<golden::Camera> cameras = frame_cameras(job.scene, o.view);
+  const int frames = static_cast<int>(cameras.size());
   golden::RenderSettings& s = job.settings;
+  print_import_summary(out, "bumpsim render", job);
+  out << "bumpsim render: " << describe(job, o) << ", light vector " << o.light_vector;
+  if (frames > 1) out << ", " << frames << " frames";
+  out << "\n";
 
-  std::vector<MethodRun> runs;
-  for (golden::Method m : kAllMethods) {
-    if (o.method != "all" && o.method != golden::to_string(m)) continue;
-    MethodRun run{m, o.method == "all" ? tagged_path(o.out, golden::to_string(m)) : o.out, {}};
-    s.method = m;
-    const auto start = std::chrono::steady_clock::now();
-    run.result = golden::render(scene, texture, s);
-    run.milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    runs.push_back(std::move(run));
-  }
-  // All images or none: a failure on a later file removes the earlier ones.
+  // All images or none: a failure on a later file or frame removes the
+  // earlier ones.
   std::vector<std::string> written;
+  long long shaded = 0;
+  double milliseconds = 0.0;
   try {
-    for (MethodRun& r : runs) {
-      r.clipped = write_intensity_image(r.path, r.result.image);
-      written.push_back(r.path);
+    for (int k = 0; k < frames; ++k) {
+      job.scene.camera = cameras[static_cast<std::size_t>(k)];
+      std::vector<MethodRun> runs;
+      for (golden::Method m : kAllMethods) {
+        if (o.method != "all" && o.method != golden::to_string(m)) continue;
+        const std::string path = o.method == "all" ? tagged_path(o.out, golden::to_string(m)) : o.out;
+        MethodRun run{m, frame_path(path, k, frames), {}};
+        s.method = m;
+        const auto start = std::chrono::steady_clock::now();
+        run.result = golden::render(job.scene, job.texture, s);
+        run.milliseconds =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        runs.push_back(std::move(run));
+      }
+      for (MethodRun& r : runs) {
+        r.clipped = write_intensity_image(r.path, r.result.image);
+        written.push_back(r.path);
+        shaded += r.result.shaded;
+        milliseconds += r.milliseconds;
+      }
+      if (frames > 1) {
+        const golden::Camera& c = job.scene.camera;
+        out << "bumpsim render:" << frame_label(k, frames) << ", eye (" << c.eye.x << ", "
+            << c.eye.y << ", " << c.eye.z << ")\n";
+      }
+      const golden::Image* blinn =
+          runs.front().method == golden::Method::kBlinn ? &runs.front().result.image : nullptr;
+      print_summary(out, runs, blinn);
+      out << "bumpsim render:" << frame_label(k, frames) << " "
+          << describe_visibility(runs.front().result.raster, s.depth) << "\n";
     }
   } catch (...) {
     for (const std::string& path : written) std::remove(path.c_str());
     throw;
   }
-
-  print_import_summary(out, "bumpsim render", job);
-  out << "bumpsim render: " << describe(job, o) << ", light vector " << o.light_vector << "\n";
-  const golden::Image* blinn =
-      runs.front().method == golden::Method::kBlinn ? &runs.front().result.image : nullptr;
-  print_summary(out, runs, blinn);
-  out << "bumpsim render: " << describe_visibility(runs.front().result.raster, s.depth) << "\n";
+  if (frames > 1) {
+    out << "bumpsim render: total " << frames << " frames, " << written.size() << " images, "
+        << shaded << " fragments shaded, " << std::fixed << std::setprecision(1) << milliseconds
+        << " ms\n";
+  }
 }
 
 }  // namespace bm::cli

@@ -2,8 +2,11 @@
 // references it is judged against.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
@@ -29,21 +32,11 @@ void print_error_row(std::ostream& out, const std::string& name, const model::Co
   out << "\n";
 }
 
-}  // namespace
-
-void run_render_fixed(const RenderOptions& o, std::ostream& out) {
-  if (o.method != "all" && o.method != "angular") {
-    throw UsageError("--impl fixed implements the angular method, not --method " + o.method);
-  }
-  const model::Params p = load_params(o.params);
+// One frame: the datapath's image written to `path`, and its figures.
+void render_fixed_frame(const RenderJob& job, const model::Params& p, const std::string& path,
+                        const std::string& label, std::ostream& out) {
   const int bits = p.angular_unit.output_bits;
-  if (bits > 8 && image_format_of("--out", o.out) == ImageFormat::kPng) {
-    throw UsageError("--out: an 8-bit PNG cannot hold " + std::to_string(bits) +
-                     "-bit output codes; write .pfm");
-  }
-  RenderJob job = prepare_render(o);
-  golden::RenderSettings& s = job.settings;
-
+  golden::RenderSettings s = job.settings;
   const auto start = std::chrono::steady_clock::now();
   const model::FixedRenderResult fixed = model::render_fixed(job.scene, job.texture, s, p);
   const double ms =
@@ -53,14 +46,13 @@ void run_render_fixed(const RenderOptions& o, std::ostream& out) {
   const golden::RenderResult angular = golden::render(job.scene, job.texture, s);
   s.method = golden::Method::kBlinn;
   const golden::RenderResult blinn = golden::render(job.scene, job.texture, s);
-  write_code_image("--out", o.out, fixed.codes, bits);
+  write_code_image("--out", path, fixed.codes, bits);
 
   const model::DatapathCounters& c = fixed.counters;
-  print_import_summary(out, "bumpsim render --impl fixed", job);
-  out << "bumpsim render --impl fixed: " << describe(job, o) << "\n"
-      << "  wrote " << o.out << ": " << c.fragments << " fragments, " << c.triangles
-      << " triangles, " << std::fixed << std::setprecision(1) << ms << " ms; tables "
-      << std::setprecision(0) << model::total_table_bytes(p) << " bytes\n"
+  out << " " << label << (label.empty() ? " " : ": ") << "wrote " << path << ": " << c.fragments
+      << " fragments, " << c.triangles << " triangles, " << std::fixed << std::setprecision(1)
+      << ms << " ms; tables " << std::setprecision(0) << model::total_table_bytes(p)
+      << " bytes\n"
       << "  " << describe_visibility(fixed.raster, s.depth) << "\n";
   print_error_row(out, "quantization (vs float angular)",
                   model::compare_codes(fixed.codes, model::reference_codes(angular.image, bits),
@@ -75,6 +67,38 @@ void run_render_fixed(const RenderOptions& o, std::ostream& out) {
   out << "  saturations: L1 " << c.l1_saturated << ", L2 " << c.l2_saturated << ", renormalize "
       << c.renorm_saturated << ", A3 " << c.a3_saturated << "; output clipped at full scale "
       << c.output_clipped << "\n";
+}
+
+}  // namespace
+
+void run_render_fixed(const RenderOptions& o, std::ostream& out) {
+  if (o.method != "all" && o.method != "angular") {
+    throw UsageError("--impl fixed implements the angular method, not --method " + o.method);
+  }
+  const model::Params p = load_params(o.params);
+  const int bits = p.angular_unit.output_bits;
+  if (bits > 8 && image_format_of("--out", o.out) == ImageFormat::kPng) {
+    throw UsageError("--out: an 8-bit PNG cannot hold " + std::to_string(bits) +
+                     "-bit output codes; write .pfm");
+  }
+  RenderJob job = prepare_render(o);
+  const std::vector<golden::Camera> cameras = frame_cameras(job.scene, o.view);
+  const int frames = static_cast<int>(cameras.size());
+  print_import_summary(out, "bumpsim render --impl fixed", job);
+  out << "bumpsim render --impl fixed: " << describe(job, o);
+  if (frames > 1) out << ", " << frames << " frames";
+  out << "\n";
+  std::vector<std::string> written;
+  try {
+    for (int k = 0; k < frames; ++k) {
+      job.scene.camera = cameras[static_cast<std::size_t>(k)];
+      written.push_back(frame_path(o.out, k, frames));
+      render_fixed_frame(job, p, written.back(), frame_label(k, frames), out);
+    }
+  } catch (...) {
+    for (const std::string& path : written) std::remove(path.c_str());
+    throw;
+  }
 }
 
 }  // namespace bm::cli

@@ -266,6 +266,7 @@ ordered_json report_json(const SimulationReport& r) {
                             {"loose_wall_seconds", c.loose_wall_seconds}};
   }
   j["wall_seconds"] = s.wall_seconds;
+  j["host_seconds"] = {{"import", r.import_seconds}, {"stream", r.stream_seconds}};
   j["simulated_fragments_per_second"] = ratio(static_cast<double>(s.fragments), s.wall_seconds);
   j["params"] = model::to_json(r.params);
   return j;
@@ -332,7 +333,11 @@ void print_report(std::ostream& out, const SimulationReport& r) {
       << ", renormalize " << c.renorm_saturated << ", A3 " << c.a3_saturated
       << "; output clipped at full scale " << c.output_clipped << "\n";
   out << "  simulated in " << fixed(s.wall_seconds, 2) << " s, "
-      << si(ratio(static_cast<double>(s.fragments), s.wall_seconds), 1) << "fragments/s\n";
+      << si(ratio(static_cast<double>(s.fragments), s.wall_seconds), 1)
+      << "fragments/s; host: import " << fixed(r.import_seconds, 2) << " s, stream (set-up, "
+      << "raster, depth) " << fixed(r.stream_seconds, 2) << " s, "
+      << fixed(100.0 * ratio(r.import_seconds + r.stream_seconds, s.wall_seconds), 1)
+      << "% of the simulation\n";
   if (loose) {
     out << "  note: loosely timed (FIFOs taken as infinite): the figures are approximate and "
            "the cycles can only be undercounted\n";
@@ -378,7 +383,7 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
       ->capture_default_str();
   cmd->add_option("--size", r.size,
                   "Image size WxH, at most 8192x8192 (default 512x512; on flat the map's size)");
-  add_depth_option(*cmd, r.depth);
+  add_view_options(*cmd, r.view);
   cmd->add_option("--mode", o.mode,
                   "exact (every recurrence) or loose (no FIFO credits, temporal decoupling: "
                   "faster, approximate)")
@@ -430,72 +435,131 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       }
     }
   }
-  const RenderJob job = prepare_render(o.render);
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const auto import_start = std::chrono::steady_clock::now();
+  RenderJob job = prepare_render(o.render);
+  const std::vector<golden::Camera> cameras = frame_cameras(job.scene, o.render.view);
+  const int frames = static_cast<int>(cameras.size());
+  if (frames > 1 && !o.trace.empty()) {
+    throw UsageError("--trace: traces one frame; it cannot be combined with --frames " +
+                     std::to_string(frames));
+  }
   for (const auto& [option, path] : outputs) require_writable_directory(option, path);
 
   // The stream refers to the texture, which therefore outlives it.
   const model::AngularTexture texture = model::quantize_texture(job.texture.normals, p);
-  const model::HostStream host =
-      model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p);
-  SimulationReport report;
-  report.setup = describe(job, o.render);
-  const golden::Light& l = job.settings.light;
-  report.scene = {{"name", o.render.scene},
-                  {"width", job.settings.width},
-                  {"height", job.settings.height},
-                  {"bump", job.bump_description},
-                  {"light", {{"kind", light_json_kind(l)}, {"vector", {l.v.x, l.v.y, l.v.z}}}},
-                  {"ambient", job.settings.material.ambient},
-                  {"specular", job.settings.material.specular},
-                  {"shininess", job.settings.material.shininess}};
-  const golden::RasterStats& v = host.raster;
-  report.scene["visibility"] = {{"depth", golden::to_string(job.settings.depth)},
-                                {"rasterized", v.fragments},
-                                {"shaded", v.shaded},
-                                {"written", v.written},
-                                {"covered_pixels", v.covered},
-                                {"overdraw", golden::overdraw(v)},
-                                {"back_faces_culled", v.culled},
-                                {"back_faces_drawn", v.back_faces}};
-  report.visibility = describe_visibility(v, job.settings.depth);
-  if (!job.import_summary.empty()) report.scene["import"] = job.import_summary;
-  report.params = p;
-  report.result = run_mode(host, p, mode, err, "simulate");
-  if (o.compare_modes) {
-    const TimingMode other = mode == TimingMode::kExact ? TimingMode::kLoose : TimingMode::kExact;
-    const SimulationResult second =
-        run_mode(host, p, other, err, "simulate (" + bm::tlm::to_string(other) + ")");
-    const SimulationResult& exact = mode == TimingMode::kExact ? report.result : second;
-    const SimulationResult& loose = mode == TimingMode::kExact ? second : report.result;
-    report.comparison =
-        ModeComparison{exact.cycles, loose.cycles, exact.wall_seconds, loose.wall_seconds};
-  }
-
-  // All outputs or none: a failure on a later file removes the earlier ones.
+  const double import_seconds = seconds_since(import_start);  // with the texture's conversion
+  // All outputs or none: a failure on a later file or frame removes the
+  // earlier ones.
   std::vector<std::string> written;
+  nlohmann::ordered_json frame_reports = nlohmann::json::array();
+  std::int64_t total_fragments = 0;
+  bm::tlm::Cycle total_cycles = 0;
+  double total_wall = 0.0;
   try {
-    if (!o.image.empty()) {
-      write_code_image("--image", o.image, report.result.codes, bits);
-      written.push_back(o.image);
+    for (int k = 0; k < frames; ++k) {
+      job.scene.camera = cameras[static_cast<std::size_t>(k)];
+      const std::string label = frame_label(k, frames);
+      const auto stream_start = std::chrono::steady_clock::now();
+      const model::HostStream host =
+          model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p);
+      SimulationReport report;
+      report.import_seconds = k == 0 ? import_seconds : 0.0;
+      report.stream_seconds = seconds_since(stream_start);
+      report.setup = describe(job, o.render);
+      const golden::Light& l = job.settings.light;
+      const golden::Camera& c = job.scene.camera;
+      report.scene = {{"name", o.render.scene},
+                      {"width", job.settings.width},
+                      {"height", job.settings.height},
+                      {"bump", job.bump_description},
+                      {"light", {{"kind", light_json_kind(l)}, {"vector", {l.v.x, l.v.y, l.v.z}}}},
+                      {"ambient", job.settings.material.ambient},
+                      {"specular", job.settings.material.specular},
+                      {"shininess", job.settings.material.shininess},
+                      {"camera",
+                       {{"eye", {c.eye.x, c.eye.y, c.eye.z}},
+                        {"target", {c.target.x, c.target.y, c.target.z}},
+                        {"up", {c.up.x, c.up.y, c.up.z}}}}};
+      if (frames > 1) report.scene["frame"] = k;
+      const golden::RasterStats& v = host.raster;
+      report.scene["visibility"] = {{"depth", golden::to_string(job.settings.depth)},
+                                    {"rasterized", v.fragments},
+                                    {"shaded", v.shaded},
+                                    {"written", v.written},
+                                    {"covered_pixels", v.covered},
+                                    {"overdraw", golden::overdraw(v)},
+                                    {"back_faces_culled", v.culled},
+                                    {"back_faces_drawn", v.back_faces}};
+      report.visibility = describe_visibility(v, job.settings.depth);
+      if (!job.import_summary.empty()) report.scene["import"] = job.import_summary;
+      report.params = p;
+      report.result = run_mode(host, p, mode, err, "simulate" + label);
+      if (o.compare_modes) {
+        const TimingMode other =
+            mode == TimingMode::kExact ? TimingMode::kLoose : TimingMode::kExact;
+        const SimulationResult second = run_mode(
+            host, p, other, err, "simulate" + label + " (" + bm::tlm::to_string(other) + ")");
+        const SimulationResult& exact = mode == TimingMode::kExact ? report.result : second;
+        const SimulationResult& loose = mode == TimingMode::kExact ? second : report.result;
+        report.comparison =
+            ModeComparison{exact.cycles, loose.cycles, exact.wall_seconds, loose.wall_seconds};
+      }
+      if (!o.image.empty()) {
+        written.push_back(frame_path(o.image, k, frames));
+        write_code_image("--image", written.back(), report.result.codes, bits);
+      }
+      if (!o.trace.empty()) {
+        written.push_back(o.trace);
+        write_trace(o.trace, report.result, p, window);
+      }
+      if (k == 0) print_import_summary(out, "bumpsim simulate", job);
+      if (frames == 1) {
+        print_report(out, report);
+        if (!o.trace.empty()) {
+          out << "  traced cycles " << window.begin << " to " << window.end - 1 << " of "
+              << report.result.cycles << "\n";
+        }
+      } else {
+        const SimulationResult& r = report.result;
+        out << "bumpsim simulate:" << label << ": eye (" << c.eye.x << ", " << c.eye.y << ", "
+            << c.eye.z << "), " << r.fragments << " fragments, " << r.cycles << " cycles, "
+            << fixed(r.fragments_per_cycle, 3) << " fragments/cycle, overdraw "
+            << fixed(golden::overdraw(v), 3) << ", " << fixed(r.wall_seconds, 2) << " s\n";
+      }
+      total_fragments += report.result.fragments;
+      total_cycles += report.result.cycles;
+      total_wall += report.result.wall_seconds;
+      frame_reports.push_back(report_json(report));
     }
     if (!o.report.empty()) {
-      write_text_atomically(o.report, report_json(report).dump(2) + "\n");
+      nlohmann::ordered_json j;
+      if (frames == 1) {
+        j = frame_reports[0];
+      } else {
+        j["frames"] = frame_reports;
+        j["total"] = {{"frames", frames},
+                      {"fragments", total_fragments},
+                      {"cycles", total_cycles},
+                      {"fragments_per_cycle",
+                       total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0},
+                      {"wall_seconds", total_wall}};
+      }
+      write_text_atomically(o.report, j.dump(2) + "\n");
       written.push_back(o.report);
-    }
-    if (!o.trace.empty()) {
-      write_trace(o.trace, report.result, p, window);
-      written.push_back(o.trace);
     }
   } catch (...) {
     for (const std::string& path : written) std::remove(path.c_str());
     throw;
   }
 
-  print_import_summary(out, "bumpsim simulate", job);
-  print_report(out, report);
-  if (!o.trace.empty()) {
-    out << "  traced cycles " << window.begin << " to " << window.end - 1 << " of "
-        << report.result.cycles << "\n";
+  if (frames > 1) {
+    out << "bumpsim simulate: total " << frames << " frames, " << total_fragments
+        << " fragments, " << total_cycles << " cycles, "
+        << fixed(total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0, 3)
+        << " fragments/cycle, " << fixed(total_wall, 2) << " s\n";
   }
   if (!written.empty()) {
     out << "  wrote";

@@ -94,4 +94,19 @@ Vec3 direction_to_eye(const Camera& camera, Vec3 world) {
   return normalize(to_eye);
 }
 
+Camera orbit(const Camera& camera, Vec3 centre, double degrees) {
+  const Vec3 k = normalize(camera.up);
+  const double a = degrees * 3.14159265358979323846 / 180.0;
+  const double c = std::cos(a), s = std::sin(a);
+  // Rodrigues: v cos a + (k x v) sin a + k (k . v)(1 - cos a).
+  auto turn = [&](Vec3 p) {
+    const Vec3 v = p - centre;
+    return centre + c * v + s * cross(k, v) + (dot(k, v) * (1.0 - c)) * k;
+  };
+  Camera out = camera;
+  out.eye = turn(camera.eye);
+  out.target = turn(camera.target);
+  return out;
+}
+
 }  // namespace bm::golden

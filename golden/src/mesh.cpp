@@ -1,5 +1,6 @@
 #include "bm/golden/mesh.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "bm/golden/error.hpp"
@@ -89,6 +90,19 @@ double mesh_area(const Mesh& mesh) {
     area += 0.5 * length(cross(mesh.vertices[tri[1]].p - p0, mesh.vertices[tri[2]].p - p0));
   }
   return area;
+}
+
+BoundingSphere bounding_sphere(const Mesh& mesh) {
+  BoundingSphere b;
+  if (mesh.vertices.empty()) return b;
+  Vec3 lo = mesh.vertices.front().p, hi = lo;
+  for (const MeshVertex& v : mesh.vertices) {
+    lo = {std::fmin(lo.x, v.p.x), std::fmin(lo.y, v.p.y), std::fmin(lo.z, v.p.z)};
+    hi = {std::fmax(hi.x, v.p.x), std::fmax(hi.y, v.p.y), std::fmax(hi.z, v.p.z)};
+  }
+  b.centre = 0.5 * (lo + hi);
+  for (const MeshVertex& v : mesh.vertices) b.radius = std::fmax(b.radius, length(v.p - b.centre));
+  return b;
 }
 
 }  // namespace bm::golden

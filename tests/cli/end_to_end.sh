@@ -225,6 +225,23 @@ cmp -s "$out/s.pfm" "$out/r.pfm" || fail "simulate --image .pfm differs from ren
 expect_ok "simulate help" simulate --help
 grep -q -- "--trace-window" "$work/stdout" || fail "simulate --help does not list --trace-window"
 
+# --- camera paths ---------------------------------------------------------------
+expect_error "orbit of one frame" 2 "--orbit: needs --frames" -- \
+  render --scene sphere --size 16x16 --orbit 90 --out "$out/o.png"
+expect_error "camera of three numbers" 2 "--camera: expected eye,target,up" -- \
+  simulate --scene sphere --size 16x16 --camera 1,2,3 --image "$out/o.png"
+expect_error "trace of a path" 2 "--trace: traces one frame" -- \
+  simulate --scene sphere --size 16x16 --frames 2 --trace "$out/t.vcd" --trace-window 0:10
+if expect_ok "simulate orbit" simulate --scene torus --size 32x32 --frames 3 --orbit 90 \
+  --image "$out/frame.png" --report "$out/orbit.json"; then
+  for k in 0000 0001 0002; do
+    [[ -s $out/frame_$k.png ]] || fail "simulate orbit: no $out/frame_$k.png"
+  done
+  grep -q '^bumpsim simulate: total 3 frames' "$work/stdout" ||
+    fail "simulate orbit: no total line: $(tail -2 "$work/stdout")"
+  grep -q '"frames": 3' "$out/orbit.json" || fail "simulate orbit: the report has no total"
+fi
+
 # --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
 if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
   echo '{"angular_unit": {"output_bits": 7}}' >"$in/regress_unbuilt.json"

@@ -3,6 +3,7 @@
 // "WxH" sizes. Every failure throws UsageError naming the option and the text.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "bm/golden/vec.hpp"
 
@@ -22,6 +23,8 @@ struct Size {
 double parse_number(const std::string& option, const std::string& text);
 // Three finite numbers separated by commas.
 golden::Vec3 parse_vec3(const std::string& option, const std::string& text);
+// Finite numbers separated by commas, at least one.
+std::vector<double> parse_number_list(const std::string& option, const std::string& text);
 // "WxH", both in [1, max_dimension].
 Size parse_size(const std::string& option, const std::string& text, int max_dimension);
 // A finite number in [lo, hi].

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "bm/cli/view_options.hpp"
+
 namespace CLI {
 class App;
 }
@@ -21,7 +23,7 @@ struct RegressOptions {
   std::vector<std::string> scenes;  // flat, plane, sphere, torus, banded, corners, random, all
   std::string shininess = "32";     // the first draw's power table (not banded's)
   std::string size = "128x128";     // the scenes' image size
-  std::string depth = "early";      // the scenes' depth test
+  ViewOptions view;                 // the scenes' depth test, camera, frames
   std::string params;               // parameter file; empty: defaults
   int seeds = 2;                    // X seeds 1 .. N, whose results must agree
   std::string backpressure;         // probability the sink is not ready on a cycle

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bm/cli/bump_source.hpp"
+#include "bm/cli/view_options.hpp"
 #include "bm/golden/render.hpp"
 
 namespace CLI {
@@ -25,7 +26,7 @@ struct RenderOptions {
   std::string ambient = "0";
   std::string specular = "0";
   std::string shininess = "32";
-  std::string depth = "early";  // the depth test: early, late or none
+  ViewOptions view;  // depth test, camera, frames
   // Set when the command line names them: only then do they replace a scene
   // file's own specular and shininess (--ambient always applies).
   bool specular_given = false;
@@ -53,14 +54,6 @@ bool is_scene_file(const std::string& scene);
 // Registers --scene: a built-in scene's name or a scene file.
 CLI::Option* add_scene_option(CLI::App& command, std::string& scene,
                               const std::string& description);
-
-// Registers --depth (early, late or none) on a command.
-CLI::Option* add_depth_option(CLI::App& command, std::string& depth);
-
-// One line on what the depth test did: the fragments rasterized and shaded,
-// the pixels covered, the overdraw factor, the fragments shaded but not
-// written, and the back faces culled and drawn.
-std::string describe_visibility(const golden::RasterStats& s, golden::DepthTest depth);
 
 // A scene file as a golden scene (render_command.cpp documents the mapping):
 // the mesh without a surface, its draws, camera, light and bump map. The

@@ -55,6 +55,10 @@ struct SimulationReport {
   std::string visibility;        // one line: the depth test and overdraw
   nlohmann::ordered_json scene;  // the same, as JSON
   model::Params params;
+  // Host time before the simulation: reading the scene (import, bump map)
+  // and building the frame's stream (vertex set-up, rasterization, depth).
+  double import_seconds = 0.0;
+  double stream_seconds = 0.0;
   bm::tlm::SimulationResult result;
   std::optional<ModeComparison> comparison;
 };

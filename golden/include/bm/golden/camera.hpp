@@ -47,4 +47,9 @@ ClipVertex project(const Camera& camera, double aspect, Vec3 world);
 // the viewer is at infinity, so this is -forward everywhere.
 Vec3 direction_to_eye(const Camera& camera, Vec3 world);
 
+// The camera turned by `degrees` about the axis through `centre` along its
+// up vector (counter-clockwise seen from above): eye and target move, up
+// stays. A camera path's frames are orbits of one camera.
+Camera orbit(const Camera& camera, Vec3 centre, double degrees);
+
 }  // namespace bm::golden

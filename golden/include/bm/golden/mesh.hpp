@@ -48,4 +48,12 @@ Mesh tessellate(const Surface& surface, int segments_u, int segments_v);
 // The sum of the triangles' areas.
 double mesh_area(const Mesh& mesh);
 
+// A sphere around every vertex: the centre of their bounding box and the
+// largest distance from it. Radius 0 for a mesh of one point or none.
+struct BoundingSphere {
+  Vec3 centre;
+  double radius = 0.0;
+};
+BoundingSphere bounding_sphere(const Mesh& mesh);
+
 }  // namespace bm::golden
