@@ -24,6 +24,9 @@ add_library(bm_cli_lib STATIC
 target_include_directories(bm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bm_cli_lib PUBLIC bm_golden bm_scene bm_model bm_tlm PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE bm_warnings)
+# CLI11 and nlohmann/json are header-only and take 1.5 s and 1.3 s to parse;
+# half of the files include them. Precompiled once.
+target_precompile_headers(bm_cli_lib PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 # run_parallel() starts std::threads.
 find_package(Threads REQUIRED)
 target_link_libraries(bm_cli_lib PUBLIC Threads::Threads)
@@ -38,4 +41,5 @@ target_link_libraries(bumpsim PRIVATE bm_cli_lib bm_warnings)
 if(BM_BUILD_RTL)
   add_executable(bumpsim-regress regress_main.cpp src/regress_command.cpp)
   target_link_libraries(bumpsim-regress PRIVATE bm_cli_lib bm_regress bm_warnings)
+  set_target_properties(bumpsim-regress PROPERTIES PRECOMPILE_HEADERS_REUSE_FROM bm_cli_lib)
 endif()

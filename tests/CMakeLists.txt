@@ -1,26 +1,37 @@
 # One executable per layer; one file per unit inside it. Labels per layer so
 # that `ctest -L golden` (or cli, toolchain, ...) selects a layer.
-# bm_layer_tests(<folder> <label> <libraries>...)
+# bm_layer_tests(<folder> <label> <libraries>... [PCH <header>...])
+# PCH: third-party headers (GoogleTest, ...) that (nearly) every file of the
+# layer includes, precompiled once for the executable instead of parsed again
+# for each file (about a second for gtest.h). A precompiled header is included
+# into every file of the target ahead of its own includes, so a header whose
+# absence a test checks (SystemC in tlm, below) must not be one of them.
 function(bm_layer_tests layer label)
+  cmake_parse_arguments(ARG "" "" "PCH" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
   set(target bm_${layer}_tests)
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main bm_warnings)
+  target_link_libraries(${target} PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gtest_main bm_warnings)
   target_compile_definitions(${target} PRIVATE BM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(ARG_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARG_PCH})
+  endif()
   gtest_discover_tests(${target} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-bm_layer_tests(golden golden bm_golden)
-bm_layer_tests(model model bm_model)
+bm_layer_tests(golden golden bm_golden PCH <gtest/gtest.h>)
+bm_layer_tests(model model bm_model PCH <gtest/gtest.h>)
 # rtl_build_test compares the committed rtl/bm_pkg.sv with its generator.
 target_compile_definitions(bm_model_tests PRIVATE BM_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
 # Checks of the datapath against SystemC's own types (sc_fixed as an oracle).
+# No PCH: one file, and it defines SC_INCLUDE_FX before including SystemC.
 bm_layer_tests(model_oracle model bm_model PkgConfig::SYSTEMC)
-bm_layer_tests(tlm tlm bm_tlm)
-bm_layer_tests(cli cli bm_cli_lib)
+# Not SystemC: memory_timing_test checks that its header does not include it.
+bm_layer_tests(tlm tlm bm_tlm PCH <gtest/gtest.h>)
+bm_layer_tests(cli cli bm_cli_lib PCH <gtest/gtest.h> <nlohmann/json.hpp>)
 add_subdirectory(scene)
 # RTL against the datapath, one executable per parameter set (label rtl).
 if(BM_BUILD_RTL)
@@ -44,7 +55,8 @@ add_test(NAME cli.end_to_end
          COMMAND ${CMAKE_COMMAND} -E env BUMPSIM=$<TARGET_FILE:bumpsim>
                  BM_EXPECT_REGRESS=${bm_expect_regress}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
-set_tests_properties(cli.end_to_end PROPERTIES LABELS cli)
+# COST: started among the first (seconds; see synth.units in rtl/).
+set_tests_properties(cli.end_to_end PROPERTIES LABELS cli COST 50)
 
 if(BM_BUILD_TOOLCHAIN_SMOKE)
   add_subdirectory(toolchain)

@@ -18,11 +18,15 @@
 # its headers do not trip the harness's -Werror either.
 
 include(${CMAKE_CURRENT_LIST_DIR}/bm_rtl_build.cmake)
+# bm_verilate: verilate() with one shared Verilator runtime, a model's small
+# files compiled as one, and precompiled Verilator headers (see there).
+include(${PROJECT_SOURCE_DIR}/cmake/bm_verilated.cmake)
 
 # bm_rtl_verilate(<target> <prefix> <top module> [COVERAGE] <verilator args>...)
 # One Verilated model in <target>: every RTL source with the lint waivers,
-# FST tracing compiled in (enabled at run time only), -O3, and with COVERAGE
-# Verilator's line and toggle coverage.
+# FST tracing compiled in (enabled at run time only), -O3 (bm_verilate sets
+# it on the whole target), and with COVERAGE Verilator's line and toggle
+# coverage.
 function(bm_rtl_verilate target prefix top)
   set(coverage)
   set(args ${ARGN})
@@ -33,13 +37,12 @@ function(bm_rtl_verilate target prefix top)
       list(REMOVE_AT args 0)
     endif()
   endif()
-  verilate(${target}
+  bm_verilate(${target}
     PREFIX ${prefix}
     TOP_MODULE ${top}
     SOURCES ${BM_RTL_LINT_CONFIG} ${BM_RTL_SOURCES}
     TRACE_FST
     ${coverage}
-    OPT_FAST -O3
     VERILATOR_ARGS ${args})
 endfunction()
 

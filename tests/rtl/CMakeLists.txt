@@ -40,6 +40,13 @@ function(bm_rtl_test_set name shininess)
     BM_RTL_PARAMS_FILE="${config}"
     BM_RTL_SHININESS=${shininess}
     BM_RTL_TABLE_DIR="${${models}_TABLE_DIR}")
+  # Every test file includes GoogleTest, nlohmann/json and the Verilator
+  # headers (through rtl_test_support.hpp and bm/tb/stream_harness.hpp);
+  # precompiled once per set. (Not shared between the sets: GCC accepts a
+  # precompiled header only with the same -D values, and the BM_RTL_* ones
+  # differ.)
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>
+                            <verilated.h> <verilated_cov.h> <verilated_fst_c.h>)
   gtest_discover_tests(${target} TEST_PREFIX ${name}. PROPERTIES LABELS rtl DISCOVERY_TIMEOUT 60)
   set(${models}_TABLE_DIR ${${models}_TABLE_DIR} PARENT_SCOPE)
 endfunction()
@@ -51,24 +58,33 @@ bm_rtl_test_set(wide 200.0)
 # Every unit lint-clean with Verilator -Wall at its defaults (the builds above
 # cover the other parameter sets).
 add_test(NAME rtl.lint COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/lint)
-set_tests_properties(rtl.lint PROPERTIES LABELS rtl)
+set_tests_properties(rtl.lint PROPERTIES LABELS rtl COST 50)
 
 # Yosys synthesis (no latches, `check` clean; prints cells, flip-flops and the
 # longest path) with the default set's tables, under its own label (ctest -L
-# synth): every unit (about two minutes). The whole pipe (bm_pipe, bm_top) is
-# checked coarsely (scripts/synth --quick: elaborated, proc, flattened, the
-# same latch and `check` assertions, in seconds); its full synthesis takes
-# about ten minutes and belongs to scripts/synth.
+# synth): every unit (about two minutes in all), one test per unit,
+# synth.units.<unit>, so that the units run in parallel with each other and
+# with the rest instead of as the longest single test. The whole pipe
+# (bm_pipe, bm_top) is checked coarsely (scripts/synth --quick: elaborated,
+# proc, flattened, the same latch and `check` assertions, in seconds); its
+# full synthesis takes about ten minutes and belongs to scripts/synth.
 set(BM_SYNTH_UNITS bm_cordic_vectoring bm_a1_to_angles bm_cos_lookup bm_a3_shade bm_fifo
     bm_credits bm_stage_output bm_credit_stage bm_delay_stage bm_l1_rotate bm_l1_rotate_shared
     bm_l2_interpolate
     bm_l2_angles
     bm_pipe_reg bm_padded_stage bm_state
     bm_renormalize bm_renormalize_newton bm_a2_fetch)
-add_test(NAME synth.units
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR}
-                 ${BM_SYNTH_UNITS})
+set(synth_tests)
+foreach(unit IN LISTS BM_SYNTH_UNITS)
+  add_test(NAME synth.units.${unit}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --tables ${bm_rtl_default_models_TABLE_DIR}
+                   ${unit})
+  list(APPEND synth_tests synth.units.${unit})
+endforeach()
 add_test(NAME synth.top
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --quick
                  --tables ${bm_rtl_default_models_TABLE_DIR} bm_pipe bm_top)
-set_tests_properties(synth.units synth.top PROPERTIES LABELS synth)
+# COST: ctest starts the costliest tests first. A fresh build has no timings
+# of earlier runs (Testing/Temporary/CTestCostData.txt) and would otherwise
+# start the synthesis, seconds each, after the hundreds of short tests, last.
+set_tests_properties(${synth_tests} synth.top PROPERTIES LABELS synth COST 100)

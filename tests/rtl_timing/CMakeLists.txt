@@ -15,8 +15,12 @@
 # Every build is -Wall (a warning fails it, so each shape is lint-clean),
 # --assert (the shell's FIFO, handshake and credit assertions are live) and
 # --x-assign/--x-initial unique (the tests run three seeds and require
-# identical results).
-find_package(verilator REQUIRED)
+# identical results), with -O3. bm_verilate (cmake/bm_verilated.cmake) links
+# the one shared Verilator runtime and compiles each shape's files as one
+# source with precompiled Verilator headers: eighteen shapes of nine small
+# files each were most of this directory's compile time, nearly all of it
+# parsing the same headers.
+include(${PROJECT_SOURCE_DIR}/cmake/bm_verilated.cmake)
 
 set(BM_CREDIT_STAGE_SHAPES
     "1 1 1" "2 2 2" "6 3 5" "20 1 7" "1 3 1"
@@ -44,12 +48,11 @@ foreach(shape IN LISTS BM_CREDIT_STAGE_SHAPES)
   list(GET shape 1 ii)
   list(GET shape 2 depth)
   set(prefix Vbm_delay_stage_L${latency}_I${ii}_D${depth})
-  verilate(${models}
+  bm_verilate(${models}
     PREFIX ${prefix}
     TOP_MODULE bm_delay_stage
     SOURCES ${rtl_sources}
     TRACE_FST
-    OPT_FAST -O3
     VERILATOR_ARGS ${verilator_args}
                    -GWidth=32 -GLatency=${latency} -GIi=${ii} -GDepth=${depth})
   string(APPEND model_includes "#include \"${prefix}.h\"\n")
@@ -62,12 +65,11 @@ foreach(shape IN LISTS BM_FIFO_SHAPES)
   list(GET shape 0 width)
   list(GET shape 1 depth)
   set(prefix Vbm_fifo_W${width}_D${depth})
-  verilate(${models}
+  bm_verilate(${models}
     PREFIX ${prefix}
     TOP_MODULE bm_fifo
     SOURCES ${rtl_sources}
     TRACE_FST
-    OPT_FAST -O3
     VERILATOR_ARGS ${verilator_args} -GWidth=${width} -GDepth=${depth})
   string(APPEND model_includes "#include \"${prefix}.h\"\n")
   string(APPEND fifo_list " X(${width}, ${depth})")
