@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "bm/cli/image_io.hpp"
@@ -374,7 +375,7 @@ RenderJob prepare_file_render(const RenderOptions& o) {
     which = "built-in (no material has a bump map)";
   }
   job.bump_description = bump.description;
-  job.texture = golden::make_bump_texture(bump.gradients, bump.edge);
+  job.texture = golden::make_bump_texture(std::move(bump.gradients), bump.edge);
   job.import_summary = import_summary(imported, o.scene, camera, light, which, distinct);
   return job;
 }
@@ -441,14 +442,14 @@ RenderJob prepare_render(const RenderOptions& o) {
   parse_shading(o, s);
   if (!o.size.empty()) parse_size("--size", o.size, kMaxImageDimension);
 
-  const BumpSource bump = load_bump_source(o.bump, default_map_size(o, job.kind));
+  BumpSource bump = load_bump_source(o.bump, default_map_size(o, job.kind));
   job.bump_description = bump.description;
   const Size image = resolve_image_size(o, job.kind, {bump.gradients.width, bump.gradients.height});
   s.width = image.width;
   s.height = image.height;
   job.scene = golden::make_scene(job.kind, image.width, image.height);
   s.light = resolve_light(o, job.scene);
-  job.texture = golden::make_bump_texture(bump.gradients, bump.edge);
+  job.texture = golden::make_bump_texture(std::move(bump.gradients), bump.edge);
   return job;
 }
 

@@ -86,7 +86,7 @@ class FragmentShader {
       const Vec3 n = bump_.normals.at(i, j);
       return shade(dot(n, l), dot(n, h), material);
     }
-    const Angles& n = bump_.angles.at(i, j);
+    const Angles n = to_angles(bump_.normals.at(i, j));
     return shade(angular_cosine(n, to_angles(l)), angular_cosine(n, to_angles(h)), material);
   }
 
@@ -189,9 +189,6 @@ BumpTexture make_bump_texture(GradientMap gradients, Edge edge) {
   if (gradients.empty()) throw InputError("bump map is empty");
   BumpTexture t;
   t.normals = normal_map_from_gradients(gradients);
-  t.angles = Grid<Angles>(gradients.width, gradients.height);
-  for (std::size_t k = 0; k < t.normals.data.size(); ++k)
-    t.angles.data[k] = to_angles(t.normals.data[k]);
   t.gradients = std::move(gradients);
   t.edge = edge;
   return t;

@@ -33,8 +33,9 @@ enum class LightVector { kExact, kInterpolated, kRenormalized };
 // A bump map in every form the methods consume, derived once.
 struct BumpTexture {
   GradientMap gradients;    // per texel, as in gradient.hpp
-  NormalMap normals;        // eq. 2 of each texel
-  Grid<Angles> angles;      // the angular form of each normal
+  NormalMap normals;        // eq. 2 of each texel (the angular method takes its
+                            // angles per fragment: a texture may be far larger
+                            // than the frame)
   Edge edge = Edge::kWrap;  // texture addressing outside [0, 1)
 };
 BumpTexture make_bump_texture(GradientMap gradients, Edge edge);
