@@ -92,6 +92,16 @@ double mesh_area(const Mesh& mesh) {
   return area;
 }
 
+double mesh_uv_area(const Mesh& mesh) {
+  double area = 0.0;
+  for (const auto& tri : mesh.triangles) {
+    const Vec2 a = mesh.vertices[tri[1]].uv - mesh.vertices[tri[0]].uv;
+    const Vec2 b = mesh.vertices[tri[2]].uv - mesh.vertices[tri[0]].uv;
+    area += 0.5 * std::fabs(a.x * b.y - a.y * b.x);
+  }
+  return area;
+}
+
 BoundingSphere bounding_sphere(const Mesh& mesh) {
   BoundingSphere b;
   if (mesh.vertices.empty()) return b;

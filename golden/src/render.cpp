@@ -56,10 +56,14 @@ class FragmentShader {
  public:
   FragmentShader(const Scene& scene, const BumpTexture& bump, const RenderSettings& s)
       : scene_(scene), bump_(bump), s_(s) {
+    // The nominal texel size: the surface area one copy of the texture
+    // covers, per texel. A parametric surface's UVs cover the unit square
+    // once; a mesh's may repeat the texture (or cover part of it).
     const double texels = static_cast<double>(bump.gradients.width) * bump.gradients.height;
     const double area =
         scene.mesh.surface ? surface_area(*scene.mesh.surface) : mesh_area(scene.mesh);
-    texel_size_ = std::sqrt(area / texels);
+    const double uv_area = scene.mesh.surface ? 1.0 : mesh_uv_area(scene.mesh);
+    texel_size_ = std::sqrt(area / ((uv_area > 0.0 ? uv_area : 1.0) * texels));
     if (!scene.mesh.surface) patches_ = triangle_patches(scene.mesh);
   }
 

@@ -109,6 +109,35 @@ TEST(MeshScene, FlatQuadWithoutSurfaceRendersAsFlat) {
   }
 }
 
+// UVs over [0, 2]^2 repeat the texture 2 x 2 times, so an 8 x 8 map tiled
+// over the quad shows what the 16 x 16 map of the same texels, tiled,
+// shows; one texel still spans one world unit, and Blinn's displacement per
+// texel keeps its size: UV area 4 (the texel size is sqrt(256 / (4 * 64)) = 1).
+TEST(MeshScene, RepeatedUvsKeepBlinnsTexelSize) {
+  Scene tiled = flat_as_file(false, true);
+  for (MeshVertex& v : tiled.mesh.vertices) v.uv = 2.0 * v.uv;
+  EXPECT_DOUBLE_EQ(mesh_uv_area(tiled.mesh), 4.0);
+  EXPECT_DOUBLE_EQ(mesh_uv_area(flat_as_file(false, true).mesh), 1.0);
+  const HeightMap small = *builtin_height_map("bricks", kSide / 2, kSide / 2);
+  HeightMap big(kSide, kSide);
+  for (int j = 0; j < kSide; ++j) {
+    for (int i = 0; i < kSide; ++i) big.at(i, j) = small.at(i % (kSide / 2), j % (kSide / 2));
+  }
+  const BumpTexture small_bump =
+      make_bump_texture(gradients(small, Filter::kCentral, Edge::kWrap, 4.0), Edge::kWrap);
+  const BumpTexture big_bump =
+      make_bump_texture(gradients(big, Filter::kCentral, Edge::kWrap, 4.0), Edge::kWrap);
+  const Scene once = flat_as_file(false, true);
+  for (Method m : kMethods) {
+    const RenderSettings s = settings(m, LightVector::kExact, {-1, 1, 1});
+    const RenderResult a = render(tiled, small_bump, s);
+    const RenderResult b = render(once, big_bump, s);
+    for (std::size_t k = 0; k < a.image.data.size(); ++k) {
+      ASSERT_NEAR(a.image.data[k], b.image.data[k], 1e-12) << to_string(m) << " pixel " << k;
+    }
+  }
+}
+
 // u mirrored: texel i shows at pixel 15 - i and +u points to -x, so the
 // bump's x gradient flips sign in world space. With the ramp (F_u = 0.5) the
 // world normal is (+0.5, 0, 1)/|.| instead of (-0.5, 0, 1)/|.|; towards the

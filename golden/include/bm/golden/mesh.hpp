@@ -47,6 +47,9 @@ Mesh tessellate(const Surface& surface, int segments_u, int segments_v);
 
 // The sum of the triangles' areas.
 double mesh_area(const Mesh& mesh);
+// The sum of the triangles' areas in texture space: 1 when the UVs cover
+// the unit square once, n when the texture repeats n times over the mesh.
+double mesh_uv_area(const Mesh& mesh);
 
 // A sphere around every vertex: the centre of their bounding box and the
 // largest distance from it. Radius 0 for a mesh of one point or none.

@@ -4,7 +4,8 @@
 //
 // - blinn: the reference. At each fragment the surface is evaluated exactly at
 //   the interpolated (u, v); n' from Blinn's eq. 1 with the displacement
-//   s * h * l_texel (l_texel the nominal texel size, sqrt(area / texels)), the
+//   s * h * l_texel (l_texel the nominal texel size, sqrt(area / (UV area *
+//   texels)): the surface one copy of the texture covers, per texel), the
 //   light and eye vectors exact at the surface point, all in world space.
 // - peercy: per vertex, l and h rotated into the vertex's tangent frame (rows
 //   of M); across the triangle, perspective-correct interpolation; per pixel,
