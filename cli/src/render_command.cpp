@@ -135,8 +135,10 @@ void print_summary(std::ostream& out, const std::vector<MethodRun>& runs,
 //   surface: Blinn's method uses each triangle's own P_u and P_v.
 // - Draws become the scene's parts, one material each: the file's specular and
 //   shininess unless --specular or --shininess is given, --ambient always.
-// - Camera: the file's (perspective yfov, orthographic ymag; xmag is not used,
-//   the image's aspect sets the width). An orthographic znear of 0 becomes
+// - Camera: the file's (perspective yfov, orthographic ymag). Its aspect
+//   (aspectRatio, or xmag / ymag) sets the image width when --size is not
+//   given (512 rows); with --size the image's aspect is used and the summary
+//   says the file's was replaced. An orthographic znear of 0 becomes
 //   kOrthographicNear * zfar, because golden's camera needs near > 0; it only
 //   clips what lies that close to the eye. Without one, the automatic view:
 //   the bounding sphere (centre c, radius r) seen from +z (glTF's front),
@@ -343,6 +345,28 @@ RenderJob prepare_file_render(const RenderOptions& o) {
   sc.parts = file_parts(imported, o, s.material, o.scene);
   std::string camera;
   sc.camera = file_camera(imported, o.scene, camera);
+  // The file camera's aspect (perspective aspectRatio, orthographic
+  // xmag / ymag) sets the default image width at 512 rows; a --size of
+  // another aspect wins, and the summary says so.
+  if (imported.camera) {
+    const scene::SceneCamera& fc = *imported.camera;
+    std::optional<double> aspect = fc.aspect_ratio;
+    if (sc.camera.orthographic && fc.xmag != 0.0 && fc.ymag != 0.0) {
+      aspect = std::fabs(fc.xmag / fc.ymag);
+    }
+    if (aspect && std::isfinite(*aspect) && *aspect > 0.0) {
+      if (o.size.empty()) {
+        s.width = static_cast<int>(
+            std::clamp(std::lround(512.0 * *aspect), 1L, static_cast<long>(kMaxImageDimension)));
+        s.height = 512;
+      } else if (std::fabs(*aspect * s.height - s.width) >= 1.0) {
+        std::ostringstream note;
+        note << " (its aspect " << *aspect << " replaced by the image's "
+             << static_cast<double>(s.width) / s.height << ")";
+        camera += note.str();
+      }
+    }
+  }
   const golden::ViewBasis view = golden::view_basis(sc.camera);
   sc.default_light = -1.0 * view.right + view.up - view.forward;
 

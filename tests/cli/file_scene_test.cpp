@@ -463,6 +463,28 @@ TEST_F(FileSceneTest, OrthographicZnearZeroAndTheAutomaticCamera) {
   EXPECT_GT(job.settings.light.v.z, 0.0);
 }
 
+// The orthographic camera of a 32 x 16 quad has xmag 16 and ymag 8: without
+// --size the image is 1024 x 512, its aspect; a square --size wins and the
+// summary says the file's aspect was replaced.
+TEST_F(FileSceneTest, TheFileCamerasAspectSetsTheDefaultImageWidth) {
+  QuadSpec q;
+  q.width = 32;
+  RenderOptions o;
+  o.scene = write("wide.gltf", quad_gltf(q));
+  RenderJob job = prepare_render(o);
+  EXPECT_EQ(job.settings.width, 1024);
+  EXPECT_EQ(job.settings.height, 512);
+  EXPECT_EQ(job.import_summary.find("replaced"), std::string::npos);
+  o.size = "16x16";
+  job = prepare_render(o);
+  EXPECT_EQ(job.settings.width, 16);
+  EXPECT_NE(job.import_summary.find("its aspect 2 replaced by the image's 1"), std::string::npos)
+      << job.import_summary;
+  o.size = "64x32";
+  job = prepare_render(o);
+  EXPECT_EQ(job.import_summary.find("replaced"), std::string::npos);
+}
+
 TEST_F(FileSceneTest, ExtensionsInAnyCaseAreSceneFiles) {
   EXPECT_TRUE(is_scene_file("a/b.GLTF"));
   EXPECT_TRUE(is_scene_file("x.Glb"));
