@@ -5,6 +5,7 @@ add_library(bm_cli_lib STATIC
     src/app.cpp
     src/atomic_file.cpp
     src/bump_source.cpp
+    src/file_scene.cpp
     src/image_io.cpp
     src/intensity_image.cpp
     src/normal_map_command.cpp

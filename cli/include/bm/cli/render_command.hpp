@@ -48,6 +48,12 @@ struct RenderJob {
   std::string import_summary;
 };
 
+// --point-light, else --light, else the scene's default direction.
+golden::Light resolve_light(const RenderOptions& options, const golden::Scene& scene);
+// The light-vector treatment, the depth test and the material of the
+// command line, checked, into the settings.
+void parse_shading(const RenderOptions& options, golden::RenderSettings& settings);
+
 // True when --scene names a scene file: .gltf, .glb or .obj, in any case.
 bool is_scene_file(const std::string& scene);
 
@@ -55,7 +61,7 @@ bool is_scene_file(const std::string& scene);
 CLI::Option* add_scene_option(CLI::App& command, std::string& scene,
                               const std::string& description);
 
-// A scene file as a golden scene (render_command.cpp documents the mapping):
+// A scene file as a golden scene (file_scene.cpp documents the mapping):
 // the mesh without a surface, its draws, camera, light and bump map. The
 // options give the image size, the lights, the material overrides and the
 // bump map that replaces the file's.
