@@ -47,6 +47,10 @@ function(bm_rtl_test_set name shininess)
   # differ.)
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>
                             <verilated.h> <verilated_cov.h> <verilated_fst_c.h>)
+  # The harness is compiled at -O1: its time goes into the verilated models
+  # and the datapath, both libraries built at -O3, and -O3 on GoogleTest's
+  # templates only costs compile time (7.7 s against 5.8 s a file).
+  target_compile_options(${target} PRIVATE -O1)
   gtest_discover_tests(${target} TEST_PREFIX ${name}. PROPERTIES LABELS rtl DISCOVERY_TIMEOUT 60)
   set(${models}_TABLE_DIR ${${models}_TABLE_DIR} PARENT_SCOPE)
 endfunction()
@@ -62,7 +66,8 @@ set_tests_properties(rtl.lint PROPERTIES LABELS rtl COST 50)
 
 # Yosys synthesis (no latches, `check` clean; prints cells, flip-flops and the
 # longest path) with the default set's tables, under its own label (ctest -L
-# synth): every unit (about two minutes in all), one test per unit,
+# synth): every unit (about two minutes in all, labelled long as well, so
+# that scripts/regress runs them and scripts/test leaves them out), one test per unit,
 # synth.units.<unit>, so that the units run in parallel with each other and
 # with the rest instead of as the longest single test. The whole pipe
 # (bm_pipe, bm_top) is checked coarsely (scripts/synth --quick: elaborated,
@@ -88,3 +93,4 @@ add_test(NAME synth.top
 # of earlier runs (Testing/Temporary/CTestCostData.txt) and would otherwise
 # start the synthesis, seconds each, after the hundreds of short tests, last.
 set_tests_properties(${synth_tests} synth.top PROPERTIES LABELS synth COST 100)
+set_tests_properties(${synth_tests} PROPERTIES LABELS "synth;long")
