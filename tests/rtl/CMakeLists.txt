@@ -94,3 +94,10 @@ add_test(NAME synth.top
 # start the synthesis, seconds each, after the hundreds of short tests, last.
 set_tests_properties(${synth_tests} synth.top PROPERTIES LABELS synth COST 100)
 set_tests_properties(${synth_tests} PROPERTIES LABELS "synth;long")
+# In their place in scripts/test: every unit through the quick synthesis
+# (elaborated, proc, flattened; no latches, `check` clean), seconds in all,
+# so that a latch or a synthesis failure in any module fails scripts/test too.
+add_test(NAME synth.units_quick
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --quick
+                 --tables ${bm_rtl_default_models_TABLE_DIR} ${BM_SYNTH_UNITS})
+set_tests_properties(synth.units_quick PROPERTIES LABELS synth COST 100)
