@@ -48,7 +48,7 @@ void fixed_datapath(benchmark::State& state, golden::SceneKind kind) {
   const Workload w = make_workload(kind);
   const model::Params p;
   // Like the golden BumpTexture, the texel-format texture is prepared once.
-  const model::AngularTexture texture = model::quantize_texture(w.bump.normals, p);
+  const model::AngularTexture texture = model::quantize_texture(w.bump.gradients, p);
   long long fragments = 0;
   for (auto _ : state) {
     const model::FixedRenderResult r =

@@ -34,7 +34,7 @@ inline const SphereWorkload& sphere_workload() {
     const golden::BumpTexture bump = golden::make_bump_texture(
         golden::gradients(golden::bricks(256, 256), golden::Filter::kCentral, w->edge, 4.0),
         w->edge);
-    w->texture = model::quantize_texture(bump.normals, w->p);
+    w->texture = model::quantize_texture(bump.gradients, w->p);
     w->host = model::build_host_stream(w->scene, w->texture, w->edge, w->settings, w->p);
     return w;
   }();

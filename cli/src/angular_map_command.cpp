@@ -28,7 +28,7 @@ void run_angular_map(const AngularMapOptions& o, std::ostream& out) {
   const model::Params p = load_params(o.params);
   const BumpSource bump = load_bump_source(o.bump, {256, 256});
   const golden::NormalMap normals = golden::normal_map_from_gradients(bump.gradients);
-  const model::AngularTexture texture = model::quantize_texture(normals, p);
+  const model::AngularTexture texture = model::quantize_texture(bump.gradients, p);
   const int tb = p.host.texel_theta_bits, pb = p.host.texel_phi_bits;
   std::vector<std::int64_t> words(texture.data.size());
   for (std::size_t k = 0; k < words.size(); ++k) {

@@ -6,6 +6,7 @@
 #include "bm/cli/image_io.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/golden/normal_map.hpp"
+#include "bm/golden/parallel_for.hpp"
 #include "bm/golden/procedural.hpp"
 
 namespace bm::cli {
@@ -140,19 +141,23 @@ BumpSource bump_source_from_map(const scene::BumpMap& map, const std::string& ma
                                std::to_string(image.channels) + " channel(s), not RGB");
     }
     b.gradients = golden::GradientMap(image.width, image.height);
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) {
-        golden::Vec3 n = texel_normal(image, x, y);
-        if (!(n.z > 0.0)) {
-          throw golden::InputError("material '" + material + "': normal map " + map.source +
-                                   " texel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                   ") points into the surface (blue <= half)");
+    // Row blocks on every core; the first bad texel in row-major order is
+    // the one reported, as with one thread.
+    golden::parallel_rows(image.height, [&](int first, int end) {
+      for (int y = first; y < end; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+          golden::Vec3 n = texel_normal(image, x, y);
+          if (!(n.z > 0.0)) {
+            throw golden::InputError("material '" + material + "': normal map " + map.source +
+                                     " texel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                     ") points into the surface (blue <= half)");
+          }
+          n = {map.scale * n.x, map.scale * n.y, n.z};
+          const golden::Gradient g = golden::gradient_from_normal(n);
+          b.gradients.at(x, y) = {scale * g.fu, scale * g.fv};
         }
-        n = {map.scale * n.x, map.scale * n.y, n.z};
-        const golden::Gradient g = golden::gradient_from_normal(n);
-        b.gradients.at(x, y) = {scale * g.fu, scale * g.fv};
       }
-    }
+    });
     b.description = "material '" + material + "' normal map " + map.source;
     if (map.scale != 1.0) b.description += " (normal scale " + format_scale(map.scale) + ")";
   } else {

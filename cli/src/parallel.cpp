@@ -3,16 +3,14 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <ostream>
-#include <system_error>
-#include <thread>
 #include <utility>
 #include <vector>
+
+#include "bm/golden/parallel_for.hpp"
 
 namespace bm::cli {
 
@@ -116,48 +114,9 @@ void Progress::finish() {
 
 void run_parallel(std::size_t n, int threads, const std::function<void(std::size_t)>& job,
                   Progress* progress) {
-  if (n == 0) return;
-  std::size_t workers =
-      threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
-  workers = std::clamp<std::size_t>(workers, 1, n);
-
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::mutex failure_mutex;
-  std::size_t failure_index = n;
-  std::exception_ptr failure;
-
-  const auto work = [&] {
-    while (!failed.load(std::memory_order_relaxed)) {
-      const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
-      if (i >= n) return;
-      try {
-        job(i);
-        if (progress != nullptr) progress->advance();
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (i < failure_index) {
-          failure_index = i;
-          failure = std::current_exception();
-        }
-        failed.store(true, std::memory_order_relaxed);
-      }
-    }
-  };
-
-  std::vector<std::thread> pool;
-  pool.reserve(workers - 1);
-  for (std::size_t t = 1; t < workers; ++t) {
-    try {
-      pool.emplace_back(work);
-    } catch (const std::system_error&) {
-      // Out of threads: the ones already started, and this one, do the rest.
-      break;
-    }
-  }
-  work();
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
+  std::function<void()> advance;
+  if (progress != nullptr) advance = [progress] { progress->advance(); };
+  golden::parallel_for(n, threads, job, advance);
 }
 
 bool stderr_is_interactive() {

@@ -155,7 +155,7 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
                               const golden::BumpTexture& bump,
                               const golden::RenderSettings& settings) {
     const auto texture =
-        std::make_shared<const model::AngularTexture>(model::quantize_texture(bump.normals, p));
+        std::make_shared<const model::AngularTexture>(model::quantize_texture(bump.gradients, p));
     const std::vector<golden::Camera> cameras = frame_cameras(scene, o.view);
     const int count = static_cast<int>(cameras.size());
     for (int k = 0; k < count; ++k) {

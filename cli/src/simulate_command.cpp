@@ -449,7 +449,7 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   for (const auto& [option, path] : outputs) require_writable_directory(option, path);
 
   // The stream refers to the texture, which therefore outlives it.
-  const model::AngularTexture texture = model::quantize_texture(job.texture.normals, p);
+  const model::AngularTexture texture = model::quantize_texture(job.texture.gradients, p);
   const double import_seconds = seconds_since(import_start);  // with the texture's conversion
   // All outputs or none: a failure on a later file or frame removes the
   // earlier ones.

@@ -87,10 +87,10 @@ class FragmentShader {
       h = -h;
     }
     if (s_.method == Method::kPeercy) {
-      const Vec3 n = bump_.normals.at(i, j);
+      const Vec3 n = bump_.normal(i, j);
       return shade(dot(n, l), dot(n, h), material);
     }
-    const Angles n = to_angles(bump_.normals.at(i, j));
+    const Angles n = to_angles(bump_.normal(i, j));
     return shade(angular_cosine(n, to_angles(l)), angular_cosine(n, to_angles(h)), material);
   }
 
@@ -192,11 +192,12 @@ std::vector<VertexSetup> rotate_into_frames(const std::vector<VertexInput>& in) 
 BumpTexture make_bump_texture(GradientMap gradients, Edge edge) {
   if (gradients.empty()) throw InputError("bump map is empty");
   BumpTexture t;
-  t.normals = normal_map_from_gradients(gradients);
   t.gradients = std::move(gradients);
   t.edge = edge;
   return t;
 }
+
+Vec3 BumpTexture::normal(int i, int j) const { return tangent_space_normal(gradients.at(i, j)); }
 
 void texel_of(Vec2 uv, int width, int height, Edge edge, int& i, int& j) {
   const double x = std::floor(uv.x * width);

@@ -11,7 +11,7 @@ namespace bm::model {
 FixedRenderResult render_fixed(const golden::Scene& scene, const golden::BumpTexture& bump,
                                const golden::RenderSettings& s, const Params& p) {
   validate(p);
-  return render_fixed(scene, quantize_texture(bump.normals, p), bump.edge, s, p);
+  return render_fixed(scene, quantize_texture(bump.gradients, p), bump.edge, s, p);
 }
 
 FixedRenderResult render_fixed(const golden::Scene& scene, const AngularTexture& texture,

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "bm/golden/parallel_for.hpp"
+#include "bm/golden/perturb.hpp"
 #include "bm/model/angle.hpp"
 #include "bm/model/fixed.hpp"
 
@@ -73,10 +75,15 @@ Texel quantize_texel(golden::Vec3 n, const Params& p) {
           radians_to_angle(std::atan2(n.y, n.x), p.host.texel_phi_bits)};
 }
 
-AngularTexture quantize_texture(const golden::NormalMap& normals, const Params& p) {
-  AngularTexture t(normals.width, normals.height);
-  for (std::size_t k = 0; k < normals.data.size(); ++k)
-    t.data[k] = quantize_texel(normals.data[k], p);
+AngularTexture quantize_texture(const golden::GradientMap& gradients, const Params& p) {
+  AngularTexture t(gradients.width, gradients.height);
+  golden::parallel_rows(gradients.height, [&](int first, int end) {
+    for (int j = first; j < end; ++j) {
+      for (int i = 0; i < gradients.width; ++i) {
+        t.at(i, j) = quantize_texel(golden::tangent_space_normal(gradients.at(i, j)), p);
+      }
+    }
+  });
   return t;
 }
 

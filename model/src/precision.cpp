@@ -105,7 +105,7 @@ PointResult evaluate_point(const Params& p, const std::vector<StudyScene>& scene
     quantization.push_back(sr.quantization);
     total.push_back(sr.total);
     r.min_light_length = std::min(r.min_light_length, f.min_light_length);
-    const AngleError n = texel_normal_error(s.bump.normals, p);
+    const AngleError n = texel_normal_error(golden::normal_map_from_gradients(s.bump.gradients), p);
     r.normal.max_degrees = std::max(r.normal.max_degrees, n.max_degrees);
     r.normal.p99_degrees = std::max(r.normal.p99_degrees, n.p99_degrees);
     r.scenes.push_back(sr);

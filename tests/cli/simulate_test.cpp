@@ -67,7 +67,7 @@ Frame make_frame() {
   o.ambient = "0.05";
   o.specular = "0.3";
   const RenderJob job = prepare_render(o);
-  f.texture = model::quantize_texture(job.texture.normals, f.params);
+  f.texture = model::quantize_texture(job.texture.gradients, f.params);
   f.host = model::build_host_stream(job.scene, f.texture, job.texture.edge, job.settings, f.params);
   return f;
 }

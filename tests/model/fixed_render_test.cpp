@@ -232,7 +232,7 @@ TEST(FixedRenderVisibility, DoubleSidedBackFacesMeetTheTargets) {
   EXPECT_EQ(c.fixed.counters.fragments, kSize * kSize);
   EXPECT_GE(c.error.within_one_percent, 99.0);
   EXPECT_GE(c.error.psnr_db, 45.0);
-  const HostStream h = build_host_stream(scene, quantize_texture(bump.normals, Params{}),
+  const HostStream h = build_host_stream(scene, quantize_texture(bump.gradients, Params{}),
                                          bump.edge, s, Params{});
   EXPECT_EQ(h.vertices.size(), 2 * scene.mesh.vertices.size());
   for (const HostTriangle& t : h.triangles) {

@@ -83,7 +83,7 @@ TEST_P(PipelineRegression, StandardScenesBackpressureOffAndRandom) {
       SCOPED_TRACE(s.name + " sink ready " + std::to_string(ready));
       model::Params p = params();
       p.microarchitecture.sink_ready_probability = ready;
-      const model::AngularTexture texture = model::quantize_texture(s.bump.normals, p);
+      const model::AngularTexture texture = model::quantize_texture(s.bump.gradients, p);
       const model::HostStream host =
           model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, p);
       ASSERT_GT(host.fragments.size(), 0u);
@@ -109,7 +109,7 @@ TEST_P(PipelineRegression, MemorySetUps) {
     p.microarchitecture.memory_bytes_per_cycle = u.bytes_per_cycle;
     p.microarchitecture.cache_bytes = u.cache_bytes;
     p.microarchitecture.sink_ready_probability = 0.8;
-    const model::AngularTexture texture = model::quantize_texture(s.bump.normals, p);
+    const model::AngularTexture texture = model::quantize_texture(s.bump.gradients, p);
     const model::HostStream host =
         model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, p);
     RegressionOptions o;
@@ -138,7 +138,7 @@ TEST_P(PipelineRegression, StateChangesBetweenDraws) {
   const model::SceneSetup s = model::make_scene_setup(golden::SceneKind::kBanded, "bricks", 48, 48);
   model::Params p = params();
   p.microarchitecture.sink_ready_probability = 0.5;
-  const model::AngularTexture texture = model::quantize_texture(s.bump.normals, p);
+  const model::AngularTexture texture = model::quantize_texture(s.bump.gradients, p);
   const model::HostStream host =
       model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, p);
   ASSERT_EQ(host.changes.size(), 4u);
@@ -156,7 +156,7 @@ TEST(PipelineBuilds, AnyShininessThroughTheConfigurationPort) {
     SCOPED_TRACE("shininess " + std::to_string(shininess));
     model::SceneSetup s = model::standard_scene_setups(32, 32)[1];  // plane/ripples
     s.settings.material.shininess = shininess;
-    const model::AngularTexture texture = model::quantize_texture(s.bump.normals, b.params);
+    const model::AngularTexture texture = model::quantize_texture(s.bump.gradients, b.params);
     const model::HostStream host =
         model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, b.params);
     RegressionOptions o;

@@ -210,7 +210,7 @@ std::unique_ptr<Workload> sphere(int size, const model::Params& p) {
   settings.width = settings.height = size;
   const golden::BumpTexture bump = golden::make_bump_texture(
       golden::gradients(golden::bricks(size, size), golden::Filter::kCentral, edge, 4.0), edge);
-  w->texture = std::make_unique<model::AngularTexture>(model::quantize_texture(bump.normals, p));
+  w->texture = std::make_unique<model::AngularTexture>(model::quantize_texture(bump.gradients, p));
   w->host = model::build_host_stream(scene, *w->texture, edge, settings, p);
   return w;
 }

@@ -50,7 +50,7 @@ std::unique_ptr<Workload> make_workload(SceneKind kind, int size, Map map, int m
                                                         : golden::noise(map_size, map_size, 1);
   const golden::BumpTexture bump = golden::make_bump_texture(
       golden::gradients(heights, golden::Filter::kCentral, w->edge, 4.0), w->edge);
-  w->texture = std::make_unique<model::AngularTexture>(model::quantize_texture(bump.normals, p));
+  w->texture = std::make_unique<model::AngularTexture>(model::quantize_texture(bump.gradients, p));
   w->host = model::build_host_stream(w->scene, *w->texture, w->edge, w->settings, p);
   return w;
 }

@@ -34,7 +34,7 @@ Banded banded(const model::Params& p, int size) {
   const golden::Edge edge = golden::Edge::kWrap;
   const golden::BumpTexture bump = golden::make_bump_texture(
       golden::gradients(golden::bricks(64, 64), golden::Filter::kCentral, edge, 4.0), edge);
-  b.texture = std::make_unique<model::AngularTexture>(model::quantize_texture(bump.normals, p));
+  b.texture = std::make_unique<model::AngularTexture>(model::quantize_texture(bump.gradients, p));
   b.host = model::build_host_stream(scene, *b.texture, edge, s, p);
   return b;
 }

@@ -32,12 +32,16 @@ enum class Method { kBlinn, kPeercy, kAngular };
 enum class LightVector { kExact, kInterpolated, kRenormalized };
 
 // A bump map in every form the methods consume, derived once.
+// Only the gradients are stored: the normal of eq. 2 is a square root and a
+// division away, taken per fragment (and per texel by the datapath's
+// quantization), because a texture may be far larger than the frame: a
+// 4096x4096 map's normals would be 400 MB of doubles.
 struct BumpTexture {
   GradientMap gradients;    // per texel, as in gradient.hpp
-  NormalMap normals;        // eq. 2 of each texel (the angular method takes its
-                            // angles per fragment: a texture may be far larger
-                            // than the frame)
   Edge edge = Edge::kWrap;  // texture addressing outside [0, 1)
+
+  // Eq. 2 of texel (i, j): tangent_space_normal of its gradient.
+  Vec3 normal(int i, int j) const;
 };
 BumpTexture make_bump_texture(GradientMap gradients, Edge edge);
 

@@ -38,7 +38,10 @@ FragmentWord quantize_fragment(const std::array<double, 3>& weights, int texel_i
 // theta code = round(theta / (pi/2) 2^T) saturated to 2^T - 1; phi code =
 // round(phi / (2 pi) 2^P) wrapped; from the unit tangent-space normal.
 Texel quantize_texel(golden::Vec3 normal, const Params& p);
-AngularTexture quantize_texture(const golden::NormalMap& normals, const Params& p);
+// Every texel's code, from the tangent-space normal of its gradient (eq. 2),
+// on one thread per core (row blocks; a 4096x4096 map is 16.8 million
+// texels). The result does not depend on the number of threads.
+AngularTexture quantize_texture(const golden::GradientMap& gradients, const Params& p);
 ShadeCoefficients quantize_material(const golden::Material& m, const Params& p);
 
 // The value a code stands for, for error metrics.
