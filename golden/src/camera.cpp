@@ -22,6 +22,17 @@ void validate_finite(const Camera& c) {
   require(std::isfinite(c.fov_y_degrees) && std::isfinite(c.half_height) &&
               std::isfinite(c.near_plane) && std::isfinite(c.far_plane),
           "camera fov, half height and clip planes must be finite");
+  // Beyond kMaxCameraCoordinate the projection's products (far * near, and
+  // depth times either) leave the doubles, and every vertex would come out
+  // infinite; no scene is measured in such units.
+  const double m = kMaxCameraCoordinate;
+  auto within = [m](Vec3 v) {
+    return std::fabs(v.x) <= m && std::fabs(v.y) <= m && std::fabs(v.z) <= m;
+  };
+  require(within(c.eye) && within(c.target),
+          "camera eye and target coordinates must lie within [-1e15, 1e15]");
+  require(c.half_height <= m && c.near_plane <= m && c.far_plane <= m,
+          "camera half height and clip planes must be at most 1e15");
 }
 
 // Only the parameter of the active projection is checked: an orthographic

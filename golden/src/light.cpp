@@ -10,7 +10,9 @@ namespace bm::golden {
 
 Light directional_light(Vec3 towards_light) {
   if (!is_finite(towards_light)) throw InputError("light direction is not finite");
-  if (length(towards_light) < tol::kZeroLength) {
+  // Any non-zero direction will do: it is only normalized (without overflow
+  // or underflow, vec.hpp), so 1e-200 or 1e300 components give a direction.
+  if (length(towards_light) == 0.0) {
     throw InputError("light direction has zero length");
   }
   return {LightKind::kDirectional, normalize(towards_light)};

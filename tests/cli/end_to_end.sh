@@ -243,6 +243,21 @@ if expect_ok "simulate orbit" simulate --scene torus --size 32x32 --frames 3 --o
 fi
 
 # --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
+# --- huge and tiny vectors: normalized without overflow, or refused ---------
+for light in 1e155,0,1e155 1e-200,0,1e-200; do
+  if expect_ok "light $light" render --scene flat --map-size 16x16 --light "$light" \
+    --method blinn --out "$out/light.png"; then
+    grep -qF 'light towards (0.707107, 0, 0.707107)' "$work/stdout" ||
+      fail "light $light: not normalized: $(head -1 "$work/stdout")"
+  fi
+done
+if expect_ok "simulate huge light" simulate --light 1e200,1e200,1e200 --size 64x64; then
+  grep -qF 'light towards (0.57735, 0.57735, 0.57735)' "$work/stdout" ||
+    fail "simulate huge light: $(head -1 "$work/stdout")"
+fi
+expect_error "camera beyond 1e15" 2 "within [-1e15, 1e15]" -- \
+  render --scene sphere --camera 1e200,0,1e200,0,0,0,0,1,0 --out "$out/r.png"
+
 if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
   echo '{"angular_unit": {"output_bits": 7}}' >"$in/regress_unbuilt.json"
   echo '{"light_unit": {"domain": "angle"}}' >"$in/regress_angle.json"

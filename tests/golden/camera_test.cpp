@@ -169,6 +169,20 @@ TEST(Camera, ValidationErrors) {
   c = perspective_camera();
   c.far_plane = std::numeric_limits<double>::infinity();
   expect_invalid(c, "finite");
+  // Beyond 1e15 the projection would overflow: refused, not projected to inf.
+  c = perspective_camera();
+  c.eye = {1e200, 0.0, 1e200};
+  expect_invalid(c, "within [-1e15, 1e15]");
+  c = perspective_camera();
+  c.target.y = -2e15;
+  expect_invalid(c, "within [-1e15, 1e15]");
+  c = perspective_camera();
+  c.far_plane = 1e16;
+  expect_invalid(c, "at most 1e15");
+  c = perspective_camera();
+  c.eye = {1e14, 0.0, 1e14};
+  c.far_plane = 1e15;
+  EXPECT_NO_THROW(validate(c));
   EXPECT_THROW(project(perspective_camera(), 0.0, {}), InputError);
   EXPECT_THROW(project(perspective_camera(), 1.0, {0.0, std::nan(""), 0.0}), InputError);
   EXPECT_NO_THROW(validate(perspective_camera()));

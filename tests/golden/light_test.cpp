@@ -37,6 +37,18 @@ TEST(Light, BadLightsAreRejected) {
   EXPECT_THROW(point_light({0, std::numeric_limits<double>::infinity(), 0}), InputError);
 }
 
+// A direction only has to be non-zero: huge and tiny components (whose
+// squares leave the doubles) still give it, instead of (0, 0, 0) or "zero".
+TEST(Light, HugeAndTinyDirectionsAreNormalized) {
+  for (double s : {1e155, 1e200, 1e-200}) {
+    const Light l = directional_light({s, 0.0, s});
+    EXPECT_NEAR(l.v.x, 1.0 / std::sqrt(2.0), 1e-15) << s;
+    EXPECT_NEAR(l.v.z, 1.0 / std::sqrt(2.0), 1e-15) << s;
+  }
+  const Vec3 d = light_direction(point_light({1e200, 1e200, 1e200}), {0.0, 0.0, 0.0});
+  EXPECT_NEAR(d.x, 1.0 / std::sqrt(3.0), 1e-15);
+}
+
 TEST(Light, HalfVector) {
   const Vec3 h = half_vector({1, 0, 0}, {0, 1, 0});
   EXPECT_NEAR(h.x, std::sqrt(0.5), tol::kIdentity);

@@ -33,7 +33,12 @@ struct ViewBasis {
   Vec3 forward;  // unit vector from eye to target
 };
 
-// Throws InputError: non-finite field, eye == target, up zero or parallel to
+// The largest magnitude of an eye or target coordinate, half height or clip
+// plane: beyond it the projection overflows the doubles.
+constexpr double kMaxCameraCoordinate = 1e15;
+
+// Throws InputError: non-finite field, a coordinate or plane beyond
+// kMaxCameraCoordinate, eye == target, up zero or parallel to
 // the view direction, perspective fov not in (0, 180), orthographic
 // half_height <= 0, near <= 0, far <= near.
 void validate(const Camera& camera);
