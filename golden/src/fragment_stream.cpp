@@ -92,6 +92,12 @@ void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>
   });
 }
 
+UvDerivatives quad_uv_derivatives(const Scene& scene, int triangle, const Fragment& f) {
+  const auto& tri = scene.mesh.triangles.at(static_cast<std::size_t>(triangle));
+  const auto& v = scene.mesh.vertices;
+  return uv_derivatives(f, {v.at(tri[0]).uv, v.at(tri[1]).uv, v.at(tri[2]).uv});
+}
+
 namespace {
 constexpr NameTable<DepthTest, 3> kDepthNames{
     {{DepthTest::kEarly, "early"}, {DepthTest::kLate, "late"}, {DepthTest::kNone, "none"}}};

@@ -130,6 +130,80 @@ Fragment shade(const Setup& t, int x, int y, const std::array<Fixed, 3>& e) {
   return f;
 }
 
+// The centre of pixel k, in sub-pixel units.
+Fixed centre(int k) { return Fixed{k} * kOne + kHalf; }
+
+// The perspective-correct barycentrics at (px, py), in the set-up's vertex
+// order, from the edge functions of the triangle's plane, which extend beyond
+// its edges; as shade() computes them inside. False where interpolated 1 / w
+// (the sum of b_i / w_i) is not positive: the point lies on or beyond the
+// plane's vanishing line and has no texture coordinate.
+bool plane_weights(const Setup& t, Fixed px, Fixed py, std::array<double, 3>& w) {
+  std::array<double, 3> q{};
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const Fixed e = edge(t.s[(i + 1) % 3], t.s[(i + 2) % 3], px, py);
+    q[i] = static_cast<double>(e) / static_cast<double>(t.area) * t.s[i].inv_w;
+    sum += q[i];
+  }
+  if (!(sum > 0.0)) return false;
+  for (int i = 0; i < 3; ++i) w[i] = q[i] / sum;
+  return true;
+}
+
+// Weight derivatives in the set-up's vertex order.
+struct WeightDerivatives {
+  std::array<double, 3> dx{};
+  std::array<double, 3> dy{};
+  bool coarse = true;  // the quad's differences, shared by its fragments
+};
+
+// The exact derivatives of w_i = q_i / S at (px, py) per pixel step, where
+// q_i = b_i / w_i is linear in screen space: w_i' = (q_i' - w_i S') / S.
+WeightDerivatives exact_derivatives(const Setup& t, Fixed px, Fixed py) {
+  std::array<double, 3> q{}, qx{}, qy{};
+  double sum = 0.0, sum_x = 0.0, sum_y = 0.0;
+  const double area = static_cast<double>(t.area);
+  for (int i = 0; i < 3; ++i) {
+    const ScreenVertex& a = t.s[(i + 1) % 3];
+    const ScreenVertex& b = t.s[(i + 2) % 3];
+    const double e = static_cast<double>(edge(a, b, px, py));
+    // d e / d px = b.y - a.y and d e / d py = a.x - b.x, per sub-pixel unit.
+    q[i] = e / area * t.s[i].inv_w;
+    qx[i] = static_cast<double>((b.y - a.y) * kOne) / area * t.s[i].inv_w;
+    qy[i] = static_cast<double>((a.x - b.x) * kOne) / area * t.s[i].inv_w;
+    sum += q[i];
+    sum_x += qx[i];
+    sum_y += qy[i];
+  }
+  WeightDerivatives d;
+  d.coarse = false;
+  for (int i = 0; i < 3; ++i) {
+    const double w = q[i] / sum;
+    d.dx[i] = (qx[i] - w * sum_x) / sum;
+    d.dy[i] = (qy[i] - w * sum_y) / sum;
+  }
+  return d;
+}
+
+// Fragment.weights_dx / weights_dy for the fragment at pixel (x, y), which
+// the triangle covers (so that 1 / w is positive at its own centre).
+WeightDerivatives quad_derivatives(const Setup& t, int x, int y) {
+  const int x0 = x & ~1, y0 = y & ~1;
+  std::array<double, 3> top_left{}, top_right{}, bottom_left{};
+  if (!plane_weights(t, centre(x0), centre(y0), top_left) ||
+      !plane_weights(t, centre(x0 + 1), centre(y0), top_right) ||
+      !plane_weights(t, centre(x0), centre(y0 + 1), bottom_left)) {
+    return exact_derivatives(t, centre(x), centre(y));
+  }
+  WeightDerivatives d;
+  for (int i = 0; i < 3; ++i) {
+    d.dx[i] = top_right[i] - top_left[i];
+    d.dy[i] = bottom_left[i] - top_left[i];
+  }
+  return d;
+}
+
 bool inside(const Setup& t, Fixed px, Fixed py, std::array<Fixed, 3>& e) {
   for (int i = 0; i < 3; ++i) {
     e[i] = edge(t.s[(i + 1) % 3], t.s[(i + 2) % 3], px, py);
@@ -148,12 +222,24 @@ void scan(const Setup& t, int width, int height, RasterStats& stats,
   const int y0 = first_centre_at_or_after(min_y, height);
   const int y1 = last_centre_at_or_before(max_y, height);
   std::array<Fixed, 3> e{};
+  // The two fragments of a quad's row share its coarse derivatives.
+  WeightDerivatives quad;
+  int quad_x = -1, quad_y = -1;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
-      if (!inside(t, Fixed{x} * kOne + kHalf, Fixed{y} * kOne + kHalf, e)) continue;
-      const Fragment f = shade(t, x, y, e);
+      if (!inside(t, centre(x), centre(y), e)) continue;
+      Fragment f = shade(t, x, y, e);
       // A negated range test, so that a NaN depth is skipped as well.
       if (!(f.depth >= -1.0 && f.depth <= 1.0)) continue;
+      if (!(quad.coarse && quad_x == x / 2 && quad_y == y / 2)) {
+        quad = quad_derivatives(t, x, y);
+        quad_x = x / 2;
+        quad_y = y / 2;
+      }
+      for (int i = 0; i < 3; ++i) {
+        f.weights_dx[t.order[i]] = quad.dx[i];
+        f.weights_dy[t.order[i]] = quad.dy[i];
+      }
       ++stats.fragments;
       emit(f);
     }
@@ -196,6 +282,15 @@ void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int heigh
   for (int i = 0; i < 3; ++i) t.s[i] = to_screen(v[i], width, height);
   ++stats.triangles_in;  // only now: a rejected triangle leaves the stats alone
   if (set_up(cull, stats, t)) scan(t, width, height, stats, emit);
+}
+
+UvDerivatives uv_derivatives(const Fragment& f, const std::array<Vec2, 3>& uv) {
+  UvDerivatives d;
+  for (int k = 0; k < 3; ++k) {
+    d.dx = d.dx + f.weights_dx[k] * uv[k];
+    d.dy = d.dy + f.weights_dy[k] * uv[k];
+  }
+  return d;
 }
 
 double overdraw(const RasterStats& s) {

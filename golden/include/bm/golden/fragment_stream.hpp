@@ -53,6 +53,11 @@ void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>
                               int width, int height, DepthTest depth, RasterStats& stats,
                               const std::function<void(int, const Fragment&, bool)>& visit);
 
+// The screen-space UV derivatives of the 2x2 quad of fragment f of triangle
+// t (raster.hpp: coarse differences at the quad's pixel centres), from the
+// triangle's vertex UVs: what the level of detail (mip.hpp) is computed from.
+UvDerivatives quad_uv_derivatives(const Scene& scene, int triangle, const Fragment& f);
+
 std::string to_string(DepthTest d);
 std::optional<DepthTest> parse_depth_test(const std::string& name);
 

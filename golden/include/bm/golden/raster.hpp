@@ -7,6 +7,7 @@
 
 #include "bm/golden/camera.hpp"
 #include "bm/golden/grid.hpp"
+#include "bm/golden/vec.hpp"
 
 namespace bm::golden {
 
@@ -21,7 +22,37 @@ struct Fragment {
   // order; they sum to 1.
   std::array<double, 3> weights{};
   bool front = true;  // the triangle faces the camera (counter-clockwise on screen)
+  // Coarse screen-space derivatives of the weights over the fragment's 2x2
+  // quad, for the level of detail (mip.hpp). Quads are aligned at even x and
+  // even y; with (x0, y0) the quad's top-left pixel and w(x, y) the
+  // perspective-correct barycentrics at the centre of pixel (x, y),
+  //   weights_dx = w(x0 + 1, y0) - w(x0, y0)   (the top row)
+  //   weights_dy = w(x0, y0 + 1) - w(x0, y0)   (the left column),
+  // so every fragment of a quad carries the same values, as a quad-based
+  // texture unit sees them. w is evaluated analytically at those centres
+  // whether or not the triangle covers them (helper pixels): the triangle's
+  // plane extends beyond its edges. Where that extension fails, because
+  // interpolated 1 / w is not positive at one of the three centres (it lies
+  // beyond the plane's vanishing line, possible only next to triangles seen
+  // nearly edge-on), both are instead the exact derivatives of the weights
+  // at this fragment's own centre, per pixel step. Zero for a fragment not
+  // made by the rasterizer.
+  std::array<double, 3> weights_dx{};
+  std::array<double, 3> weights_dy{};
 };
+
+// Screen-space derivatives of the texture coordinates, per pixel step: dx
+// along +x (right), dy along +y (down the image).
+struct UvDerivatives {
+  Vec2 dx;
+  Vec2 dy;
+};
+
+// The derivatives of uv = sum_k weights[k] uv[k] from the fragment's weight
+// derivatives: exact for the coarse differences, as uv is linear in the
+// weights. uv[k] is the texture coordinate of the triangle's vertex k, in the
+// caller's order.
+UvDerivatives uv_derivatives(const Fragment& f, const std::array<Vec2, 3>& uv);
 
 // Front = counter-clockwise on screen with y up (NDC), i.e. as seen in the image.
 enum class CullMode { kNone, kBack, kFront };
