@@ -1,4 +1,6 @@
-// The quad derivatives the rasterizer hands in with every fragment.
+// The quad derivatives the rasterizer hands in with every fragment, and the
+// level of detail the fragment stream's UV derivatives give on planes whose
+// texel footprint is known analytically.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "bm/golden/fragment_stream.hpp"
+#include "bm/golden/mip.hpp"
 #include "bm/golden/raster.hpp"
 #include "bm/golden/tolerance.hpp"
 
@@ -192,6 +196,157 @@ TEST(QuadDerivatives, UvDerivativesAreTheWeightedVertexUvs) {
   EXPECT_DOUBLE_EQ(d.dy.y, -0.375);
   // A fragment not made by the rasterizer has none: lambda = -infinity.
   EXPECT_EQ(uv_derivatives(Fragment{}, {Vec2{}, Vec2{1, 0}, Vec2{0, 1}}).dx.x, 0.0);
+}
+
+// --- Level of detail on planes --------------------------------------------------
+
+// A quad of two triangles with the given corners (counter-clockwise seen from
+// the side `normal` points to) and UVs, seen by `camera`.
+Scene plane_scene(const std::array<Vec3, 4>& corners, const std::array<Vec2, 4>& uv,
+                  const Camera& camera) {
+  Scene s;
+  s.kind = SceneKind::kFile;
+  s.camera = camera;
+  s.default_light = {0.0, 0.0, 1.0};
+  const Vec3 normal = normalize(cross(corners[1] - corners[0], corners[2] - corners[0]));
+  for (int k = 0; k < 4; ++k) s.mesh.vertices.push_back({corners[k], normal, uv[k]});
+  s.mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  return s;
+}
+
+struct StreamedLod {
+  int x;
+  int y;
+  UvDerivatives d;
+  double lambda;
+};
+
+std::vector<StreamedLod> stream_lods(const Scene& scene, int width, int height, int texture_w,
+                                     int texture_h) {
+  const std::vector<VertexInput> inputs =
+      vertex_inputs(scene, directional_light({0.0, 0.0, 1.0}), width, height);
+  RasterStats stats;
+  std::vector<StreamedLod> out;
+  for_each_shaded_fragment(scene, inputs, width, height, DepthTest::kEarly, stats,
+                           [&](int t, const Fragment& f, bool) {
+                             const UvDerivatives d = quad_uv_derivatives(scene, t, f);
+                             out.push_back({f.x, f.y, d, level_of_detail(d, texture_w, texture_h)});
+                           });
+  return out;
+}
+
+// Orthographic, looking down -z at the square [0, side]^2 from above, one
+// world unit per pixel.
+Camera top_down(int side) {
+  Camera c;
+  c.eye = {side / 2.0, side / 2.0, 50.0};
+  c.target = {side / 2.0, side / 2.0, 0.0};
+  c.up = {0.0, 1.0, 0.0};
+  c.orthographic = true;
+  c.half_height = side / 2.0;
+  c.far_plane = 200.0;
+  return c;
+}
+
+TEST(LevelOfDetail, FacingPlaneWithFourTexelsPerPixelAcross) {
+  // u spans the 16 pixels with a 64-texel width, v the 16 rows with 16: one
+  // pixel step covers 4 texels in u and 1 in v, so lambda = log2 4 = 2.
+  const int side = 16;
+  const Scene scene = plane_scene({Vec3{0, 0, 0}, Vec3{16, 0, 0}, Vec3{16, 16, 0}, Vec3{0, 16, 0}},
+                                  {Vec2{0, 0}, Vec2{1, 0}, Vec2{1, 1}, Vec2{0, 1}}, top_down(side));
+  const std::vector<StreamedLod> lods = stream_lods(scene, side, side, 4 * side, side);
+  ASSERT_EQ(lods.size(), static_cast<std::size_t>(side * side));
+  for (const StreamedLod& l : lods) {
+    EXPECT_NEAR(l.d.dx.x, 1.0 / side, tol::kIdentity);
+    EXPECT_NEAR(l.d.dx.y, 0.0, tol::kIdentity);
+    EXPECT_NEAR(l.d.dy.x, 0.0, tol::kIdentity);
+    EXPECT_NEAR(l.d.dy.y, -1.0 / side, tol::kIdentity);  // v grows up the image
+    EXPECT_NEAR(l.lambda, 2.0, 1e-12) << l.x << "," << l.y;
+  }
+}
+
+TEST(LevelOfDetail, PlaneTiltedBy60DegreesStretchesVByTwo) {
+  // The plane turned by 60 degrees about the x axis: its length 2 * side
+  // along the tilt projects onto the side rows of the image, so one pixel
+  // down covers 1 / cos 60 = 2 world units of it and one pixel across 1. At
+  // `base` texels per world unit in both directions, rho = 2 base.
+  const int side = 16;
+  const double tilt = kPi / 3.0, length = side / std::cos(tilt);
+  const Vec3 along{0.0, std::cos(tilt), -std::sin(tilt)};
+  const Scene scene =
+      plane_scene({Vec3{0, 0, 0}, Vec3{16, 0, 0}, Vec3{16, 0, 0} + length * along, length * along},
+                  {Vec2{0, 0}, Vec2{1, 0}, Vec2{1, 1}, Vec2{0, 1}}, top_down(side));
+  for (double base : {1.0, 1.5, 2.0}) {
+    const int tw = static_cast<int>(base * side);
+    const int th = static_cast<int>(std::lround(base * length));
+    const std::vector<StreamedLod> lods = stream_lods(scene, side, side, tw, th);
+    ASSERT_EQ(lods.size(), static_cast<std::size_t>(side * side));
+    for (const StreamedLod& l : lods) {
+      EXPECT_NEAR(l.d.dx.x * tw, base, 1e-9);
+      EXPECT_NEAR(-l.d.dy.y * th, 2.0 * base, 1e-9);
+      EXPECT_NEAR(l.lambda, std::log2(2.0 * base), 1e-9) << l.x << "," << l.y;
+    }
+  }
+}
+
+TEST(LevelOfDetail, PerspectiveGroundPlaneMatchesRayCastQuads) {
+  // A ground plane seen at a grazing angle, its corners unprojected from the
+  // sub-pixel lattice onto z = 0 so that snapping moves nothing; u, v are
+  // affine in (x, y). The expected lambda of each fragment comes from the
+  // UVs where the eye rays through its quad's top-left, top-right and
+  // bottom-left pixel centres hit the plane.
+  Camera cam;
+  cam.eye = {0.0, -6.0, 3.0};
+  cam.target = {0.0, 0.0, 0.0};
+  cam.up = {0.0, 0.0, 1.0};
+  cam.fov_y_degrees = 50.0;
+  const int w = 64, h = 48, tw = 64, th = 64;
+  const Vec3 origin{0.0, 0.0, 0.0}, up{0.0, 0.0, 1.0};
+  auto ground = [&](double sx, double sy) { return hit(cam, sx, sy, w, h, origin, up); };
+  auto uv_of = [](Vec3 p) { return Vec2{(p.x + 8.0) / 16.0, (p.y + 2.0) / 24.0}; };
+  const std::array<Vec3, 4> corners = {ground(4.0, 46.0), ground(60.0, 46.0), ground(60.0, 3.0),
+                                       ground(4.0, 3.0)};
+  const std::array<Vec2, 4> uv = {uv_of(corners[0]), uv_of(corners[1]), uv_of(corners[2]),
+                                  uv_of(corners[3])};
+  const Scene scene = plane_scene(corners, uv, cam);
+  const std::vector<StreamedLod> lods = stream_lods(scene, w, h, tw, th);
+  ASSERT_GT(lods.size(), 2000u);
+  double lowest = 1e9, highest = -1e9;
+  for (const StreamedLod& l : lods) {
+    const int x0 = l.x & ~1, y0 = l.y & ~1;
+    const Vec2 tl = uv_of(ground(x0 + 0.5, y0 + 0.5));
+    const Vec2 tr = uv_of(ground(x0 + 1.5, y0 + 0.5));
+    const Vec2 bl = uv_of(ground(x0 + 0.5, y0 + 1.5));
+    const double expected = level_of_detail({tr - tl, bl - tl}, tw, th);
+    EXPECT_NEAR(l.lambda, expected, 1e-9) << l.x << "," << l.y;
+    lowest = std::min(lowest, l.lambda);
+    highest = std::max(highest, l.lambda);
+  }
+  // Foreground magnified, the rows near the horizon minified several levels.
+  EXPECT_LT(lowest, 0.0);
+  EXPECT_GT(highest, 3.0);
+}
+
+TEST(LevelOfDetail, FacingPlaneInPerspectiveHasOneFootprint) {
+  // A plane perpendicular to the view axis at distance d: every pixel spans
+  // 2 d tan(fov / 2) / rows world units, whatever its position.
+  Camera cam;
+  cam.eye = {0.0, 0.0, 10.0};
+  cam.target = {0.0, 0.0, 0.0};
+  cam.up = {0.0, 1.0, 0.0};
+  cam.fov_y_degrees = 40.0;
+  const int w = 32, h = 32, tw = 512, th = 512;
+  const double d = 10.0, size = 2.0;  // the plane spans [-2, 2]^2, UVs over 4 world units
+  const Scene scene = plane_scene(
+      {Vec3{-size, -size, 0}, Vec3{size, -size, 0}, Vec3{size, size, 0}, Vec3{-size, size, 0}},
+      {Vec2{0, 0}, Vec2{1, 0}, Vec2{1, 1}, Vec2{0, 1}}, cam);
+  const double world_per_pixel = 2.0 * d * std::tan(cam.fov_y_degrees * kPi / 360.0) / h;
+  const double expected = std::log2(world_per_pixel * tw / (2.0 * size));
+  const std::vector<StreamedLod> lods = stream_lods(scene, w, h, tw, th);
+  ASSERT_GT(lods.size(), 100u);
+  // Snapping moves the corners by up to 1/512 pixel of a plane about 18
+  // pixels across: a relative footprint error of about 1e-4.
+  for (const StreamedLod& l : lods) EXPECT_NEAR(l.lambda, expected, 5e-4) << l.x << "," << l.y;
 }
 
 }  // namespace
