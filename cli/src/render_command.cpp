@@ -63,14 +63,19 @@ struct Difference {
   double mean = 0.0;
 };
 
-Difference difference(const golden::Image& a, const golden::Image& b) {
+// Over the pixels both images cover: a supersampled reference covers a few
+// edge pixels more than a one-sample render.
+Difference difference(const golden::RenderResult& a, const golden::RenderResult& b) {
   Difference d;
-  for (std::size_t k = 0; k < a.data.size(); ++k) {
-    const double e = std::fabs(a.data[k] - b.data[k]);
+  long long n = 0;
+  for (std::size_t k = 0; k < a.image.data.size(); ++k) {
+    if (!a.covered.data[k] || !b.covered.data[k]) continue;
+    const double e = std::fabs(a.image.data[k] - b.image.data[k]);
     d.max = std::fmax(d.max, e);
     d.mean += e;
+    ++n;
   }
-  d.mean /= static_cast<double>(a.data.size());
+  if (n > 0) d.mean /= static_cast<double>(n);
   return d;
 }
 
@@ -87,7 +92,7 @@ double mean_over_covered(const golden::RenderResult& r) {
 }
 
 void print_summary(std::ostream& out, const std::vector<MethodRun>& runs,
-                   const golden::Image* blinn) {
+                   const golden::RenderResult* blinn) {
   out << std::left << std::setw(9) << "method" << std::setw(34) << "file" << std::right
       << std::setw(10) << "fragments" << std::setw(10) << "mean I" << std::setw(14)
       << "max|dI| blinn" << std::setw(15) << "mean|dI| blinn" << std::setw(10) << "ms"
@@ -97,7 +102,7 @@ void print_summary(std::ostream& out, const std::vector<MethodRun>& runs,
         << std::right << std::setw(10) << r.result.shaded << std::fixed << std::setprecision(4)
         << std::setw(10) << mean_over_covered(r.result);
     if (blinn != nullptr) {
-      const Difference d = difference(r.result.image, *blinn);
+      const Difference d = difference(r.result, *blinn);
       out << std::scientific << std::setprecision(2) << std::setw(14) << d.max << std::setw(15)
           << d.mean;
     } else {
@@ -151,6 +156,8 @@ void parse_shading(const RenderOptions& o, golden::RenderSettings& s) {
   s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
   s.material.shininess =
       require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
+  s.sampler = *golden::parse_sampler_mode(o.sampler);
+  s.blend = *golden::parse_blend_domain(o.blend);
 }
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
@@ -185,6 +192,21 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
   cmd->add_option("--shininess", o.shininess,
                   "Specular exponent in [1, 1024] (replaces a scene file's when given)")
       ->each([&o](const std::string&) { o.shininess_given = true; })
+      ->capture_default_str();
+  cmd->add_option("--sampler", o.sampler,
+                  "Texture filter of peercy and angular: nearest, bilinear or trilinear (mip "
+                  "chain of the normal map, level of detail per 2x2 quad)")
+      ->check(CLI::IsMember({"nearest", "bilinear", "trilinear"}))
+      ->capture_default_str();
+  cmd->add_option("--blend", o.blend,
+                  "How a filtered sample blends its texels: vector (renormalized) or angle "
+                  "(theta, phi blended directly)")
+      ->check(CLI::IsMember({"vector", "angle"}))
+      ->capture_default_str();
+  cmd->add_option("--supersample", o.supersample,
+                  "Blinn's samples per pixel in each direction, 1 to 16: the filtered reference "
+                  "(each pixel the mean of K x K samples)")
+      ->check(CLI::Range(1, golden::kMaxSupersample))
       ->capture_default_str();
   cmd->add_option("--size", o.size,
                   "Image size WxH, at most 8192x8192 (default 512x512; on flat the map's size)");
@@ -232,6 +254,22 @@ std::string describe(const RenderJob& job, const RenderOptions& o) {
   return out.str();
 }
 
+namespace {
+
+// --supersample, checked against the image size it multiplies.
+int supersample_factor(const RenderOptions& o, const golden::RenderSettings& s) {
+  const int k = o.supersample;
+  if (static_cast<long long>(s.width) * k > kMaxImageDimension ||
+      static_cast<long long>(s.height) * k > kMaxImageDimension) {
+    throw UsageError("--supersample " + std::to_string(k) + ": " + std::to_string(s.width) + "x" +
+                     std::to_string(s.height) + " samples " + std::to_string(k) +
+                     " times over exceed " + std::to_string(kMaxImageDimension) + " per side");
+  }
+  return k;
+}
+
+}  // namespace
+
 void run_render(const RenderOptions& o, std::ostream& out) {
   if (o.impl == "fixed") {
     run_render_fixed(o, out);
@@ -242,8 +280,13 @@ void run_render(const RenderOptions& o, std::ostream& out) {
   const std::vector<golden::Camera> cameras = frame_cameras(job.scene, o.view);
   const int frames = static_cast<int>(cameras.size());
   golden::RenderSettings& s = job.settings;
+  const int supersample = supersample_factor(o, s);
   print_import_summary(out, "bumpsim render", job);
   out << "bumpsim render: " << describe(job, o) << ", light vector " << o.light_vector;
+  if (s.sampler != golden::SamplerMode::kNearest) {
+    out << ", sampler " << o.sampler << " (" << o.blend << " blend)";
+  }
+  if (supersample > 1) out << ", blinn " << supersample << "x" << supersample << " supersampled";
   if (frames > 1) out << ", " << frames << " frames";
   out << "\n";
 
@@ -261,6 +304,7 @@ void run_render(const RenderOptions& o, std::ostream& out) {
         const std::string path = o.method == "all" ? tagged_path(o.out, golden::to_string(m)) : o.out;
         MethodRun run{m, frame_path(path, k, frames), {}};
         s.method = m;
+        s.supersample = m == golden::Method::kBlinn ? supersample : 1;
         const auto start = std::chrono::steady_clock::now();
         run.result = golden::render(job.scene, job.texture, s);
         run.milliseconds =
@@ -279,8 +323,8 @@ void run_render(const RenderOptions& o, std::ostream& out) {
         out << "bumpsim render:" << frame_label(k, frames) << ", eye (" << c.eye.x << ", "
             << c.eye.y << ", " << c.eye.z << ")\n";
       }
-      const golden::Image* blinn =
-          runs.front().method == golden::Method::kBlinn ? &runs.front().result.image : nullptr;
+      const golden::RenderResult* blinn =
+          runs.front().method == golden::Method::kBlinn ? &runs.front().result : nullptr;
       print_summary(out, runs, blinn);
       out << "bumpsim render:" << frame_label(k, frames) << " "
           << describe_visibility(runs.front().result.raster, s.depth) << "\n";

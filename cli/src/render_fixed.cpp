@@ -75,6 +75,18 @@ void run_render_fixed(const RenderOptions& o, std::ostream& out) {
   if (o.method != "all" && o.method != "angular") {
     throw UsageError("--impl fixed implements the angular method, not --method " + o.method);
   }
+  // The datapath's A1 takes the interpolated light vector's direction, which
+  // is the renormalized treatment; it samples the nearest texel.
+  if (o.light_vector != "renormalized") {
+    throw UsageError("--light-vector " + o.light_vector +
+                     ": --impl fixed takes the interpolated vector's direction (renormalized); "
+                     "the other treatments are golden's");
+  }
+  if (o.sampler != "nearest") {
+    throw UsageError("--sampler " + o.sampler +
+                     ": the datapath samples the nearest texel; filtering is golden's");
+  }
+  if (o.supersample != 1) throw UsageError("--supersample applies to golden's blinn");
   const model::Params p = load_params(o.params);
   const int bits = p.angular_unit.output_bits;
   if (bits > 8 && image_format_of("--out", o.out) == ImageFormat::kPng) {

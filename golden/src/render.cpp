@@ -1,12 +1,14 @@
 #include "bm/golden/render.hpp"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/golden/fragment_stream.hpp"
 #include "bm/golden/frame.hpp"
+#include "bm/golden/mip.hpp"
 #include "bm/golden/perturb.hpp"
 #include "bm/golden/surface.hpp"
 #include "bm/golden/tolerance.hpp"
@@ -65,6 +67,9 @@ class FragmentShader {
     const double uv_area = scene.mesh.surface ? 1.0 : mesh_uv_area(scene.mesh);
     texel_size_ = std::sqrt(area / ((uv_area > 0.0 ? uv_area : 1.0) * texels));
     if (!scene.mesh.surface) patches_ = triangle_patches(scene.mesh);
+    if (s.sampler != SamplerMode::kNearest && s.method != Method::kBlinn) {
+      mips_ = build_mip_chain(normal_map_from_gradients(bump.gradients));
+    }
   }
 
   // Returns the intensity and the length of the interpolated light vector.
@@ -85,6 +90,22 @@ class FragmentShader {
     if (!f.front) {  // the other side: back_side's frame
       l = -l;
       h = -h;
+    }
+    if (s_.sampler != SamplerMode::kNearest) {
+      const double lambda =
+          level_of_detail(uv_derivatives(f, {v[0]->uv, v[1]->uv, v[2]->uv}),
+                          bump_.gradients.width, bump_.gradients.height);
+      const bool vectors = s_.blend == BlendDomain::kVector;
+      if (s_.method == Method::kPeercy) {
+        const Vec3 n = vectors ? sample_vector_domain(mips_, uv, lambda, bump_.edge, s_.sampler)
+                               : from_angles(sample_angle_domain(mips_, uv, lambda, bump_.edge,
+                                                                 s_.sampler));
+        return shade(dot(n, l), dot(n, h), material);
+      }
+      const Angles n = vectors ? to_angles(sample_vector_domain(mips_, uv, lambda, bump_.edge,
+                                                                s_.sampler))
+                               : sample_angle_domain(mips_, uv, lambda, bump_.edge, s_.sampler);
+      return shade(angular_cosine(n, to_angles(l)), angular_cosine(n, to_angles(h)), material);
     }
     if (s_.method == Method::kPeercy) {
       const Vec3 n = bump_.normal(i, j);
@@ -177,6 +198,7 @@ class FragmentShader {
   const RenderSettings& s_;
   double texel_size_ = 1.0;
   std::vector<TrianglePatch> patches_;  // meshes without a surface
+  MipChain mips_;                       // filtered peercy and angular only
 };
 
 std::vector<VertexSetup> rotate_into_frames(const std::vector<VertexInput>& in) {
@@ -213,8 +235,51 @@ void texel_of(Vec2 uv, int width, int height, Edge edge, int& i, int& j) {
   j = resolve(y, height);
 }
 
+namespace {
+
+// Each pixel the mean of the covered samples of its k x k block.
+RenderResult downsample(RenderResult big, int k, int width, int height) {
+  RenderResult r;
+  r.image = Image(width, height, 0.0);
+  r.covered = Grid<std::uint8_t>(width, height, 0);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      double sum = 0.0;
+      int n = 0;
+      for (int sy = 0; sy < k; ++sy) {
+        for (int sx = 0; sx < k; ++sx) {
+          if (!big.covered.at(x * k + sx, y * k + sy)) continue;
+          sum += big.image.at(x * k + sx, y * k + sy);
+          ++n;
+        }
+      }
+      if (n > 0) {
+        r.image.at(x, y) = sum / n;
+        r.covered.at(x, y) = 1;
+      }
+    }
+  }
+  r.raster = big.raster;
+  r.shaded = big.shaded;
+  r.min_light_length = big.min_light_length;
+  return r;
+}
+
+}  // namespace
+
 RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSettings& s) {
   if (s.width < 1 || s.height < 1) throw InputError("image size must be at least 1x1");
+  if (s.supersample < 1 || s.supersample > kMaxSupersample) {
+    throw InputError("supersampling must be 1 to " + std::to_string(kMaxSupersample) + ", got " +
+                     std::to_string(s.supersample));
+  }
+  if (s.supersample > 1) {
+    RenderSettings big = s;
+    big.supersample = 1;
+    big.width = s.width * s.supersample;
+    big.height = s.height * s.supersample;
+    return downsample(render(scene, bump, big), s.supersample, s.width, s.height);
+  }
   validate(s.material);
   for (const ScenePart& part : scene.parts) validate(part.material);
   const std::vector<VertexInput> inputs = vertex_inputs(scene, s.light, s.width, s.height);

@@ -33,6 +33,9 @@ struct RenderOptions {
   bool shininess_given = false;
   std::string size;  // empty: 512x512, or the map's size on `flat`
   std::string out = "render.png";
+  std::string sampler = "nearest";  // texture filter of peercy and angular
+  std::string blend = "vector";     // blend domain of a filtered sample
+  int supersample = 1;              // blinn's samples per pixel, per direction
   std::string impl = "golden";  // or "fixed": the bit-accurate datapath
   std::string params;           // parameter file for --impl fixed
 };

@@ -14,6 +14,14 @@
 //   the interpolated vectors renormalized.
 // - angular: as peercy, but n', l' and h' are held as angles and the cosines
 //   come from the angular formula; no vector is normalized.
+//
+// Texture filtering (sampler.hpp): with a sampler other than nearest, peercy
+// and angular read n' from the normal map's mip chain (mip.hpp) at the level
+// of detail of the fragment's 2x2 quad, blended in the vector or the angle
+// domain (peercy takes the blend as a vector, angular as angles). blinn is
+// the reference and ignores the sampler: its filter is supersampling, each
+// pixel the mean of k x k samples (the image rendered k times larger in each
+// direction), which is what a filtered texture approximates.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -24,6 +32,7 @@
 #include "bm/golden/light.hpp"
 #include "bm/golden/normal_map.hpp"
 #include "bm/golden/raster.hpp"
+#include "bm/golden/sampler.hpp"
 #include "bm/golden/scene.hpp"
 
 namespace bm::golden {
@@ -51,9 +60,18 @@ struct RenderSettings {
   Light light;
   Material material;
   DepthTest depth = DepthTest::kEarly;
+  SamplerMode sampler = SamplerMode::kNearest;  // peercy and angular
+  BlendDomain blend = BlendDomain::kVector;     // of a filtered sample
+  // k: each pixel the mean of the k x k samples covering it (1: one sample
+  // at the centre). The coverage is any sample covered; the mean is over the
+  // covered samples. RenderResult's counts are samples.
+  int supersample = 1;
   int width = 512;
   int height = 512;
 };
+
+// The largest supersampling factor, per direction.
+constexpr int kMaxSupersample = 16;
 
 struct RenderResult {
   Image image;                 // intensities, unclamped; 0 where nothing is drawn

@@ -61,6 +61,8 @@
 namespace bm::golden {
 
 enum class SamplerMode { kNearest, kBilinear, kTrilinear };
+// Which of the two blends above a filtered sample uses.
+enum class BlendDomain { kVector, kAngle };
 
 // Within this many radians of a pole a texel's phi does not vote.
 inline constexpr double kPoleEpsilon = 1e-9;
@@ -115,5 +117,7 @@ Angles sample_angle_domain(const MipChain& chain, Vec2 uv, double lambda, Edge e
 
 std::string to_string(SamplerMode m);
 std::optional<SamplerMode> parse_sampler_mode(const std::string& name);
+std::string to_string(BlendDomain d);  // vector, angle
+std::optional<BlendDomain> parse_blend_domain(const std::string& name);
 
 }  // namespace bm::golden
