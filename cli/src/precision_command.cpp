@@ -17,6 +17,7 @@
 #include "bm/cli/params_file.hpp"
 #include "bm/cli/svg_plot.hpp"
 #include "bm/cli/sweep.hpp"
+#include "bm/model/filter_study.hpp"
 #include "bm/model/params_json.hpp"
 #include "bm/model/precision.hpp"
 
@@ -120,7 +121,7 @@ std::string csv(const std::vector<SweepAxis>& axes, const std::vector<Point>& po
 ordered_json report_json(const PrecisionOptions& o, const std::vector<SweepAxis>& axes,
                          const std::vector<Point>& points,
                          const std::vector<model::StudyScene>& scenes, const model::Targets& t,
-                         const Point* cheapest) {
+                         const Point* cheapest, const std::vector<model::FilterError>& filters) {
   ordered_json j;
   j["targets"] = {{"within_one_lsb_percent", t.within_one_percent},
                   {"psnr_db", t.psnr_db},
@@ -155,6 +156,21 @@ ordered_json report_json(const PrecisionOptions& o, const std::vector<SweepAxis>
     j["points"].push_back(jp);
   }
   j["cheapest_meeting_targets"] = cheapest ? ordered_json(cheapest->label) : ordered_json(nullptr);
+  ordered_json jf;
+  jf["reference"] = "blinn, bilinear gradients, " + std::to_string(model::kFilterReferenceSupersample) + "x" +
+                    std::to_string(model::kFilterReferenceSupersample) + " supersampled";
+  jf["method"] = "float angular";
+  jf["output_bits"] = 8;
+  for (const model::FilterError& f : filters) {
+    ordered_json jv;
+    jv["filter"] = model::to_string(f.variant);
+    jv["error"] = error_json(f.pooled);
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+      jv["scenes"].push_back({{"name", scenes[k].name}, {"error", error_json(f.scenes[k])}});
+    }
+    jf["variants"].push_back(jv);
+  }
+  j["texture_filtering"] = jf;
   return j;
 }
 
@@ -243,6 +259,7 @@ void run_precision(const PrecisionOptions& o, std::ostream& out, std::ostream& e
       },
       &progress);
   progress.finish();
+  const std::vector<model::FilterError> filters = model::filter_errors(scenes, 8);
 
   const Point* cheapest = nullptr;
   for (const Point& p : points) {
@@ -254,7 +271,7 @@ void run_precision(const PrecisionOptions& o, std::ostream& out, std::ostream& e
   const std::string dir = o.out_dir + "/";
   write_text_atomically(dir + "precision.csv", csv(axes, points));
   write_text_atomically(dir + "precision.json",
-                        report_json(o, axes, points, scenes, targets, cheapest).dump(2) + "\n");
+                        report_json(o, axes, points, scenes, targets, cheapest, filters).dump(2) + "\n");
   std::vector<std::string> files{dir + "precision.csv", dir + "precision.json"};
   if (!axes.empty() && points.front().values.at(axes.front().key).is_number()) {
     write_svg(dir + "precision_vs_bits.svg", plot_against_bits(axes, points, targets));
@@ -273,6 +290,15 @@ void run_precision(const PrecisionOptions& o, std::ostream& out, std::ostream& e
     out << "  " << std::left << std::setw(16) << s.name << std::right << std::fixed
         << std::setprecision(2) << "within 1 LSB " << e.within_one_percent << "%, PSNR "
         << psnr_text(e.psnr_db) << " dB\n";
+  }
+  out << "texture filtering (float angular vs Blinn with bilinear gradients, "
+      << model::kFilterReferenceSupersample << "x"
+      << model::kFilterReferenceSupersample << " supersampled, 8-bit, all scenes):\n";
+  for (const model::FilterError& f : filters) {
+    out << "  " << std::left << std::setw(18) << model::to_string(f.variant) << std::right
+        << std::fixed << std::setprecision(3) << "mean " << f.pooled.mean_abs << " LSB, max "
+        << std::setprecision(0) << f.pooled.max_abs << ", within 1 LSB " << std::setprecision(2)
+        << f.pooled.within_one_percent << "%, PSNR " << psnr_text(f.pooled.psnr_db) << " dB\n";
   }
   out << std::left << std::setw(44) << "point" << std::right << std::setw(10) << "bytes"
       << std::setw(9) << "max LSB" << std::setw(10) << "within1%" << std::setw(10) << "PSNR"

@@ -82,7 +82,18 @@ class FragmentShader {
     texel_of(uv, bump_.gradients.width, bump_.gradients.height, bump_.edge, i, j);
     light_length = 1.0;
     if (s_.method == Method::kBlinn) {
-      return shade_blinn(triangle, v, w, uv, bump_.gradients.at(i, j), material, f.front);
+      Gradient g = bump_.gradients.at(i, j);
+      if (s_.sampler != SamplerMode::kNearest) {
+        const TexelFootprint taps = bilinear_footprint(
+            bump_.gradients.width, bump_.gradients.height, uv, bump_.edge);
+        g = {0.0, 0.0};
+        for (int k = 0; k < taps.count; ++k) {
+          const TexelTap& tap = taps.taps[static_cast<std::size_t>(k)];
+          const Gradient& t = bump_.gradients.at(tap.i, tap.j);
+          g = {g.fu + tap.weight * t.fu, g.fv + tap.weight * t.fv};
+        }
+      }
+      return shade_blinn(triangle, v, w, uv, g, material, f.front);
     }
 
     Vec3 l, h;

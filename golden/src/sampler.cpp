@@ -26,15 +26,14 @@ int resolve(double k, int n, Edge edge) {
 }
 
 // Appends the 2x2 bilinear taps of `level`, each weight times `scale`.
-void add_bilinear(const MipChain& chain, int level, Vec2 uv, Edge edge, double scale,
+void add_bilinear(int width, int height, int level, Vec2 uv, Edge edge, double scale,
                   TexelFootprint& out) {
-  const NormalMap& map = chain.level(level);
-  const double s = uv.x * map.width - 0.5;
-  const double t = (1.0 - uv.y) * map.height - 0.5;
+  const double s = uv.x * width - 0.5;
+  const double t = (1.0 - uv.y) * height - 0.5;
   const double i0 = std::floor(s), j0 = std::floor(t);
   const double a = s - i0, b = t - j0;
-  const int columns[2] = {resolve(i0, map.width, edge), resolve(i0 + 1.0, map.width, edge)};
-  const int rows[2] = {resolve(j0, map.height, edge), resolve(j0 + 1.0, map.height, edge)};
+  const int columns[2] = {resolve(i0, width, edge), resolve(i0 + 1.0, width, edge)};
+  const int rows[2] = {resolve(j0, height, edge), resolve(j0 + 1.0, height, edge)};
   const double column_weights[2] = {1.0 - a, a};
   const double row_weights[2] = {1.0 - b, b};
   for (int r = 0; r < 2; ++r) {
@@ -43,6 +42,12 @@ void add_bilinear(const MipChain& chain, int level, Vec2 uv, Edge edge, double s
           level, columns[c], rows[r], scale * row_weights[r] * column_weights[c]};
     }
   }
+}
+
+void add_bilinear(const MipChain& chain, int level, Vec2 uv, Edge edge, double scale,
+                  TexelFootprint& out) {
+  const NormalMap& map = chain.level(level);
+  add_bilinear(map.width, map.height, level, uv, edge, scale, out);
 }
 
 // An azimuth brought into [-pi, pi]; one already there is left exactly as
@@ -61,6 +66,16 @@ double azimuth_offset(double phi, double reference) {
 bool at_pole(double theta, double epsilon) { return theta <= epsilon || theta >= kPi - epsilon; }
 
 }  // namespace
+
+TexelFootprint bilinear_footprint(int width, int height, Vec2 uv, Edge edge) {
+  if (width < 1 || height < 1) throw InputError("a texture has at least one texel");
+  if (!(std::isfinite(uv.x) && std::isfinite(uv.y))) {
+    throw InputError("texture coordinate must be finite");
+  }
+  TexelFootprint out;
+  add_bilinear(width, height, 0, uv, edge, 1.0, out);
+  return out;
+}
 
 int nearest_mip_level(double lambda, int levels) {
   if (levels < 1) throw InputError("a mip chain has at least one level");

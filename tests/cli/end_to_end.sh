@@ -164,6 +164,8 @@ for f in precision.csv precision.json precision_vs_bits.svg precision_vs_table_b
   [[ -s $out/study/$f ]] || fail "precision did not write $f"
 done
 [[ $(wc -l <"$out/study/precision.csv") -eq 3 ]] || fail "precision.csv should hold a header and 2 points"
+grep -q '"filter": "trilinear/angle"' "$out/study/precision.json" ||
+  fail "precision.json lacks the texture-filtering comparison"
 expect_ok "help" render --help
 grep -q -- "--light-vector" "$work/stdout" || fail "render --help does not list --light-vector"
 
@@ -254,6 +256,16 @@ done
 if expect_ok "simulate huge light" simulate --light 1e200,1e200,1e200 --size 64x64; then
   grep -qF 'light towards (0.57735, 0.57735, 0.57735)' "$work/stdout" ||
     fail "simulate huge light: $(head -1 "$work/stdout")"
+fi
+expect_error "fixed with a light-vector treatment" 2 "--light-vector exact" -- \
+  render --impl fixed --light-vector exact --out "$out/r.png"
+expect_error "fixed with a filter" 2 "--sampler bilinear" -- \
+  render --impl fixed --sampler bilinear --out "$out/r.png"
+expect_error "supersample range" 2 "--supersample" -- render --supersample 17 --out "$out/r.png"
+if expect_ok "filtered render" render --scene sphere --size 32x32 --sampler trilinear \
+  --blend angle --supersample 2 --out "$out/f.png"; then
+  grep -qF 'sampler trilinear (angle blend), blinn 2x2 supersampled' "$work/stdout" ||
+    fail "filtered render: $(head -1 "$work/stdout")"
 fi
 expect_error "camera beyond 1e15" 2 "within [-1e15, 1e15]" -- \
   render --scene sphere --camera 1e200,0,1e200,0,0,0,0,1,0 --out "$out/r.png"

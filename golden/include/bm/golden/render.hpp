@@ -19,9 +19,12 @@
 // and angular read n' from the normal map's mip chain (mip.hpp) at the level
 // of detail of the fragment's 2x2 quad, blended in the vector or the angle
 // domain (peercy takes the blend as a vector, angular as angles). blinn is
-// the reference and ignores the sampler: its filter is supersampling, each
-// pixel the mean of k x k samples (the image rendered k times larger in each
-// direction), which is what a filtered texture approximates.
+// the reference: with a sampler other than nearest its gradients are
+// interpolated bilinearly in the full-size map (the bump surface made
+// continuous, without mip levels), and its filter for minification is
+// supersampling, each pixel the mean of k x k samples (the image rendered k
+// times larger in each direction), which is what a filtered texture
+// approximates.
 #include <cstdint>
 #include <optional>
 #include <string>

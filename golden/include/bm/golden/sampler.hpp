@@ -86,6 +86,10 @@ struct TexelFootprint {
   int count = 0;
 };
 
+// The 2x2 bilinear taps of a single width x height texture (level 0), as
+// bilinear addresses them: how blinn interpolates its gradients.
+TexelFootprint bilinear_footprint(int width, int height, Vec2 uv, Edge edge);
+
 // The level nearest to lambda, as described above, in [0, levels - 1].
 int nearest_mip_level(double lambda, int levels);
 
