@@ -197,6 +197,9 @@ TEST(MemorySystem, L2HitAfterAnotherPipesMiss) {
   expect_response(r[0], 40, 42, 42, ServedBy::kL1Hit);
   expect_response(r[1], 40, 47, 47, ServedBy::kL2Hit);
   EXPECT_EQ(m.arbiter_pointer(), 1);  // pipe 0 was the last granted
+  // A cycle of hits only grants nothing: the pointer stays.
+  expect_response(m.request(41, {1, 44, 4}), 41, 43, 43, ServedBy::kL1Hit);
+  EXPECT_EQ(m.arbiter_pointer(), 1);
   const MemorySystemStats& s = m.stats();
   EXPECT_EQ(s.l2.requests, 3);
   EXPECT_EQ(s.l2.hits, 1);
@@ -207,7 +210,7 @@ TEST(MemorySystem, L2HitAfterAnotherPipesMiss) {
   EXPECT_EQ(s.memory.requests, 1);
   EXPECT_EQ(s.memory.bytes, 64);
   EXPECT_EQ(s.l1_total().misses, 3);
-  EXPECT_EQ(s.l1_total().hits, 1);
+  EXPECT_EQ(s.l1_total().hits, 2);
 }
 
 TEST(MemorySystem, PrivatePathsDoNotShare) {

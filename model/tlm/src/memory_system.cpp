@@ -200,18 +200,18 @@ std::vector<MemoryResponse> MemorySystem::arbitrate(Cycle cycle,
   std::vector<MemoryResponse> out(requests.size());
   // Pipes in round-robin order from the pointer; each pipe's requests
   // together, in the order given.
-  std::vector<std::vector<std::size_t>> by_pipe(static_cast<std::size_t>(config_.pipes));
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    by_pipe[static_cast<std::size_t>(requests[i].pipe)].push_back(i);
-  }
+  std::vector<std::size_t> order(requests.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto rank = [this, &requests](std::size_t i) {
+    return (requests[i].pipe - pointer_ + config_.pipes) % config_.pipes;
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&rank](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
   int last_granted = -1;
-  for (int k = 0; k < config_.pipes; ++k) {
-    const int p = (pointer_ + k) % config_.pipes;
-    for (std::size_t i : by_pipe[static_cast<std::size_t>(p)]) {
-      bool granted = false;
-      out[i] = serve(cycle, requests[i], &granted);
-      if (granted) last_granted = p;
-    }
+  for (std::size_t i : order) {
+    bool granted = false;
+    out[i] = serve(cycle, requests[i], &granted);
+    if (granted) last_granted = requests[i].pipe;
   }
   // The pointer moves past the last pipe granted on this cycle.
   if (last_granted >= 0) pointer_ = (last_granted + 1) % config_.pipes;

@@ -67,16 +67,14 @@ inline constexpr int kMaxDramBanks = 64;
 // that cannot work.
 void validate(const MemorySystemConfig& c);
 
-// The configuration that times a pipe's texture memory exactly as
-// TexelMemoryTiming does for these parameters (TIMING.md section 4): one path
-// per pipe, no L2, a memory of one latency (row hit = row miss = M) with a
-// queue and MSHR files at their limits. Its responses (the cycles A2 takes the
-// texels) are TexelMemoryTiming's with the in-order term of section 4, and
-// so are its data cycles except for a hit on a line still in flight, whose
-// data this model times at the fill (section 11). Equal whenever no pipe has more than
-// kMaxMshrs misses in flight and no path more than kMaxQueueDepth requests
-// waiting (A2's FIFO bounds both by a2_fifo_depth per pipe). The texel words
-// are read at the addresses TextureLayout::kLinear gives.
+// Today's private per-pipe port (TIMING.md sections 4 and 11.8): one path per
+// pipe, no L2, a memory of one latency (row hit = row miss = M), and the queue
+// and MSHR files at their limits. Its responses (the cycles A2 takes the
+// texels) are TexelMemoryTiming's with section 4's in-order term, and so are
+// its data cycles but for a hit on a line still in flight, whose data this
+// model times at the fill. Exact while no pipe has more than kMaxMshrs misses
+// in flight and no path more than kMaxQueueDepth requests queued (A2's FIFO
+// bounds both by a2_fifo_depth a pipe), with linear texel addresses.
 MemorySystemConfig private_port_config(const model::MicroArchParams& m);
 
 std::string to_string(Replacement r);
