@@ -208,7 +208,7 @@ TEST(MemorySystemPrivatePort, ReplaysTheSimulatorsResponses) {
     settings.width = settings.height = size;
     const golden::BumpTexture bump = golden::make_bump_texture(
         golden::gradients(golden::bricks(size, size), golden::Filter::kCentral, edge, 4.0), edge);
-    const model::AngularTexture texture = model::quantize_texture(bump.normals, p);
+    const model::AngularTexture texture = model::quantize_texture(bump.gradients, p);
     const model::HostStream host = model::build_host_stream(scene, texture, edge, settings, p);
     const SimulationResult r = simulate(host, p, {});
     const int bytes = model::texel_bytes(p);
