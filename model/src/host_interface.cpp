@@ -9,15 +9,6 @@
 
 namespace bm::model {
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// The host quantizes every vertex and two weights per fragment, so these
-// skip the general from_double: scaling by 2^frac_bits is exact in double,
-// ties go to even as in from_double's convergent mode, and the saturation is
-// a clamp to the format's range. Finite inputs only (the golden layer
-// guarantees them).
 std::int64_t round_convergent_saturated(double value, double scale, std::int64_t lo,
                                         std::int64_t hi) {
   const double x = value * scale;  // scale = 2^frac_bits: exact
@@ -29,6 +20,10 @@ std::int64_t round_convergent_saturated(double value, double scale, std::int64_t
   const std::int64_t rounded = (rest > 0.5 || (rest == 0.5 && (r & 1))) ? r + 1 : r;
   return rounded > hi ? hi : rounded;
 }
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 // s2.(bits - 2)
 struct SignedQuantizer {

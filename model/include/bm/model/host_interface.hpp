@@ -32,6 +32,15 @@ struct FragmentWord {
 
 using AngularTexture = golden::Grid<Texel>;
 
+// round(value * scale) to the nearest integer, ties to even, clamped to
+// [lo, hi]: every host quantization. The host quantizes every vertex and two
+// weights per fragment, so this skips the general from_double: scaling by
+// scale = 2^frac_bits is exact in double, ties go to even as in from_double's
+// convergent mode, and the saturation is a clamp to the format's range.
+// Finite inputs only (the golden layer guarantees them).
+std::int64_t round_convergent_saturated(double value, double scale, std::int64_t lo,
+                                        std::int64_t hi);
+
 VertexWord quantize_vertex(const golden::VertexInput& v, const Params& p);
 FragmentWord quantize_fragment(const std::array<double, 3>& weights, int texel_i, int texel_j,
                                const Params& p);
