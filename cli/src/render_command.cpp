@@ -156,7 +156,8 @@ void parse_shading(const RenderOptions& o, golden::RenderSettings& s) {
   s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
   s.material.shininess =
       require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
-  s.sampler = *golden::parse_sampler_mode(o.sampler);
+  s.sampler = o.sampler.empty() ? golden::SamplerMode::kNearest
+                                : *golden::parse_sampler_mode(o.sampler);
   s.blend = *golden::parse_blend_domain(o.blend);
 }
 
@@ -194,10 +195,10 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
       ->each([&o](const std::string&) { o.shininess_given = true; })
       ->capture_default_str();
   cmd->add_option("--sampler", o.sampler,
-                  "Texture filter of peercy and angular: nearest, bilinear or trilinear (mip "
-                  "chain of the normal map, level of detail per 2x2 quad)")
-      ->check(CLI::IsMember({"nearest", "bilinear", "trilinear"}))
-      ->capture_default_str();
+                  "Texture filter of peercy and angular: nearest (default), bilinear or "
+                  "trilinear (mip chain of the normal map, level of detail per 2x2 quad); with "
+                  "--impl fixed it replaces the parameter set's angular_unit.sampler")
+      ->check(CLI::IsMember({"nearest", "bilinear", "trilinear"}));
   cmd->add_option("--blend", o.blend,
                   "How a filtered sample blends its texels: vector (renormalized) or angle "
                   "(theta, phi blended directly)")
@@ -284,7 +285,7 @@ void run_render(const RenderOptions& o, std::ostream& out) {
   print_import_summary(out, "bumpsim render", job);
   out << "bumpsim render: " << describe(job, o) << ", light vector " << o.light_vector;
   if (s.sampler != golden::SamplerMode::kNearest) {
-    out << ", sampler " << o.sampler << " (" << o.blend << " blend)";
+    out << ", sampler " << golden::to_string(s.sampler) << " (" << o.blend << " blend)";
   }
   if (supersample > 1) out << ", blinn " << supersample << "x" << supersample << " supersampled";
   if (frames > 1) out << ", " << frames << " frames";

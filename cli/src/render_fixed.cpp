@@ -37,6 +37,9 @@ void render_fixed_frame(const RenderJob& job, const model::Params& p, const std:
                         const std::string& label, std::ostream& out) {
   const int bits = p.angular_unit.output_bits;
   golden::RenderSettings s = job.settings;
+  // The float references sample as the hardware does.
+  s.sampler = p.angular_unit.sampler;
+  s.blend = golden::BlendDomain::kVector;
   const auto start = std::chrono::steady_clock::now();
   const model::FixedRenderResult fixed = model::render_fixed(job.scene, job.texture, s, p);
   const double ms =
@@ -82,12 +85,16 @@ void run_render_fixed(const RenderOptions& o, std::ostream& out) {
                      ": --impl fixed takes the interpolated vector's direction (renormalized); "
                      "the other treatments are golden's");
   }
-  if (o.sampler != "nearest") {
-    throw UsageError("--sampler " + o.sampler +
-                     ": the datapath samples the nearest texel; filtering is golden's");
+  // The hardware blends texel vectors (DATAPATH.md 5a); --sampler, when
+  // given, replaces the parameter set's angular_unit.sampler.
+  if (o.blend != "vector") {
+    throw UsageError("--blend " + o.blend +
+                     ": the datapath blends texel vectors (DATAPATH.md 5a); angle blending is "
+                     "golden's");
   }
   if (o.supersample != 1) throw UsageError("--supersample applies to golden's blinn");
-  const model::Params p = load_params(o.params);
+  model::Params p = load_params(o.params);
+  if (!o.sampler.empty()) p.angular_unit.sampler = *golden::parse_sampler_mode(o.sampler);
   const int bits = p.angular_unit.output_bits;
   if (bits > 8 && image_format_of("--out", o.out) == ImageFormat::kPng) {
     throw UsageError("--out: an 8-bit PNG cannot hold " + std::to_string(bits) +

@@ -420,6 +420,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
     window = parse_trace_window(o.trace_window);
   }
   const model::Params p = load_params(o.config);
+  try {
+    tlm::require_simulated(p);
+  } catch (const model::ParamError& e) {
+    throw model::ParamError(o.config + ": " + e.what());
+  }
   const int bits = p.angular_unit.output_bits;
   if (!o.image.empty() && image_format_of("--image", o.image) == ImageFormat::kPng && bits > 8) {
     throw UsageError("--image: an 8-bit PNG cannot hold " + std::to_string(bits) +

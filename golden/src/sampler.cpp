@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/golden/render.hpp"
 #include "bm/golden/tolerance.hpp"
@@ -187,24 +186,6 @@ Vec3 sample_vector_domain(const MipChain& chain, Vec2 uv, double lambda, Edge ed
 Angles sample_angle_domain(const MipChain& chain, Vec2 uv, double lambda, Edge edge,
                            SamplerMode mode) {
   return blend_angles(chain, texel_footprint(chain, uv, lambda, edge, mode));
-}
-
-namespace {
-constexpr NameTable<SamplerMode, 3> kSamplerNames{{{SamplerMode::kNearest, "nearest"},
-                                                   {SamplerMode::kBilinear, "bilinear"},
-                                                   {SamplerMode::kTrilinear, "trilinear"}}};
-constexpr NameTable<BlendDomain, 2> kBlendNames{
-    {{BlendDomain::kVector, "vector"}, {BlendDomain::kAngle, "angle"}}};
-}  // namespace
-
-std::string to_string(SamplerMode m) { return name_of(kSamplerNames, m); }
-std::optional<SamplerMode> parse_sampler_mode(const std::string& name) {
-  return value_of(kSamplerNames, name);
-}
-
-std::string to_string(BlendDomain d) { return name_of(kBlendNames, d); }
-std::optional<BlendDomain> parse_blend_domain(const std::string& name) {
-  return value_of(kBlendNames, name);
 }
 
 }  // namespace bm::golden

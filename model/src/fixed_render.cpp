@@ -11,13 +11,17 @@ namespace bm::model {
 FixedRenderResult render_fixed(const golden::Scene& scene, const golden::BumpTexture& bump,
                                const golden::RenderSettings& s, const Params& p) {
   validate(p);
+  if (p.angular_unit.sampler != golden::SamplerMode::kNearest) {
+    const VectorMipChain mips = texel_mip_chain(bump, p);
+    return render_fixed(scene, quantize_texture(bump.gradients, p), bump.edge, s, p, &mips);
+  }
   return render_fixed(scene, quantize_texture(bump.gradients, p), bump.edge, s, p);
 }
 
 FixedRenderResult render_fixed(const golden::Scene& scene, const AngularTexture& texture,
-                               golden::Edge edge, const golden::RenderSettings& s,
-                               const Params& p) {
-  const HostStream h = build_host_stream(scene, texture, edge, s, p);
+                               golden::Edge edge, const golden::RenderSettings& s, const Params& p,
+                               const VectorMipChain* mips) {
+  const HostStream h = build_host_stream(scene, texture, edge, s, p, mips);
   FixedRenderResult r;
   r.codes = golden::Grid<std::uint16_t>(s.width, s.height, 0);
   r.covered = golden::Grid<std::uint8_t>(s.width, s.height, 0);

@@ -55,7 +55,7 @@ FragmentWord quantize_fragment(const std::array<double, 3>& weights, int texel_i
   const double scale = std::ldexp(1.0, p.host.bary_frac_bits);
   const std::int64_t max_weight = (std::int64_t{2} << p.host.bary_frac_bits) - 1;
   return {round_convergent_saturated(weights[1], scale, 0, max_weight),
-          round_convergent_saturated(weights[2], scale, 0, max_weight), texel_i, texel_j};
+          round_convergent_saturated(weights[2], scale, 0, max_weight), texel_i, texel_j, {}};
 }
 
 Texel quantize_texel(golden::Vec3 n, const Params& p) {

@@ -42,14 +42,22 @@ void add_state_change(HostStream& h, std::size_t first_fragment, const PipeState
 }
 
 HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& texture,
-                             golden::Edge edge, const golden::RenderSettings& s, const Params& p) {
+                             golden::Edge edge, const golden::RenderSettings& s, const Params& p,
+                             const VectorMipChain* mips) {
   validate(p);
   golden::validate(s.material);
+  const bool filtered = p.angular_unit.sampler != golden::SamplerMode::kNearest;
+  if (filtered && (mips == nullptr || mips->levels.empty())) {
+    throw ParamError("angular_unit.sampler: " + golden::to_string(p.angular_unit.sampler) +
+                     " needs the texture's mip chain");
+  }
+  const FilterFormat format = filter_format(p);
   HostStream h;
   h.width = s.width;
   h.height = s.height;
   h.edge = edge;
   h.texture = &texture;
+  h.mips = filtered ? mips : nullptr;
   const golden::Material& first = golden::material_of(scene, 0, s.material);
   h.coefficients = quantize_material(first, p);
   h.tables = make_tables(p, first.shininess);
@@ -89,7 +97,17 @@ HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& t
                                 f.weights[2] * mesh.vertices[idx[2]].uv;
         int i = 0, j = 0;
         golden::texel_of(uv, texture.width, texture.height, edge, i, j);
-        h.fragments.push_back({t, quantize_fragment(f.weights, i, j, p), f.x, f.y, writes});
+        FragmentWord word = quantize_fragment(f.weights, i, j, p);
+        if (filtered) {
+          const VectorTexture& base = mips->levels.front();
+          const double lambda = golden::level_of_detail(
+              golden::uv_derivatives(f, {mesh.vertices[idx[0]].uv, mesh.vertices[idx[1]].uv,
+                                         mesh.vertices[idx[2]].uv}),
+              base.width, base.height);
+          word.filter = quantize_filter_coords(uv, lambda, edge,
+                                               static_cast<int>(mips->levels.size()), format);
+        }
+        h.fragments.push_back({t, word, f.x, f.y, writes});
       });
   // Each later part's state ahead of its first visible fragment (fragments
   // come in triangle order).

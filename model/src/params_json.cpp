@@ -20,6 +20,9 @@ void visit_hardware_fields(P& p, F&& f) {
   f("host", "texel_theta_bits", p.host.texel_theta_bits);
   f("host", "texel_phi_bits", p.host.texel_phi_bits);
   f("host", "coef_frac_bits", p.host.coef_frac_bits);
+  f("host", "texel_vector_bits", p.host.texel_vector_bits);
+  f("host", "uv_frac_bits", p.host.uv_frac_bits);
+  f("host", "lod_frac_bits", p.host.lod_frac_bits);
   f("light_unit", "vertex_bits", p.light_unit.vertex_bits);
   f("light_unit", "vertex_rounding", p.light_unit.vertex_rounding);
   f("light_unit", "interp_bits", p.light_unit.interp_bits);
@@ -42,6 +45,7 @@ void visit_hardware_fields(P& p, F&& f) {
   f("angular_unit", "spec_entry_bits", p.angular_unit.spec_entry_bits);
   f("angular_unit", "output_bits", p.angular_unit.output_bits);
   f("angular_unit", "output_rounding", p.angular_unit.output_rounding);
+  f("angular_unit", "sampler", p.angular_unit.sampler);
   auto& m = p.microarchitecture;
   f("microarchitecture", "pipes", m.pipes);
   f("microarchitecture", "l1_latency", m.l1.latency);
@@ -88,6 +92,7 @@ json value_json(double v) { return v; }
 json value_json(Rounding v) { return to_string(v); }
 json value_json(Renormalize v) { return to_string(v); }
 json value_json(Domain v) { return to_string(v); }
+json value_json(golden::SamplerMode v) { return golden::to_string(v); }
 
 std::string choices(const std::vector<std::string>& names) {
   std::string s;
@@ -123,6 +128,9 @@ void read_value(const json& v, const std::string& key, Renormalize& out) {
 }
 void read_value(const json& v, const std::string& key, Domain& out) {
   read_enum(v, key, out, parse_domain, "vector, angle");
+}
+void read_value(const json& v, const std::string& key, golden::SamplerMode& out) {
+  read_enum(v, key, out, golden::parse_sampler_mode, "nearest, bilinear, trilinear");
 }
 
 }  // namespace

@@ -66,9 +66,13 @@ LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, cons
 
 std::int64_t shade_fragment(const LightAngles& light, Texel texel, ShadeCoefficients k,
                             const Params& p, const Tables& t, DatapathCounters& c) {
+  return shade_fragment(light, decode_texel(texel, p), k, p, t, c);
+}
+
+std::int64_t shade_fragment(const LightAngles& light, FxAngles texel, ShadeCoefficients k,
+                            const Params& p, const Tables& t, DatapathCounters& c) {
   bool dot_sat = false, clipped = false;
-  const std::int64_t code =
-      shade(decode_texel(texel, p), light.l, light.h, k, p, t, &dot_sat, &clipped);
+  const std::int64_t code = shade(texel, light.l, light.h, k, p, t, &dot_sat, &clipped);
   c.a3_saturated += dot_sat;
   c.output_clipped += clipped;
   return code;

@@ -4,8 +4,7 @@
 #include <string>
 
 #include "bm/golden/error.hpp"
-#include "bm/model/host_interface.hpp"
-#include "bm/model/params.hpp"
+#include "bm/model/cordic.hpp"
 
 namespace bm::model {
 
@@ -51,6 +50,10 @@ void add_level(const VectorTexture& level, int index, const FilterCoords& c, gol
 
 }  // namespace
 
+FilterFormat filter_format(const Params& p) {
+  return {p.host.texel_vector_bits, p.host.uv_frac_bits, p.host.lod_frac_bits};
+}
+
 void validate(const FilterFormat& f) {
   require_width(f.vector_bits, 4, 16, "host.texel_vector_bits");
   require_width(f.uv_frac_bits, 4, 24, "host.uv_frac_bits");
@@ -86,6 +89,11 @@ VectorMipChain quantize_mip_chain(const golden::MipChain& chain, const FilterFor
     out.levels.push_back(std::move(t));
   }
   return out;
+}
+
+VectorMipChain texel_mip_chain(const golden::BumpTexture& bump, const Params& p) {
+  return quantize_mip_chain(
+      golden::build_mip_chain(golden::normal_map_from_gradients(bump.gradients)), filter_format(p));
 }
 
 FilterCoords quantize_filter_coords(golden::Vec2 uv, double lambda, golden::Edge edge,
@@ -157,6 +165,14 @@ FxVec3 blend_texels(const VectorMipChain& chain, const FixedFootprint& footprint
     acc.z += tap.weight * t.z;
   }
   return acc;
+}
+
+FxAngles filtered_texel_angles(const VectorMipChain& chain, const FilterCoords& c,
+                               golden::Edge edge, const Params& p, const Tables& t) {
+  const FilterFormat f = filter_format(p);
+  return vector_to_angles(blend_texels(chain, fixed_footprint(chain, c, edge,
+                                                              p.angular_unit.sampler, f)),
+                          blend_frac_bits(f), p, t);
 }
 
 }  // namespace bm::model

@@ -25,6 +25,7 @@ macro(_bm_rtl_build_paths)
   set(_bm_rtl_build_sources
       ${PROJECT_SOURCE_DIR}/cli/tools/bm_rtl_build.cpp
       ${PROJECT_SOURCE_DIR}/cli/src/atomic_file.cpp
+      ${PROJECT_SOURCE_DIR}/golden/src/sampler_mode.cpp
       ${PROJECT_SOURCE_DIR}/model/src/fixed.cpp
       ${PROJECT_SOURCE_DIR}/model/src/params.cpp
       ${PROJECT_SOURCE_DIR}/model/src/params_json.cpp
@@ -33,6 +34,7 @@ macro(_bm_rtl_build_paths)
       ${PROJECT_SOURCE_DIR}/model/src/pipe_state.cpp)
   set(_bm_rtl_build_headers
       ${PROJECT_SOURCE_DIR}/cli/include/bm/cli/atomic_file.hpp
+      ${PROJECT_SOURCE_DIR}/golden/include/bm/golden/sampler_mode.hpp
       ${PROJECT_SOURCE_DIR}/model/include/bm/model/fixed.hpp
       ${PROJECT_SOURCE_DIR}/model/include/bm/model/params.hpp
       ${PROJECT_SOURCE_DIR}/model/include/bm/model/params_json.hpp

@@ -259,8 +259,16 @@ if expect_ok "simulate huge light" simulate --light 1e200,1e200,1e200 --size 64x
 fi
 expect_error "fixed with a light-vector treatment" 2 "--light-vector exact" -- \
   render --impl fixed --light-vector exact --out "$out/r.png"
-expect_error "fixed with a filter" 2 "--sampler bilinear" -- \
-  render --impl fixed --sampler bilinear --out "$out/r.png"
+expect_error "fixed with angle blending" 2 "--blend angle" -- \
+  render --impl fixed --sampler bilinear --blend angle --out "$out/r.png"
+if expect_ok "fixed trilinear" render --impl fixed --scene sphere --size 48x48 \
+  --sampler trilinear --out "$out/fixed-trilinear.png"; then
+  grep -q 'quantization (vs float angular) max   [0-3] LSB' "$work/stdout" ||
+    fail "fixed trilinear: $(grep quantization "$work/stdout")"
+fi
+printf '{"angular_unit": {"sampler": "trilinear"}}' >"$in/trilinear.json"
+expect_error "simulate a filter" 2 "angular_unit.sampler" -- \
+  simulate --config "$in/trilinear.json" --size 16x16 --image "$out/s.png"
 expect_error "supersample range" 2 "--supersample" -- render --supersample 17 --out "$out/r.png"
 if expect_ok "filtered render" render --scene sphere --size 32x32 --sampler trilinear \
   --blend angle --supersample 2 --out "$out/f.png"; then

@@ -330,3 +330,61 @@ TEST(FixedRenderExtremes, PointLightCloseToTheSphere) {
 
 }  // namespace
 }  // namespace bm::model
+
+namespace bm::model {
+namespace {
+
+// The filtering A2 (DATAPATH.md 5a) against golden's vector blend with the
+// same sampler: the quantization of texel vectors, u, v and lambda stays
+// within a few LSBs. Trilinear blends across the level boundary, so a
+// lambda rounded to 1/16 moves its weights only a little; bilinear picks one
+// level, and a rounded lambda can pick the other one (measured below).
+TEST(FixedRenderFilter, FiltersFollowGoldensVectorBlend) {
+  const golden::Scene scene = golden::make_scene(SceneKind::kSphere, kSize, kSize);
+  const golden::BumpTexture bump = bump_texture(Map::kBricks, 256, 4.0);
+  for (golden::SamplerMode mode : {golden::SamplerMode::kBilinear, golden::SamplerMode::kTrilinear}) {
+    golden::RenderSettings s = standard_settings(scene);
+    s.sampler = mode;
+    s.blend = golden::BlendDomain::kVector;
+    Params p;
+    p.angular_unit.sampler = mode;
+    const Comparison c = render_both(scene, bump, s, p);
+    if (mode == golden::SamplerMode::kTrilinear) {
+      EXPECT_GE(c.error.within_one_percent, 99.0);
+      EXPECT_GE(c.error.psnr_db, 45.0);
+      EXPECT_LE(c.error.max_abs, 3.0);
+    } else {
+      // Where lambda lies within half a lambda LSB of a level's boundary
+      // (l + 1/2) the rounded lambda picks the other level: 3.6% of the
+      // pixels here at 4 fraction bits. With 8 they are 16 times fewer.
+      EXPECT_GE(c.error.within_one_percent, 95.0);
+      Params fine = p;
+      fine.host.lod_frac_bits = 8;
+      const Comparison f = render_both(scene, bump, s, fine);
+      EXPECT_GE(f.error.within_one_percent, 99.5);
+      EXPECT_GT(f.error.within_one_percent, c.error.within_one_percent);
+    }
+    // Filtering changes the image: it is not the nearest render.
+    Params nearest;
+    EXPECT_NE(render_fixed(scene, bump, s, nearest).codes.data, c.fixed.codes.data);
+  }
+}
+
+TEST(FixedRenderFilter, AFilterWithoutAMipChainIsRefused) {
+  const golden::Scene scene = golden::make_scene(SceneKind::kSphere, 16, 16);
+  const golden::BumpTexture bump = bump_texture(Map::kBricks, 32, 4.0);
+  golden::RenderSettings s = standard_settings(scene);
+  s.width = s.height = 16;
+  Params p;
+  p.angular_unit.sampler = golden::SamplerMode::kBilinear;
+  const AngularTexture texture = quantize_texture(bump.gradients, p);
+  try {
+    build_host_stream(scene, texture, bump.edge, s, p);
+    ADD_FAILURE() << "no ParamError";
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("angular_unit.sampler"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace bm::model

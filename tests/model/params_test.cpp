@@ -48,6 +48,9 @@ Params every_field_changed() {
   p.host.texel_theta_bits = 9;
   p.host.texel_phi_bits = 11;
   p.host.coef_frac_bits = 8;
+  p.host.texel_vector_bits = 10;
+  p.host.uv_frac_bits = 12;
+  p.host.lod_frac_bits = 3;
   p.light_unit.vertex_bits = 18;
   p.light_unit.vertex_rounding = Rounding::kTruncate;
   p.light_unit.interp_bits = 20;
@@ -70,6 +73,7 @@ Params every_field_changed() {
   p.angular_unit.spec_entry_bits = 11;
   p.angular_unit.output_bits = 10;
   p.angular_unit.output_rounding = Rounding::kTruncate;
+  p.angular_unit.sampler = golden::SamplerMode::kTrilinear;
   return p;
 }
 
@@ -93,6 +97,11 @@ TEST(Params, DefaultsAreTheDocumentedReferenceSet) {
   EXPECT_EQ(p.light_unit.interp_bits, 18);
   EXPECT_EQ(p.light_unit.renormalize, Renormalize::kOff);
   EXPECT_EQ(p.light_unit.domain, Domain::kVector);
+  // Section 5a.
+  EXPECT_EQ(p.host.texel_vector_bits, 8);
+  EXPECT_EQ(p.host.uv_frac_bits, 16);
+  EXPECT_EQ(p.host.lod_frac_bits, 4);
+  EXPECT_EQ(p.angular_unit.sampler, golden::SamplerMode::kNearest);
   EXPECT_EQ(p.angular_unit.cordic_rounding, Rounding::kRoundHalfUp);
   EXPECT_EQ(p.light_unit.vertex_rounding, Rounding::kConvergent);
 }
@@ -103,9 +112,9 @@ TEST(ParamsJson, RoundTripDefaults) {
   // Every datapath key is written, in its section (other sections, such as
   // the micro-architecture's timing, are not the datapath's).
   ASSERT_TRUE(j.is_object());
-  EXPECT_EQ(j.at("host").size(), 6u);
+  EXPECT_EQ(j.at("host").size(), 9u);
   EXPECT_EQ(j.at("light_unit").size(), 9u);
-  EXPECT_EQ(j.at("angular_unit").size(), 13u);
+  EXPECT_EQ(j.at("angular_unit").size(), 14u);
   EXPECT_EQ(j.at("light_unit").at("renormalize"), "off");
   EXPECT_EQ(j.at("light_unit").at("vertex_rounding"), "convergent");
   EXPECT_EQ(j.at("angular_unit").at("angle_bits"), 12);
@@ -124,6 +133,9 @@ TEST(ParamsJson, RoundTripEveryFieldChanged) {
   EXPECT_EQ(q.light_unit.renormalize, Renormalize::kNewton);
   EXPECT_EQ(q.angular_unit.cordic_guard_bits, 3);
   EXPECT_EQ(q.angular_unit.output_rounding, Rounding::kTruncate);
+  EXPECT_EQ(q.angular_unit.sampler, golden::SamplerMode::kTrilinear);
+  EXPECT_EQ(q.host.uv_frac_bits, 12);
+  EXPECT_EQ(j["angular_unit"]["sampler"], "trilinear");
   // Through text, as a file would be.
   EXPECT_EQ(to_json(params_from_json(json::parse(j.dump(2)))), j);
 
@@ -175,6 +187,8 @@ TEST(ParamsJson, WrongTypes) {
   expect_key_error(json::parse(R"({"angular_unit": {"shade_rounding": "Truncate"}})"),
                    "angular_unit.shade_rounding");
   expect_key_error(json::parse(R"({"light_unit": {"domain": "angles"}})"), "light_unit.domain");
+  expect_key_error(json::parse(R"({"angular_unit": {"sampler": "anisotropic"}})"),
+                   "angular_unit.sampler");
 }
 
 TEST(ParamsJson, OutOfRangeWidths) {
@@ -187,6 +201,12 @@ TEST(ParamsJson, OutOfRangeWidths) {
   expect_key_error(json::parse(R"({"host": {"frame_bits": 4294967312}})"), "host.frame_bits");
   expect_key_error(json::parse(R"({"angular_unit": {"output_bits": 0}})"),
                    "angular_unit.output_bits");
+  expect_key_error(json::parse(R"({"host": {"texel_vector_bits": 3}})"), "host.texel_vector_bits");
+  expect_key_error(json::parse(R"({"host": {"lod_frac_bits": 9}})"), "host.lod_frac_bits");
+  // 15 + 2 * 24 + 8 = 71 blend fraction bits do not fit.
+  expect_key_error(
+      json::parse(R"({"host": {"texel_vector_bits": 16, "uv_frac_bits": 24, "lod_frac_bits": 8}})"),
+      "host.uv_frac_bits");
 }
 
 TEST(ParamsValidate, InconsistentCombinations) {

@@ -33,7 +33,7 @@ struct RenderOptions {
   bool shininess_given = false;
   std::string size;  // empty: 512x512, or the map's size on `flat`
   std::string out = "render.png";
-  std::string sampler = "nearest";  // texture filter of peercy and angular
+  std::string sampler;  // texture filter; empty: nearest (fixed: the parameter set's)
   std::string blend = "vector";     // blend domain of a filtered sample
   int supersample = 1;              // blinn's samples per pixel, per direction
   std::string impl = "golden";  // or "fixed": the bit-accurate datapath

@@ -56,13 +56,11 @@
 #include "bm/golden/angular.hpp"
 #include "bm/golden/gradient.hpp"
 #include "bm/golden/mip.hpp"
+#include "bm/golden/sampler_mode.hpp"
 #include "bm/golden/vec.hpp"
 
 namespace bm::golden {
 
-enum class SamplerMode { kNearest, kBilinear, kTrilinear };
-// Which of the two blends above a filtered sample uses.
-enum class BlendDomain { kVector, kAngle };
 
 // Within this many radians of a pole a texel's phi does not vote.
 inline constexpr double kPoleEpsilon = 1e-9;
@@ -119,9 +117,5 @@ Vec3 sample_vector_domain(const MipChain& chain, Vec2 uv, double lambda, Edge ed
 Angles sample_angle_domain(const MipChain& chain, Vec2 uv, double lambda, Edge edge,
                            SamplerMode mode);
 
-std::string to_string(SamplerMode m);
-std::optional<SamplerMode> parse_sampler_mode(const std::string& name);
-std::string to_string(BlendDomain d);  // vector, angle
-std::optional<BlendDomain> parse_blend_domain(const std::string& name);
 
 }  // namespace bm::golden

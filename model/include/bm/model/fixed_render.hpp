@@ -7,6 +7,7 @@
 #include "bm/golden/render.hpp"
 #include "bm/model/params.hpp"
 #include "bm/model/pipeline.hpp"
+#include "bm/model/texel_filter.hpp"
 
 namespace bm::model {
 
@@ -19,16 +20,19 @@ struct FixedRenderResult {
   double min_light_length = 1.0;
 };
 
-// settings.method and settings.light_vector are not used: the datapath is the
-// angular method with the light vector interpolated (and, as parameterized,
-// renormalized).
+// settings.method, settings.light_vector and settings.sampler are not used:
+// the datapath is the angular method with the light vector interpolated (and,
+// as parameterized, renormalized), sampled as angular_unit.sampler says (a
+// filter blends texel vectors, DATAPATH.md 5a).
 FixedRenderResult render_fixed(const golden::Scene& scene, const golden::BumpTexture& bump,
                                const golden::RenderSettings& settings, const Params& p);
 
 // The same with the bump texture already in the texel format (the host's
 // conversion is done once per texture, not per frame).
+// With a filtering sampler, `mips` is the texture's texel-vector chain
+// (texel_mip_chain).
 FixedRenderResult render_fixed(const golden::Scene& scene, const AngularTexture& texture,
                                golden::Edge edge, const golden::RenderSettings& settings,
-                               const Params& p);
+                               const Params& p, const VectorMipChain* mips = nullptr);
 
 }  // namespace bm::model

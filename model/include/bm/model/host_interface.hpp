@@ -23,11 +23,20 @@ struct VertexWord {
   FxVec3 h;
 };
 
+// The fragment word's filtering fields (DATAPATH.md 5a): u and v as u0.U
+// (v already flipped: 1 - v, rows counted from the top), lambda as u4.Lambda.
+struct FilterCoords {
+  std::int64_t u = 0;
+  std::int64_t v = 0;
+  std::int64_t lod = 0;
+};
+
 struct FragmentWord {
   std::int64_t w1 = 0;  // u1.(bary_frac_bits)
   std::int64_t w2 = 0;
-  int texel_i = 0;  // texture address: column and row
+  int texel_i = 0;  // texture address: column and row (nearest)
   int texel_j = 0;
+  FilterCoords filter;  // bilinear and trilinear
 };
 
 using AngularTexture = golden::Grid<Texel>;

@@ -13,6 +13,7 @@
 #include "bm/model/params.hpp"
 #include "bm/model/pipe_state.hpp"
 #include "bm/model/tables.hpp"
+#include "bm/model/texel_filter.hpp"
 
 namespace bm::model {
 
@@ -52,6 +53,8 @@ struct HostStream {
   // The bump texture, not owned: it must outlive the stream (textures are
   // converted once and shared by every frame that uses them).
   const AngularTexture* texture = nullptr;
+  // The texel vectors' mip chain, for a filtering sampler; not owned.
+  const VectorMipChain* mips = nullptr;
   // The state of the first draw, loaded before the frame starts, and the
   // fixed tables.
   ShadeCoefficients coefficients;
@@ -84,8 +87,11 @@ PipeState initial_state(const HostStream& h);
 // The three vertex words of a triangle, in its vertex order.
 std::array<VertexWord, 3> triangle_words(const HostStream& h, int triangle);
 
+// With a filtering sampler (angular_unit.sampler bilinear or trilinear) the
+// texel vectors' mip chain `mips` is required (not owned, like the texture):
+// each fragment word then carries its quad's (u, v, lambda) (DATAPATH.md 5a).
 HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& texture,
                              golden::Edge edge, const golden::RenderSettings& settings,
-                             const Params& p);
+                             const Params& p, const VectorMipChain* mips = nullptr);
 
 }  // namespace bm::model

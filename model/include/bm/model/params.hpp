@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bm/golden/sampler_mode.hpp"
 #include "bm/model/fixed.hpp"
 
 namespace bm::model {
@@ -27,6 +28,11 @@ struct HostParams {
   int texel_theta_bits = 10;  // theta_n over [0, pi/2)
   int texel_phi_bits = 10;    // phi_n over the full circle
   int coef_frac_bits = 10;    // ambient and specular weights
+  // The filtering A2 (DATAPATH.md 5a): texel vector components, the
+  // fragment's u and v, and its level of detail.
+  int texel_vector_bits = 8;  // s1.(V - 1)
+  int uv_frac_bits = 16;      // u0.U
+  int lod_frac_bits = 4;      // u4.Lambda
 };
 
 // L1 rotate, L2 interpolate, optional renormalization.
@@ -57,6 +63,9 @@ struct AngularUnitParams {
   int spec_entry_bits = 12;
   int output_bits = 8;
   Rounding output_rounding = Rounding::kRoundHalfUp;
+  // A2: one angular texel (nearest), or a vector blend of 4 (bilinear) or up
+  // to 8 (trilinear) texels of the mip chain (DATAPATH.md 5a).
+  golden::SamplerMode sampler = golden::SamplerMode::kNearest;
 };
 
 // One pipeline stage's timing: a fixed-latency pipeline of `latency` cycles

@@ -66,5 +66,8 @@ LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, cons
 // A2 + A3: the output code of one fragment.
 std::int64_t shade_fragment(const LightAngles& light, Texel texel, ShadeCoefficients k,
                             const Params& p, const Tables& t, DatapathCounters& c);
+// The same from the texel's angles (the filtering A2's blend).
+std::int64_t shade_fragment(const LightAngles& light, FxAngles texel, ShadeCoefficients k,
+                            const Params& p, const Tables& t, DatapathCounters& c);
 
 }  // namespace bm::model

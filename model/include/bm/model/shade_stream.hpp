@@ -25,8 +25,12 @@ void shade_stream(const HostStream& h, const Params& p, DatapathCounters& c, Eac
     }
     const LightAngles light = light_fragment(tri, f.word, p, h.tables, c);
     const std::int64_t code =
-        shade_fragment(light, h.texture->at(f.word.texel_i, f.word.texel_j),
-                       draw_coefficients(h, draw), p, draw_tables(h, draw), c);
+        h.mips != nullptr
+            ? shade_fragment(light,
+                             filtered_texel_angles(*h.mips, f.word.filter, h.edge, p, h.tables),
+                             draw_coefficients(h, draw), p, draw_tables(h, draw), c)
+            : shade_fragment(light, h.texture->at(f.word.texel_i, f.word.texel_j),
+                             draw_coefficients(h, draw), p, draw_tables(h, draw), c);
     each(f, light, code);
   }
 }

@@ -10,8 +10,12 @@
 #include <vector>
 
 #include "bm/golden/mip.hpp"
+#include "bm/golden/render.hpp"
 #include "bm/golden/sampler.hpp"
 #include "bm/model/fx_vec.hpp"
+#include "bm/model/host_interface.hpp"
+#include "bm/model/params.hpp"
+#include "bm/model/tables.hpp"
 
 namespace bm::model {
 
@@ -22,6 +26,9 @@ struct FilterFormat {
   int uv_frac_bits = 16;
   int lod_frac_bits = 4;
 };
+
+// The widths of a parameter set.
+FilterFormat filter_format(const Params& p);
 
 // Throws ParamError naming the width: V in [4, 16], U in [4, 24], Lambda in
 // [0, 8], and the blend's fraction bits V - 1 + 2U + Lambda at most 52 so
@@ -49,14 +56,9 @@ struct VectorMipChain {
 VectorTexel quantize_vector_texel(golden::Vec3 n, const FilterFormat& f);
 // Every level of golden's float chain, quantized.
 VectorMipChain quantize_mip_chain(const golden::MipChain& chain, const FilterFormat& f);
-
-// The fragment word's filtering fields: u and v as u0.U (v already flipped:
-// 1 - v, rows counted from the top), lambda as u4.Lambda.
-struct FilterCoords {
-  std::int64_t u = 0;
-  std::int64_t v = 0;
-  std::int64_t lod = 0;
-};
+// The host's conversion of a bump map: golden's chain of its normals (eq. 2
+// of each gradient), quantized with the parameter set's widths.
+VectorMipChain texel_mip_chain(const golden::BumpTexture& bump, const Params& p);
 
 // The host's quantization (section 5a): wrap takes the fractional parts
 // (a value that rounds to 1 becomes 0), clamp clamps to [0, 1]; lambda is
@@ -88,5 +90,10 @@ FixedFootprint fixed_footprint(const VectorMipChain& chain, const FilterCoords& 
 // Sum of weight x texel per component, exact, with blend_frac_bits(f)
 // fraction bits: the input of vector_to_angles.
 FxVec3 blend_texels(const VectorMipChain& chain, const FixedFootprint& footprint);
+
+// The whole filtering A2 for one fragment: footprint, blend, and A1's
+// vector_to_angles of the blend, the texel's angles for A3.
+FxAngles filtered_texel_angles(const VectorMipChain& chain, const FilterCoords& c,
+                               golden::Edge edge, const Params& p, const Tables& t);
 
 }  // namespace bm::model

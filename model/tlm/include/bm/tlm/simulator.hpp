@@ -70,6 +70,11 @@ struct SimulationResult {
   double wall_seconds = 0.0;
 };
 
+// Throws ParamError naming the key for a parameter set the TLM does not
+// model yet: a filtering sampler (angular_unit.sampler). Called by simulate;
+// callers may check first, before preparing the frame.
+void require_simulated(const model::Params& p);
+
 SimulationResult simulate(const model::HostStream& host, const model::Params& p,
                           const SimulationOptions& options);
 
