@@ -420,11 +420,6 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
     window = parse_trace_window(o.trace_window);
   }
   const model::Params p = load_params(o.config);
-  try {
-    tlm::require_simulated(p);
-  } catch (const model::ParamError& e) {
-    throw model::ParamError(o.config + ": " + e.what());
-  }
   const int bits = p.angular_unit.output_bits;
   if (!o.image.empty() && image_format_of("--image", o.image) == ImageFormat::kPng && bits > 8) {
     throw UsageError("--image: an 8-bit PNG cannot hold " + std::to_string(bits) +
@@ -455,6 +450,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
 
   // The stream refers to the texture, which therefore outlives it.
   const model::AngularTexture texture = model::quantize_texture(job.texture.gradients, p);
+  // A filtering sampler reads the texel vectors' mip chain instead.
+  std::optional<model::VectorMipChain> mips;
+  if (p.angular_unit.sampler != golden::SamplerMode::kNearest) {
+    mips = model::texel_mip_chain(job.texture, p);
+  }
   const double import_seconds = seconds_since(import_start);  // with the texture's conversion
   // All outputs or none: a failure on a later file or frame removes the
   // earlier ones.
@@ -469,7 +469,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       const std::string label = frame_label(k, frames);
       const auto stream_start = std::chrono::steady_clock::now();
       const model::HostStream host =
-          model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p);
+          model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p,
+                                   mips ? &*mips : nullptr);
       SimulationReport report;
       report.import_seconds = k == 0 ? import_seconds : 0.0;
       report.stream_seconds = seconds_since(stream_start);

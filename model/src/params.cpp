@@ -134,7 +134,10 @@ void validate_microarchitecture(const MicroArchParams& m, const Params& p) {
 int texel_bytes(const Params& p) {
   // Words are stored at a power-of-two stride so that no texel straddles a
   // cache line (lines are powers of two too).
-  const int bytes = (p.host.texel_theta_bits + p.host.texel_phi_bits + 7) / 8;
+  const int bits = p.angular_unit.sampler == golden::SamplerMode::kNearest
+                       ? p.host.texel_theta_bits + p.host.texel_phi_bits
+                       : 3 * p.host.texel_vector_bits;  // DATAPATH.md 5a
+  const int bytes = (bits + 7) / 8;
   int stride = 1;
   while (stride < bytes) stride *= 2;
   return stride;

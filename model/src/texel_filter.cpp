@@ -155,16 +155,44 @@ FixedFootprint fixed_footprint(const VectorMipChain& chain, const FilterCoords& 
   return out;
 }
 
-FxVec3 blend_texels(const VectorMipChain& chain, const FixedFootprint& footprint) {
+FxVec3 blend_texels(const FixedFootprint& footprint, const std::array<VectorTexel, 8>& texels) {
   FxVec3 acc;
   for (int k = 0; k < footprint.count; ++k) {
-    const FixedTap& tap = footprint.taps[static_cast<std::size_t>(k)];
-    const VectorTexel& t = chain.levels[static_cast<std::size_t>(tap.level)].at(tap.i, tap.j);
-    acc.x += tap.weight * t.x;
-    acc.y += tap.weight * t.y;
-    acc.z += tap.weight * t.z;
+    const std::int64_t w = footprint.taps[static_cast<std::size_t>(k)].weight;
+    const VectorTexel& t = texels[static_cast<std::size_t>(k)];
+    acc.x += w * t.x;
+    acc.y += w * t.y;
+    acc.z += w * t.z;
   }
   return acc;
+}
+
+FxVec3 blend_texels(const VectorMipChain& chain, const FixedFootprint& footprint) {
+  std::array<VectorTexel, 8> texels{};
+  for (int k = 0; k < footprint.count; ++k) {
+    const FixedTap& tap = footprint.taps[static_cast<std::size_t>(k)];
+    texels[static_cast<std::size_t>(k)] =
+        chain.levels[static_cast<std::size_t>(tap.level)].at(tap.i, tap.j);
+  }
+  return blend_texels(footprint, texels);
+}
+
+std::uint64_t pack_vector_texel(VectorTexel t, int vector_bits) {
+  const std::uint64_t mask = (std::uint64_t{1} << vector_bits) - 1;
+  return (static_cast<std::uint64_t>(t.x) & mask) |
+         ((static_cast<std::uint64_t>(t.y) & mask) << vector_bits) |
+         ((static_cast<std::uint64_t>(t.z) & mask) << (2 * vector_bits));
+}
+
+VectorTexel unpack_vector_texel(std::uint64_t word, int vector_bits) {
+  const std::uint64_t mask = (std::uint64_t{1} << vector_bits) - 1;
+  const std::uint64_t sign = std::uint64_t{1} << (vector_bits - 1);
+  auto field = [&](int k) {
+    const std::uint64_t v = (word >> (k * vector_bits)) & mask;
+    return static_cast<std::int32_t>(static_cast<std::int64_t>(v ^ sign) -
+                                     static_cast<std::int64_t>(sign));
+  };
+  return {field(0), field(1), field(2)};
 }
 
 FxAngles filtered_texel_angles(const VectorMipChain& chain, const FilterCoords& c,

@@ -267,8 +267,13 @@ if expect_ok "fixed trilinear" render --impl fixed --scene sphere --size 48x48 \
     fail "fixed trilinear: $(grep quantization "$work/stdout")"
 fi
 printf '{"angular_unit": {"sampler": "trilinear"}}' >"$in/trilinear.json"
-expect_error "simulate a filter" 2 "angular_unit.sampler" -- \
-  simulate --config "$in/trilinear.json" --size 16x16 --image "$out/s.png"
+if expect_ok "simulate trilinear" simulate --config "$in/trilinear.json" --scene sphere \
+  --size 48x48 --image "$out/sim-trilinear.png"; then
+  expect_ok "render trilinear for simulate" render --impl fixed --params "$in/trilinear.json" \
+    --scene sphere --size 48x48 --ambient 0.05 --specular 0.3 --out "$out/ren-trilinear.png"
+  cmp -s "$out/sim-trilinear.png" "$out/ren-trilinear.png" ||
+    fail "simulate trilinear --image differs from render --impl fixed"
+fi
 expect_error "supersample range" 2 "--supersample" -- render --supersample 17 --out "$out/r.png"
 if expect_ok "filtered render" render --scene sphere --size 32x32 --sampler trilinear \
   --blend angle --supersample 2 --out "$out/f.png"; then

@@ -9,9 +9,12 @@ ShadeUnitModule::ShadeUnitModule(sc_core::sc_module_name name, PipeContext& cont
 void ShadeUnitModule::compute(FragmentToken& t) {
   // The state of the fragment's draw (the power table and material it reads
   // in A3, TIMING.md section 10).
-  t.code = model::shade_fragment(t.angles, t.texel,
-                                 model::draw_coefficients(*context_.host, t.draw), *context_.params,
-                                 model::draw_tables(*context_.host, t.draw), context_.counters);
+  const model::ShadeCoefficients& k = model::draw_coefficients(*context_.host, t.draw);
+  const model::Tables& tables = model::draw_tables(*context_.host, t.draw);
+  t.code = t.filtered ? model::shade_fragment(t.angles, t.texel_angles, k, *context_.params, tables,
+                                              context_.counters)
+                      : model::shade_fragment(t.angles, t.texel, k, *context_.params, tables,
+                                              context_.counters);
 }
 
 }  // namespace bm::tlm

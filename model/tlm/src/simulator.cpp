@@ -62,11 +62,10 @@ void add_counters(model::DatapathCounters& to, const model::DatapathCounters& c)
 
 }  // namespace
 
-void require_simulated(const model::Params& p) {
-  if (p.angular_unit.sampler != golden::SamplerMode::kNearest) {
+void require_simulated(const model::Params& p, const model::HostStream& host) {
+  if (p.angular_unit.sampler != golden::SamplerMode::kNearest && host.mips == nullptr) {
     throw model::ParamError("angular_unit.sampler: " + golden::to_string(p.angular_unit.sampler) +
-                            ": the TLM's A2 fetches one angular texel per fragment; the filtering "
-                            "A2 is in the datapath so far (render --impl fixed)");
+                            ": the stream has no mip chain for the filtering A2");
   }
 }
 
@@ -75,7 +74,7 @@ std::string to_string(TimingMode m) { return m == TimingMode::kExact ? "exact" :
 SimulationResult simulate(const model::HostStream& host, const model::Params& p,
                           const SimulationOptions& options) {
   model::validate(p);
-  require_simulated(p);
+  require_simulated(p, host);
   const auto wall_start = std::chrono::steady_clock::now();
   fresh_simulation_context();
   const model::MicroArchParams& m = p.microarchitecture;

@@ -14,7 +14,7 @@ Cycle StageTimer::accept(Cycle in) {
     throw std::logic_error("StageTimer: item accepted before the previous was popped");
   Cycle a = in;
   if (any_) {
-    const Cycle by_ii = last_accept_ + timing_.ii;
+    const Cycle by_ii = std::max(last_accept_ + timing_.ii, not_before_);
     if (by_ii > a) {
       stats_.ii_stall += by_ii - a;
       a = by_ii;

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "bm/model/angle.hpp"
+#include "bm/model/cordic.hpp"
+#include "bm/tlm/texture_memory_module.hpp"
 
 namespace bm::tlm {
 
@@ -30,17 +32,14 @@ TexelFetchModule::TexelFetchModule(sc_core::sc_module_name name, PipeContext& co
       timer_({1, 1, context.params->microarchitecture.a2_fifo_depth}, context.credits) {
   const model::MicroArchParams& m = context.params->microarchitecture;
   unloaded_latency_ = m.cache_bytes > 0 ? m.cache_hit_latency : m.memory_latency;
+  if (context.host->mips != nullptr) {
+    level_bases_ = mip_level_bases(*context.host->mips, model::texel_bytes(*context.params));
+  }
 }
 
-void TexelFetchModule::process(FragmentToken& t) {
-  const model::Params& p = *context_.params;
-  const int bytes = model::texel_bytes(p);
-  const Cycle a = timer_.accept(t.ready);
-  t.stamps.a2 = a;
-
-  unsigned char data[8] = {};
+Cycle TexelFetchModule::read(Cycle issue, std::uint64_t address, int bytes, unsigned char* data) {
   request_.set_command(::tlm::TLM_READ_COMMAND);
-  request_.set_address(texel_address(*context_.host, t.fragment->word, bytes));
+  request_.set_address(address);
   request_.set_data_ptr(data);
   request_.set_data_length(static_cast<unsigned>(bytes));
   request_.set_streaming_width(static_cast<unsigned>(bytes));
@@ -49,16 +48,59 @@ void TexelFetchModule::process(FragmentToken& t) {
   // The annotated delay says when the request is issued; the memory adds the
   // time until the data arrive.
   const sc_core::sc_time now = sc_core::sc_time_stamp();
-  sc_core::sc_time delay = context_.clock.at(a) - now;
+  sc_core::sc_time delay = context_.clock.at(issue) - now;
   send(memory, request_, delay, name());
-  const Cycle data_cycle = context_.clock.cycle_of(now + delay);
+  return context_.clock.cycle_of(now + delay);
+}
+
+void TexelFetchModule::process(FragmentToken& t) {
+  const model::Params& p = *context_.params;
+  const model::HostStream& host = *context_.host;
+  const int bytes = model::texel_bytes(p);
+  const Cycle a = timer_.accept(t.ready);
+  t.stamps.a2 = a;
+
+  Cycle data_cycle = 0;
+  Cycle last_issue = a;
+  if (host.mips == nullptr) {
+    unsigned char data[8] = {};
+    data_cycle = read(a, texel_address(host, t.fragment->word, bytes), bytes, data);
+    t.texel = decode_texel_word(data, bytes, p);
+  } else {
+    // TIMING.md section 4: the footprint's requests on consecutive cycles,
+    // in its order; the fragment's data are there when the last arrives.
+    const model::FixedFootprint taps = model::fixed_footprint(
+        *host.mips, t.fragment->word.filter, host.edge, p.angular_unit.sampler,
+        model::filter_format(p));
+    std::array<model::VectorTexel, 8> texels{};
+    for (int k = 0; k < taps.count; ++k) {
+      const model::FixedTap& tap = taps.taps[static_cast<std::size_t>(k)];
+      const model::VectorTexture& level = host.mips->levels[static_cast<std::size_t>(tap.level)];
+      const std::uint64_t address =
+          level_bases_[static_cast<std::size_t>(tap.level)] +
+          (static_cast<std::uint64_t>(tap.j) * static_cast<std::uint64_t>(level.width) +
+           static_cast<std::uint64_t>(tap.i)) *
+              static_cast<std::uint64_t>(bytes);
+      unsigned char data[8] = {};
+      last_issue = a + k;
+      data_cycle = std::max(data_cycle, read(last_issue, address, bytes, data));
+      std::uint64_t word = 0;
+      for (int b = 0; b < bytes; ++b) word |= static_cast<std::uint64_t>(data[b]) << (8 * b);
+      texels[static_cast<std::size_t>(k)] =
+          model::unpack_vector_texel(word, p.host.texel_vector_bits);
+    }
+    timer_.next_not_before(a + taps.count);
+    t.filtered = true;
+    t.texel_angles =
+        model::vector_to_angles(model::blend_texels(taps, texels),
+                                model::blend_frac_bits(model::filter_format(p)), p, host.tables);
+  }
 
   const Cycle r = std::max(data_cycle, last_response_ + 1);
-  memory_stall_ += r - (a + unloaded_latency_);
+  memory_stall_ += r - (last_issue + unloaded_latency_);
   last_response_ = r;
   timer_.arrived(r);
   t.stamps.a2_response = r;
-  t.texel = decode_texel_word(data, bytes, p);
   t.ready = r;
 }
 

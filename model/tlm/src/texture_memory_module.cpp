@@ -22,11 +22,42 @@ std::vector<unsigned char> texture_bytes(const model::AngularTexture& texture,
   return out;
 }
 
+std::vector<std::uint64_t> mip_level_bases(const model::VectorMipChain& chain, int texel_bytes) {
+  std::vector<std::uint64_t> bases;
+  std::uint64_t next = 0;
+  for (const model::VectorTexture& level : chain.levels) {
+    bases.push_back(next);
+    next += level.data.size() * static_cast<std::uint64_t>(texel_bytes);
+  }
+  return bases;
+}
+
+std::vector<unsigned char> texture_bytes(const model::VectorMipChain& chain,
+                                         const model::Params& p) {
+  const int bytes = model::texel_bytes(p);
+  std::vector<unsigned char> out;
+  for (const model::VectorTexture& level : chain.levels) {
+    for (const model::VectorTexel& t : level.data) {
+      const std::uint64_t word = model::pack_vector_texel(t, p.host.texel_vector_bits);
+      for (int b = 0; b < bytes; ++b) out.push_back(static_cast<unsigned char>(word >> (8 * b)));
+    }
+  }
+  return out;
+}
+
+namespace {
+
+std::vector<unsigned char> memory_image(const model::HostStream& host, const model::Params& p) {
+  return host.mips != nullptr ? texture_bytes(*host.mips, p) : texture_bytes(*host.texture, p);
+}
+
+}  // namespace
+
 TextureMemoryModule::TextureMemoryModule(sc_core::sc_module_name name, const PipeContext& context)
     : sc_core::sc_module(name),
       socket("socket"),
       context_(context),
-      bytes_(texture_bytes(*context.host->texture, *context.params)),
+      bytes_(memory_image(*context.host, *context.params)),
       port_(context.params->microarchitecture.memory_latency,
             context.params->microarchitecture.memory_bytes_per_cycle) {
   socket.register_b_transport(this, &TextureMemoryModule::b_transport);

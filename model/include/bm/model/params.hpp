@@ -137,7 +137,7 @@ struct Params {
 };
 
 // Bytes of one texel word in texture memory: the word's bytes rounded up to
-// a power of two.
+// a power of two (an angular texel for nearest, a vector texel for a filter).
 int texel_bytes(const Params& p);
 
 // Throws ParamError naming the first offending key.

@@ -90,6 +90,13 @@ FixedFootprint fixed_footprint(const VectorMipChain& chain, const FilterCoords& 
 // Sum of weight x texel per component, exact, with blend_frac_bits(f)
 // fraction bits: the input of vector_to_angles.
 FxVec3 blend_texels(const VectorMipChain& chain, const FixedFootprint& footprint);
+// The same from the footprint's texels as fetched, texels[k] for tap k.
+FxVec3 blend_texels(const FixedFootprint& footprint, const std::array<VectorTexel, 8>& texels);
+
+// The texel word in memory: x | y << V | z << 2V, each component V bits of
+// two's complement (DATAPATH.md 5a), and back (sign-extended).
+std::uint64_t pack_vector_texel(VectorTexel t, int vector_bits);
+VectorTexel unpack_vector_texel(std::uint64_t word, int vector_bits);
 
 // The whole filtering A2 for one fragment: footprint, blend, and A1's
 // vector_to_angles of the blend, the texel's angles for A3.

@@ -70,10 +70,9 @@ struct SimulationResult {
   double wall_seconds = 0.0;
 };
 
-// Throws ParamError naming the key for a parameter set the TLM does not
-// model yet: a filtering sampler (angular_unit.sampler). Called by simulate;
-// callers may check first, before preparing the frame.
-void require_simulated(const model::Params& p);
+// Throws ParamError naming the key when the stream does not carry what the
+// parameter set's A2 reads: a filtering sampler needs the mip chain.
+void require_simulated(const model::Params& p, const model::HostStream& host);
 
 SimulationResult simulate(const model::HostStream& host, const model::Params& p,
                           const SimulationOptions& options);

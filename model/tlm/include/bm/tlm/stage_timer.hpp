@@ -6,6 +6,7 @@
 // arrival and then its pop cycle p[k] (the next stage's accept), which with
 // credits must come before item k+1 is offered. Without credits (loosely
 // timed) a batch may be accepted before any of its pops is reported.
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <vector>
@@ -32,6 +33,10 @@ class StageTimer {
   // a[k] for an item available at `in`; the caller then reports when the
   // item reaches the FIFO (arrived) and, later, when it leaves (popped).
   Cycle accept(Cycle in);
+  // The next item is accepted no earlier than c (counted as II stall): the
+  // filtering A2 issues its n requests on n cycles, so it takes the next
+  // fragment n cycles after this one.
+  void next_not_before(Cycle c) { not_before_ = std::max(not_before_, c); }
   void arrived(Cycle done);
   void popped(Cycle p);
 
@@ -46,6 +51,7 @@ class StageTimer {
   model::StageTiming timing_;
   bool credits_;
   Cycle last_accept_ = 0;
+  Cycle not_before_ = 0;
   bool any_ = false;
   // Pop cycles of the last fifo_depth items, a ring indexed by item number.
   std::vector<Cycle> pops_;

@@ -1,8 +1,12 @@
 #pragma once
-// A2 of one pipe: issues one texture read per fragment (a TLM-2.0 generic
+// A2 of one pipe: issues one texture read per fragment (or, for a filtering
+// sampler, the 4 or 8 reads of its footprint on consecutive cycles) (a TLM-2.0 generic
 // payload through `memory`, to the texel cache or the texture memory), and
 // passes fragments on in order, one per cycle, as their texels arrive.
 #include <tlm_utils/simple_initiator_socket.h>
+
+#include <cstdint>
+#include <vector>
 
 #include "bm/tlm/stage_module.hpp"
 
@@ -19,12 +23,15 @@ class TexelFetchModule : public StageModule {
  private:
   void process(FragmentToken& token) override;
   void returned(const FragmentToken& token) override;
+  // One texel read issued on cycle `issue`; returns its data cycle.
+  Cycle read(Cycle issue, std::uint64_t address, int bytes, unsigned char* data);
 
   StageTimer timer_;
   ::tlm::tlm_generic_payload request_;
   Cycle last_response_ = -1;
   Cycle unloaded_latency_ = 0;
   Cycle memory_stall_ = 0;
+  std::vector<std::uint64_t> level_bases_;  // a filtering sampler's mip levels
 };
 
 // The texel's address in texture memory: (j width + i) texel bytes.

@@ -1,6 +1,6 @@
 #pragma once
 // The texture memory of one pipe: a TLM-2.0 target holding the bump texture
-// words, answering reads in order after `memory_latency` cycles, with a port
+// words (or, for a filtering sampler, the vector texels' mip chain), answering reads in order after `memory_latency` cycles, with a port
 // that moves `memory_bytes_per_cycle` (TIMING.md section 4; the arithmetic is
 // MemoryPort's). A loosely-timed target: it adds to the annotated delay and
 // never waits.
@@ -37,5 +37,12 @@ class TextureMemoryModule : public sc_core::sc_module {
 // row 0 first, theta code above phi code.
 std::vector<unsigned char> texture_bytes(const model::AngularTexture& texture,
                                          const model::Params& p);
+// A filtering sampler's texture: the vector texels' mip chain, level 0
+// first, each level row by row, one little-endian word per texel
+// (DATAPATH.md 5a), the levels one after another.
+std::vector<unsigned char> texture_bytes(const model::VectorMipChain& chain,
+                                         const model::Params& p);
+// Each level's first byte in that image.
+std::vector<std::uint64_t> mip_level_bases(const model::VectorMipChain& chain, int texel_bytes);
 
 }  // namespace bm::tlm

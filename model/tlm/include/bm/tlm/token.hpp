@@ -33,6 +33,10 @@ struct FragmentToken {
   model::LightVectors vectors;
   model::LightAngles angles;
   model::Texel texel;
+  // A filtering sampler's texel: A2's blend turned into angles (and then
+  // `texel` is unused).
+  bool filtered = false;
+  model::FxAngles texel_angles;
   std::int64_t code = 0;
 };
 
