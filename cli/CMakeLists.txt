@@ -8,9 +8,11 @@ add_library(bm_cli_lib STATIC
     src/file_scene.cpp
     src/image_io.cpp
     src/intensity_image.cpp
+    src/interrupt_cleanup.cpp
     src/normal_map_command.cpp
     src/number_text.cpp
     src/option_values.cpp
+    src/output_set.cpp
     src/parallel.cpp
     src/params_command.cpp
     src/params_file.cpp

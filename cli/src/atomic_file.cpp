@@ -1,5 +1,6 @@
 #include "bm/cli/atomic_file.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -16,29 +17,32 @@ namespace bm::cli {
 
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string&)>& write) {
-  // The suffix matches .gitignore's *.tmp.* and stays in the target directory,
-  // so rename() is atomic and never crosses a file system.
-  const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  try {
-    write(temp);
-  } catch (...) {
-    std::remove(temp.c_str());
-    throw;
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
-  }
+  OutputSet outputs;
+  outputs.write(path, write);
+  outputs.commit();
+}
+
+void write_text(OutputSet& outputs, const std::string& path, const std::string& text) {
+  outputs.write(path, [&](const std::string& temp) {
+    const auto fail = [&](int error) {
+      throw FileError("'" + path + "': cannot write: " + std::strerror(error != 0 ? error : EIO));
+    };
+    std::FILE* f = std::fopen(temp.c_str(), "wb");
+    if (f == nullptr) fail(errno);
+    errno = 0;
+    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    int error = written ? 0 : errno;
+    // Buffered bytes meet a full disk only here.
+    errno = 0;
+    if (std::fclose(f) != 0 && error == 0) error = errno != 0 ? errno : EIO;
+    if (!written || error != 0) fail(error);
+  });
 }
 
 void write_text_atomically(const std::string& path, const std::string& text) {
-  write_atomically(path, [&](const std::string& temp) {
-    std::ofstream f(temp, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) throw std::runtime_error("'" + path + "': cannot write");
-  });
+  OutputSet outputs;
+  write_text(outputs, path, text);
+  outputs.commit();
 }
 
 std::vector<std::string> write_file_set(const std::string& dir,
@@ -46,28 +50,28 @@ std::vector<std::string> write_file_set(const std::string& dir,
                                         bool skip_unchanged) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("'" + dir + "': cannot create: " + ec.message());
-  std::vector<std::string> written;
-  try {
-    for (const model::GeneratedFile& f : files) {
-      const std::string path = (std::filesystem::path(dir) / f.name).string();
-      if (skip_unchanged) {
-        std::ifstream in(path, std::ios::binary);
-        const std::string old{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-        if (in.is_open() && old == f.content) continue;
-      }
-      write_text_atomically(path, f.content);
-      written.push_back(path);
+  if (ec) throw FileError("'" + dir + "': cannot create: " + ec.message());
+  OutputSet outputs;
+  for (const model::GeneratedFile& f : files) {
+    const std::string path = (std::filesystem::path(dir) / f.name).string();
+    if (skip_unchanged) {
+      std::ifstream in(path, std::ios::binary);
+      const std::string old{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      if (in.is_open() && old == f.content) continue;
     }
-  } catch (...) {
-    for (const std::string& path : written) std::remove(path.c_str());
-    throw;
+    write_text(outputs, path, f.content);
   }
+  std::vector<std::string> written = outputs.paths();
+  outputs.commit();
   return written;
 }
 
 void require_writable_directory(const std::string& option, const std::string& path) {
   if (path.empty()) return;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw FileError("'" + path + "': cannot write (" + option + "): " + std::strerror(EISDIR));
+  }
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   const std::string d = dir.empty() ? "." : dir.string();
   if (::access(d.c_str(), W_OK | X_OK) != 0) {
