@@ -7,6 +7,7 @@ add_library(bm_cli_lib STATIC
     src/bump_source.cpp
     src/file_scene.cpp
     src/image_io.cpp
+    src/input_output_paths.cpp
     src/intensity_image.cpp
     src/interrupt_cleanup.cpp
     src/normal_map_command.cpp

@@ -619,25 +619,17 @@ class OutputFile {
   int error_ = 0;
 };
 
-// write_atomically reports a failed rename in its own words; restate it in
-// the FileError form.
-void write_file(const std::string& path, const std::function<void(OutputFile&)>& body) {
+// Written into `outputs`; a failed rename is commit()'s to report.
+void write_file(OutputSet& outputs, const std::string& path,
+                const std::function<void(OutputFile&)>& body) {
   try {
-    write_atomically(path, [&](const std::string& temp_path) {
+    outputs.write(path, [&](const std::string& temp_path) {
       OutputFile out(temp_path, path);
       body(out);
       out.close();
     });
-  } catch (const FileError&) {
-    throw;
   } catch (const std::bad_alloc&) {
     fail(path, "cannot write: out of memory");
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    const std::string prefix = "cannot write '" + path + "': ";
-    if (what.compare(0, prefix.size(), prefix) == 0)
-      fail(path, "cannot write: " + what.substr(prefix.size()));
-    fail(path, printable(what));
   }
 }
 
@@ -696,10 +688,11 @@ class PngWriteStruct {
 };
 
 template <typename T>
-void write_png_image(const std::string& path, const golden::Grid<T>& image, int color_type,
-                     std::size_t channels, void (*pack_row)(const void*, int, png_bytep)) {
+void write_png_image(OutputSet& outputs, const std::string& path, const golden::Grid<T>& image,
+                     int color_type, std::size_t channels,
+                     void (*pack_row)(const void*, int, png_bytep)) {
   check_writable(path, image);
-  write_file(path, [&](OutputFile& out) {
+  write_file(outputs, path, [&](OutputFile& out) {
     PngErrorSink sink;
     PngWriteStruct writer(&sink);
     if (writer.info() == nullptr) fail(path, "cannot write: out of memory");
@@ -797,15 +790,33 @@ golden::Image read_pfm(const std::string& path) {
   }
 }
 
+void write_png(OutputSet& outputs, const std::string& path, const Gray8Image& image) {
+  write_png_image(outputs, path, image, PNG_COLOR_TYPE_GRAY, 1, pack_gray_row);
+}
+
+void write_png(OutputSet& outputs, const std::string& path, const Rgb8Image& image) {
+  write_png_image(outputs, path, image, PNG_COLOR_TYPE_RGB, 3, pack_rgb_row);
+}
+
 void write_png(const std::string& path, const Gray8Image& image) {
-  write_png_image(path, image, PNG_COLOR_TYPE_GRAY, 1, pack_gray_row);
+  OutputSet outputs;
+  write_png(outputs, path, image);
+  outputs.commit();
 }
 
 void write_png(const std::string& path, const Rgb8Image& image) {
-  write_png_image(path, image, PNG_COLOR_TYPE_RGB, 3, pack_rgb_row);
+  OutputSet outputs;
+  write_png(outputs, path, image);
+  outputs.commit();
 }
 
 void write_pfm(const std::string& path, const golden::Image& image) {
+  OutputSet outputs;
+  write_pfm(outputs, path, image);
+  outputs.commit();
+}
+
+void write_pfm(OutputSet& outputs, const std::string& path, const golden::Image& image) {
   check_writable(path, image);
   // Checked before anything is written, so a bad sample costs no I/O.
   for (int j = 0; j < image.height; ++j) {
@@ -818,7 +829,7 @@ void write_pfm(const std::string& path, const golden::Image& image) {
       }
     }
   }
-  write_file(path, [&image](OutputFile& out) {
+  write_file(outputs, path, [&image](OutputFile& out) {
     const std::string header =
         "Pf\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
     out.write_or_throw(header.data(), header.size());

@@ -9,7 +9,6 @@
 
 namespace bm::cli {
 
-namespace {
 std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');
@@ -19,7 +18,6 @@ std::string lower_extension(const std::string& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
-}  // namespace
 
 ImageFormat image_format_of(const std::string& option, const std::string& path) {
   const std::string ext = lower_extension(path);
@@ -28,9 +26,10 @@ ImageFormat image_format_of(const std::string& option, const std::string& path) 
   throw UsageError(option + ": '" + path + "' must end in .png or .pfm");
 }
 
-long long write_intensity_image(const std::string& path, const golden::Image& image) {
+long long write_intensity_image(OutputSet& outputs, const std::string& path,
+                                const golden::Image& image) {
   if (image_format_of("--out", path) == ImageFormat::kPfm) {
-    write_pfm(path, image);
+    write_pfm(outputs, path, image);
     return 0;
   }
   Gray8Image gray(image.width, image.height);
@@ -40,17 +39,17 @@ long long write_intensity_image(const std::string& path, const golden::Image& im
     if (x < 0.0 || x > 1.0) ++clipped;
     gray.data[k] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(x, 0.0, 1.0)));
   }
-  write_png(path, gray);
+  write_png(outputs, path, gray);
   return clipped;
 }
 
-void write_code_image(const std::string& option, const std::string& path,
+void write_code_image(OutputSet& outputs, const std::string& option, const std::string& path,
                       const golden::Grid<std::uint16_t>& codes, int bits) {
   const double max_code = std::ldexp(1.0, bits) - 1.0;
   if (image_format_of(option, path) == ImageFormat::kPfm) {
     golden::Image image(codes.width, codes.height);
     for (std::size_t k = 0; k < codes.data.size(); ++k) image.data[k] = codes.data[k] / max_code;
-    write_pfm(path, image);
+    write_pfm(outputs, path, image);
     return;
   }
   if (bits > 8) {
@@ -61,7 +60,7 @@ void write_code_image(const std::string& option, const std::string& path,
   for (std::size_t k = 0; k < codes.data.size(); ++k) {
     gray.data[k] = static_cast<std::uint8_t>(std::lround(codes.data[k] * 255.0 / max_code));
   }
-  write_png(path, gray);
+  write_png(outputs, path, gray);
 }
 
 std::string tagged_path(const std::string& path, const std::string& tag) {

@@ -12,7 +12,9 @@
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/image_io.hpp"
+#include "bm/cli/input_output_paths.hpp"
 #include "bm/cli/option_values.hpp"
+#include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
 #include "bm/cli/params_file.hpp"
 #include "bm/cli/svg_plot.hpp"
@@ -247,7 +249,19 @@ void run_precision(const PrecisionOptions& o, std::ostream& out, std::ostream& e
   std::vector<Point> points = make_points(o, axes);
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) throw std::runtime_error("'" + o.out_dir + "': cannot create: " + ec.message());
+  if (ec) throw FileError("'" + o.out_dir + "': cannot create: " + ec.message());
+  const std::string dir = o.out_dir + "/";
+  const bool plot_bits = !axes.empty() && points.front().values.at(axes.front().key).is_number();
+  std::vector<std::string> files{dir + "precision.csv", dir + "precision.json"};
+  if (plot_bits) files.push_back(dir + "precision_vs_bits.svg");
+  files.push_back(dir + "precision_vs_table_bytes.svg");
+  // A study can take minutes: an output in the way is reported before it.
+  std::vector<NamedPath> outputs;
+  for (const std::string& f : files) {
+    require_writable_directory("--out-dir", f);
+    outputs.push_back({"--out-dir", f});
+  }
+  refuse_overwriting_inputs(outputs, {{"--params", o.params}});
 
   const model::Targets targets;
   const std::vector<model::StudyScene> scenes = model::standard_scenes(size.width, size.height);
@@ -268,17 +282,14 @@ void run_precision(const PrecisionOptions& o, std::ostream& out, std::ostream& e
       cheapest = &p;
     }
   }
-  const std::string dir = o.out_dir + "/";
-  write_text_atomically(dir + "precision.csv", csv(axes, points));
-  write_text_atomically(dir + "precision.json",
-                        report_json(o, axes, points, scenes, targets, cheapest, filters).dump(2) + "\n");
-  std::vector<std::string> files{dir + "precision.csv", dir + "precision.json"};
-  if (!axes.empty() && points.front().values.at(axes.front().key).is_number()) {
-    write_svg(dir + "precision_vs_bits.svg", plot_against_bits(axes, points, targets));
-    files.push_back(dir + "precision_vs_bits.svg");
-  }
-  write_svg(dir + "precision_vs_table_bytes.svg", plot_against_bytes(points, targets));
-  files.push_back(dir + "precision_vs_table_bytes.svg");
+  // All the files or none.
+  OutputSet written;
+  write_text(written, files[0], csv(axes, points));
+  write_text(written, files[1],
+             report_json(o, axes, points, scenes, targets, cheapest, filters).dump(2) + "\n");
+  if (plot_bits) write_svg(written, files[2], plot_against_bits(axes, points, targets));
+  write_svg(written, files.back(), plot_against_bytes(points, targets));
+  written.commit();
 
   out << "bumpsim precision: " << points.size() << " points x " << scenes.size() << " scenes at "
       << o.size << "; targets: >= " << targets.within_one_percent

@@ -13,6 +13,7 @@
 
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
+#include "bm/cli/output_set.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/golden/render.hpp"
 
@@ -245,6 +246,14 @@ RenderJob prepare_render(const RenderOptions& o) {
   return job;
 }
 
+std::vector<NamedPath> render_inputs(const RenderOptions& o, const std::string& params_option,
+                                     const std::string& params) {
+  return {{"--height-map", o.bump.height_map},
+          {"--normal-map", o.bump.normal_map},
+          {"--scene", is_scene_file(o.scene) ? o.scene : std::string()},
+          {params_option, params}};
+}
+
 std::string describe(const RenderJob& job, const RenderOptions& o) {
   std::ostringstream out;
   const golden::Light& l = job.settings.light;
@@ -291,53 +300,58 @@ void run_render(const RenderOptions& o, std::ostream& out) {
   if (frames > 1) out << ", " << frames << " frames";
   out << "\n";
 
-  // All images or none: a failure on a later file or frame removes the
-  // earlier ones.
-  std::vector<std::string> written;
+  // Checked before the work: every file this run will write.
+  std::vector<NamedPath> outputs;
+  for (int k = 0; k < frames; ++k) {
+    for (golden::Method m : kAllMethods) {
+      if (o.method != "all" && o.method != golden::to_string(m)) continue;
+      const std::string path = o.method == "all" ? tagged_path(o.out, golden::to_string(m)) : o.out;
+      outputs.push_back({"--out", frame_path(path, k, frames)});
+    }
+  }
+  refuse_overwriting_inputs(outputs, render_inputs(o, "--params", o.params));
+
+  // All images or none: they appear together when the last one is written.
+  OutputSet files;
   long long shaded = 0;
   double milliseconds = 0.0;
-  try {
-    for (int k = 0; k < frames; ++k) {
-      job.scene.camera = cameras[static_cast<std::size_t>(k)];
-      std::vector<MethodRun> runs;
-      for (golden::Method m : kAllMethods) {
-        if (o.method != "all" && o.method != golden::to_string(m)) continue;
-        const std::string path = o.method == "all" ? tagged_path(o.out, golden::to_string(m)) : o.out;
-        MethodRun run{m, frame_path(path, k, frames), {}};
-        s.method = m;
-        s.supersample = m == golden::Method::kBlinn ? supersample : 1;
-        const auto start = std::chrono::steady_clock::now();
-        run.result = golden::render(job.scene, job.texture, s);
-        run.milliseconds =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
-        runs.push_back(std::move(run));
-      }
-      for (MethodRun& r : runs) {
-        r.clipped = write_intensity_image(r.path, r.result.image);
-        written.push_back(r.path);
-        shaded += r.result.shaded;
-        milliseconds += r.milliseconds;
-      }
-      if (frames > 1) {
-        const golden::Camera& c = job.scene.camera;
-        out << "bumpsim render:" << frame_label(k, frames) << ", eye (" << c.eye.x << ", "
-            << c.eye.y << ", " << c.eye.z << ")\n";
-      }
-      const golden::RenderResult* blinn =
-          runs.front().method == golden::Method::kBlinn ? &runs.front().result : nullptr;
-      print_summary(out, runs, blinn);
-      out << "bumpsim render:" << frame_label(k, frames) << " "
-          << describe_visibility(runs.front().result.raster, s.depth) << "\n";
+  for (int k = 0; k < frames; ++k) {
+    job.scene.camera = cameras[static_cast<std::size_t>(k)];
+    std::vector<MethodRun> runs;
+    for (golden::Method m : kAllMethods) {
+      if (o.method != "all" && o.method != golden::to_string(m)) continue;
+      const std::string path = o.method == "all" ? tagged_path(o.out, golden::to_string(m)) : o.out;
+      MethodRun run{m, frame_path(path, k, frames), {}};
+      s.method = m;
+      s.supersample = m == golden::Method::kBlinn ? supersample : 1;
+      const auto start = std::chrono::steady_clock::now();
+      run.result = golden::render(job.scene, job.texture, s);
+      run.milliseconds =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      runs.push_back(std::move(run));
     }
-  } catch (...) {
-    for (const std::string& path : written) std::remove(path.c_str());
-    throw;
+    for (MethodRun& r : runs) {
+      r.clipped = write_intensity_image(files, r.path, r.result.image);
+      shaded += r.result.shaded;
+      milliseconds += r.milliseconds;
+    }
+    if (frames > 1) {
+      const golden::Camera& c = job.scene.camera;
+      out << "bumpsim render:" << frame_label(k, frames) << ", eye (" << c.eye.x << ", " << c.eye.y
+          << ", " << c.eye.z << ")\n";
+    }
+    const golden::RenderResult* blinn =
+        runs.front().method == golden::Method::kBlinn ? &runs.front().result : nullptr;
+    print_summary(out, runs, blinn);
+    out << "bumpsim render:" << frame_label(k, frames) << " "
+        << describe_visibility(runs.front().result.raster, s.depth) << "\n";
   }
+  const std::size_t images = files.paths().size();
+  files.commit();
   if (frames > 1) {
-    out << "bumpsim render: total " << frames << " frames, " << written.size() << " images, "
-        << shaded << " fragments shaded, " << std::fixed << std::setprecision(1) << milliseconds
-        << " ms\n";
+    out << "bumpsim render: total " << frames << " frames, " << images << " images, " << shaded
+        << " fragments shaded, " << std::fixed << std::setprecision(1) << milliseconds << " ms\n";
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
+#include "bm/cli/output_set.hpp"
 #include "bm/cli/params_file.hpp"
 #include "bm/cli/render_command.hpp"
 #include "bm/model/fixed_render.hpp"
@@ -33,8 +34,8 @@ void print_error_row(std::ostream& out, const std::string& name, const model::Co
 }
 
 // One frame: the datapath's image written to `path`, and its figures.
-void render_fixed_frame(const RenderJob& job, const model::Params& p, const std::string& path,
-                        const std::string& label, std::ostream& out) {
+void render_fixed_frame(const RenderJob& job, const model::Params& p, OutputSet& files,
+                        const std::string& path, const std::string& label, std::ostream& out) {
   const int bits = p.angular_unit.output_bits;
   golden::RenderSettings s = job.settings;
   // The float references sample as the hardware does.
@@ -49,7 +50,7 @@ void render_fixed_frame(const RenderJob& job, const model::Params& p, const std:
   const golden::RenderResult angular = golden::render(job.scene, job.texture, s);
   s.method = golden::Method::kBlinn;
   const golden::RenderResult blinn = golden::render(job.scene, job.texture, s);
-  write_code_image("--out", path, fixed.codes, bits);
+  write_code_image(files, "--out", path, fixed.codes, bits);
 
   const model::DatapathCounters& c = fixed.counters;
   out << " " << label << (label.empty() ? " " : ": ") << "wrote " << path << ": " << c.fragments
@@ -107,17 +108,16 @@ void run_render_fixed(const RenderOptions& o, std::ostream& out) {
   out << "bumpsim render --impl fixed: " << describe(job, o);
   if (frames > 1) out << ", " << frames << " frames";
   out << "\n";
-  std::vector<std::string> written;
-  try {
-    for (int k = 0; k < frames; ++k) {
-      job.scene.camera = cameras[static_cast<std::size_t>(k)];
-      written.push_back(frame_path(o.out, k, frames));
-      render_fixed_frame(job, p, written.back(), frame_label(k, frames), out);
-    }
-  } catch (...) {
-    for (const std::string& path : written) std::remove(path.c_str());
-    throw;
+  std::vector<NamedPath> outputs;
+  for (int k = 0; k < frames; ++k) outputs.push_back({"--out", frame_path(o.out, k, frames)});
+  refuse_overwriting_inputs(outputs, render_inputs(o, "--params", o.params));
+  // All frames or none: they appear together when the last one is written.
+  OutputSet files;
+  for (int k = 0; k < frames; ++k) {
+    job.scene.camera = cameras[static_cast<std::size_t>(k)];
+    render_fixed_frame(job, p, files, frame_path(o.out, k, frames), frame_label(k, frames), out);
   }
+  files.commit();
 }
 
 }  // namespace bm::cli

@@ -17,6 +17,7 @@
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
 #include "bm/cli/number_text.hpp"
+#include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
 #include "bm/cli/params_file.hpp"
 #include "bm/model/host_interface.hpp"
@@ -158,29 +159,23 @@ ordered_json stage_json(const StageReport& s) {
   return j;
 }
 
-// The output codes as render --impl fixed writes them, so that the two files
-// are the same byte for byte: 8-bit PNG of round(255 code / (2^B - 1)), or
-// PFM of code / (2^B - 1).
-void write_trace(const std::string& path, const SimulationResult& result, const model::Params& p,
-                 bm::tlm::TraceWindow window) {
-  write_atomically(path, [&](const std::string& temp) {
-    // SystemC appends ".vcd" to the name it is given.
-    const std::string vcd = temp + ".vcd";
-    try {
-      bm::tlm::write_vcd_trace(vcd, result, p, window);
-    } catch (const std::exception& e) {
-      std::remove(vcd.c_str());
-      std::string message = e.what();
-      const std::size_t at = message.find(vcd);
-      if (at != std::string::npos) message.replace(at, vcd.size(), path);
-      throw FileError(message);
-    }
-    if (std::rename(vcd.c_str(), temp.c_str()) != 0) {
-      const int error = errno;
-      std::remove(vcd.c_str());
-      throw FileError("'" + path + "': cannot write: " + std::strerror(error));
-    }
-  });
+// SystemC appends ".vcd" to the name it is given, so the temporary ends in
+// ".vcd" (write_vcd_trace strips it again); its messages name the target.
+void write_trace(OutputSet& files, const std::string& path, const SimulationResult& result,
+                 const model::Params& p, bm::tlm::TraceWindow window) {
+  files.write(
+      path,
+      [&](const std::string& temp) {
+        try {
+          bm::tlm::write_vcd_trace(temp, result, p, window);
+        } catch (const std::exception& e) {
+          std::string message = e.what();
+          const std::size_t at = message.find(temp);
+          if (at != std::string::npos) message.replace(at, temp.size(), path);
+          throw FileError(message);
+        }
+      },
+      ".vcd");
 }
 
 std::string light_json_kind(const golden::Light& l) {
@@ -452,18 +447,23 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                      std::to_string(frames));
   }
   for (const auto& [option, path] : outputs) require_writable_directory(option, path);
+  std::vector<NamedPath> files_written = {{"--report", o.report}, {"--trace", o.trace}};
+  if (!o.image.empty()) {
+    for (int k = 0; k < frames; ++k)
+      files_written.push_back({"--image", frame_path(o.image, k, frames)});
+  }
+  refuse_overwriting_inputs(files_written, render_inputs(o.render, "--config", o.config));
 
   // The stream refers to the texture, which therefore outlives it.
   const model::AngularTexture texture = model::quantize_texture(job.texture.gradients, p);
   const double import_seconds = seconds_since(import_start);  // with the texture's conversion
-  // All outputs or none: a failure on a later file or frame removes the
-  // earlier ones.
-  std::vector<std::string> written;
+  // All outputs or none: they appear together once the last one is written.
+  OutputSet files;
   nlohmann::ordered_json frame_reports = nlohmann::json::array();
   std::int64_t total_fragments = 0;
   bm::tlm::Cycle total_cycles = 0;
   double total_wall = 0.0;
-  try {
+  {
     for (int k = 0; k < frames; ++k) {
       job.scene.camera = cameras[static_cast<std::size_t>(k)];
       const std::string label = frame_label(k, frames);
@@ -505,21 +505,19 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       if (o.compare_modes) {
         const TimingMode other =
             mode == TimingMode::kExact ? TimingMode::kLoose : TimingMode::kExact;
-        const SimulationResult second = run_mode(
-            host, p, other, err, "simulate" + label + " (" + bm::tlm::to_string(other) + ")");
+        const SimulationResult second =
+            run_mode(host, p, other, err,
+                     "simulate" + label + " (" + bm::tlm::to_string(other) + ")");
         const SimulationResult& exact = mode == TimingMode::kExact ? report.result : second;
         const SimulationResult& loose = mode == TimingMode::kExact ? second : report.result;
         report.comparison =
             ModeComparison{exact.cycles, loose.cycles, exact.wall_seconds, loose.wall_seconds};
       }
       if (!o.image.empty()) {
-        written.push_back(frame_path(o.image, k, frames));
-        write_code_image("--image", written.back(), report.result.codes, bits);
+        write_code_image(files, "--image", frame_path(o.image, k, frames), report.result.codes,
+                         bits);
       }
-      if (!o.trace.empty()) {
-        written.push_back(o.trace);
-        write_trace(o.trace, report.result, p, window);
-      }
+      if (!o.trace.empty()) write_trace(files, o.trace, report.result, p, window);
       if (k == 0) print_import_summary(out, "bumpsim simulate", job);
       if (frames == 1) {
         print_report(out, report);
@@ -552,13 +550,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                        total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0},
                       {"wall_seconds", total_wall}};
       }
-      write_text_atomically(o.report, j.dump(2) + "\n");
-      written.push_back(o.report);
+      write_text(files, o.report, j.dump(2) + "\n");
     }
-  } catch (...) {
-    for (const std::string& path : written) std::remove(path.c_str());
-    throw;
   }
+  const std::vector<std::string> written = files.paths();
+  files.commit();
 
   if (frames > 1) {
     out << "bumpsim simulate: total " << frames << " frames, " << total_fragments

@@ -393,4 +393,9 @@ void write_svg(const std::string& path, const PlotSpec& spec) {
   write_text_atomically(path, svg);
 }
 
+void write_svg(OutputSet& outputs, const std::string& path, const PlotSpec& spec) {
+  const std::string svg = render_svg(spec);
+  write_text(outputs, path, svg);
+}
+
 }  // namespace bm::cli

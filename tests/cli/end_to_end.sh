@@ -26,7 +26,7 @@ expect_error() {
   checks=$((checks + 1))
   rm -rf "$out" && mkdir -p "$out"
   local status=0
-  "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" || status=$?
+  timeout 120 "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" || status=$?
   local lines
   lines=$(wc -l <"$work/stderr")
   if [[ $status -ne $want_status ]]; then
@@ -243,6 +243,108 @@ if expect_ok "simulate orbit" simulate --scene torus --size 32x32 --frames 3 --o
     fail "simulate orbit: no total line: $(tail -2 "$work/stdout")"
   grep -q '"frames": 3' "$out/orbit.json" || fail "simulate orbit: the report has no total"
 fi
+
+# --- outputs: all or none, whatever ends the run --------------------------------
+# run_status <args...>: runs bumpsim, sets $status; stdout and stderr in $work.
+run_status() {
+  checks=$((checks + 1))
+  status=0
+  timeout 120 "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" || status=$?
+}
+no_temporaries() {
+  local left
+  left=$(find "$out" -name '*.tmp.*')
+  [[ -z $left ]] || fail "$1: temporaries left behind: $left"
+}
+# interrupt <name> <pattern> -- args...: starts bumpsim in the background,
+# sends SIGTERM once a file matching <pattern> appears in $out (the outputs
+# are being written), and expects death by the signal with nothing left.
+interrupt() {
+  local name=$1 pattern=$2
+  shift 3
+  checks=$((checks + 1))
+  rm -rf "$out" && mkdir -p "$out"
+  "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" &
+  local pid=$! k
+  for ((k = 0; k < 1000; ++k)); do
+    [[ -n $(find "$out" -name "$pattern" -print -quit) ]] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.01
+  done
+  [[ -n $(find "$out" -name "$pattern" -print -quit) ]] || fail "$name: no $pattern appeared"
+  kill -TERM "$pid" 2>/dev/null
+  local status=0
+  wait "$pid" || status=$?
+  [[ $status -eq 143 ]] || fail "$name: exit status $status, expected 143 (SIGTERM)"
+  [[ -z $(ls -A "$out") ]] || fail "$name: left output behind: $(ls -A "$out" | head -5 | tr '\n' ' ')"
+}
+interrupt "render interrupted while writing" '*.tmp.*' -- \
+  render --scene sphere --size 128x128 --frames 100 --orbit 360 --method all --out "$out/o.png"
+interrupt "simulate interrupted while tracing" '*.tmp.*.vcd' -- \
+  simulate --size 64x64 --image "$out/i.png" --report "$out/r.json" \
+  --trace "$out/t.vcd" --trace-window 0:1000000
+
+# A failed run leaves the files that were there before it as they were.
+rm -rf "$out" && mkdir -p "$out"
+echo old >"$out/x-blinn.png"
+mkdir "$out/x-angular.png"
+run_status render --scene flat --map-size 16x16 --method all --out "$out/x.png"
+[[ $status -eq 1 ]] || fail "render onto a directory: exit status $status"
+grep -qF "'$out/x-angular.png': cannot write: Is a directory" "$work/stderr" ||
+  fail "render onto a directory: $(cat "$work/stderr")"
+[[ $(cat "$out/x-blinn.png") == old ]] || fail "a failed render replaced or removed x-blinn.png"
+[[ ! -e $out/x-peercy.png ]] || fail "a failed render left x-peercy.png"
+no_temporaries "render onto a directory"
+rm -rf "$out" && mkdir -p "$out" "$out/t.vcd"
+echo old >"$out/s.png"
+echo old >"$out/s.json"
+run_status simulate --size 16x16 --image "$out/s.png" --report "$out/s.json" \
+  --trace "$out/t.vcd" --trace-window 0:10
+[[ $status -eq 1 ]] || fail "simulate trace onto a directory: exit status $status"
+[[ $(cat "$out/s.png") == old && $(cat "$out/s.json") == old ]] ||
+  fail "a failed simulate replaced or removed the old image or report"
+no_temporaries "simulate trace onto a directory"
+
+# precision: all four files or none, and the reason when one fails.
+rm -rf "$out" && mkdir -p "$out/p/precision_vs_table_bytes.svg"
+run_status precision --size 16x16 --out-dir "$out/p"
+[[ $status -eq 1 ]] || fail "precision onto a directory: exit status $status"
+grep -qF "precision_vs_table_bytes.svg': cannot write (--out-dir): Is a directory" "$work/stderr" ||
+  fail "precision onto a directory: $(cat "$work/stderr")"
+[[ ! -e $out/p/precision.csv && ! -e $out/p/precision.json ]] ||
+  fail "precision left $(ls "$out/p" | tr '\n' ' ')"
+# A file size limit stands in for a full disk: precision.csv fits in 8 KiB,
+# precision.json does not; SIGXFSZ is ignored, so write() fails with EFBIG.
+rm -rf "$out" && mkdir -p "$out/p"
+checks=$((checks + 1))
+status=0
+(trap '' XFSZ && ulimit -f 8 && exec "$BUMPSIM" precision --size 16x16 --out-dir "$out/p") \
+  >"$work/stdout" 2>"$work/stderr" || status=$?
+[[ $status -eq 1 ]] || fail "precision on a full disk: exit status $status"
+grep -qF "precision.json': cannot write: File too large" "$work/stderr" ||
+  fail "precision on a full disk gives no reason: $(cat "$work/stderr")"
+[[ -z $(ls -A "$out/p") ]] || fail "precision on a full disk left $(ls -A "$out/p" | tr '\n' ' ')"
+checks=$((checks + 1))
+status=0
+(trap '' XFSZ && ulimit -f 1 && exec "$BUMPSIM" params --out "$out/params.json") \
+  >"$work/stdout" 2>"$work/stderr" || status=$?
+[[ $status -eq 1 ]] || fail "params --out on a full disk: exit status $status"
+grep -qF "params.json': cannot write: File too large" "$work/stderr" ||
+  fail "params --out on a full disk gives no reason: $(cat "$work/stderr")"
+
+# An output never replaces an input of the same run.
+rm -rf "$out" && mkdir -p "$out"
+cp "$in/gray.png" "$out/m.png"
+printf '{}' >"$out/c.json"
+run_status render --scene plane --size 16x16 --height-map "$out/m.png" --method blinn --out "$out/./m.png"
+[[ $status -eq 2 ]] || fail "render over its height map: exit status $status"
+grep -qF "is the input of --height-map" "$work/stderr" || fail "render over its input: $(cat "$work/stderr")"
+cmp -s "$in/gray.png" "$out/m.png" || fail "render overwrote its height map"
+run_status simulate --size 16x16 --config "$out/c.json" --report "$out/c.json"
+[[ $status -eq 2 ]] || fail "simulate over its config: exit status $status"
+grep -qF "'$out/c.json' is the input of --config" "$work/stderr" ||
+  fail "simulate over its config: $(cat "$work/stderr")"
+[[ $(cat "$out/c.json") == '{}' ]] || fail "simulate overwrote its config"
 
 # --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
 # --- huge and tiny vectors: normalized without overflow, or refused ---------

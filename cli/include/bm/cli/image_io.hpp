@@ -15,6 +15,8 @@
 
 namespace bm::cli {
 
+class OutputSet;
+
 // Width and height are each limited so that a hostile header cannot make a
 // reader allocate gigabytes; readers check it before allocating anything.
 inline constexpr int kMaxImageDimension = 8192;
@@ -47,14 +49,19 @@ Rgb8Image load_rgb8_png(const std::string& path);
 // file and no temporary is left, and an existing file is untouched. They
 // reject empty images and images beyond kMaxImageDimension. The PNGs carry no
 // gamma or colour chunks.
+// The overloads with an OutputSet write into the set (output_set.hpp): the
+// file appears at commit(), with the set's other files.
 void write_png(const std::string& path, const Gray8Image& image);
 void write_png(const std::string& path, const Rgb8Image& image);
+void write_png(OutputSet& outputs, const std::string& path, const Gray8Image& image);
+void write_png(OutputSet& outputs, const std::string& path, const Rgb8Image& image);
 
 // Grayscale little-endian PFM: "Pf\n<w> <h>\n-1.0\n" and float32 samples,
 // bottom row first as the format requires (row height-1 of the grid is written
 // first). Samples are rounded to float; NaN, infinities and values beyond the
 // float range are errors naming the pixel.
 void write_pfm(const std::string& path, const golden::Image& image);
+void write_pfm(OutputSet& outputs, const std::string& path, const golden::Image& image);
 
 // A grayscale PFM ("Pf") of either byte order (by the sign of the scale; its
 // magnitude is ignored). Colour PFM ("PF") is an error, so are non-finite

@@ -10,18 +10,26 @@
 
 namespace bm::cli {
 
+class OutputSet;
+
 enum class ImageFormat { kPng, kPfm };
 
 // By extension (.png or .pfm, case-insensitive); UsageError otherwise.
 ImageFormat image_format_of(const std::string& option, const std::string& path);
 
-// Returns the number of pixels clipped to fit the format (0 for PFM).
-long long write_intensity_image(const std::string& path, const golden::Image& image);
+// The file name's extension in lower case with its dot (".png"), or "" when
+// the last path component has none.
+std::string lower_extension(const std::string& path);
+
+// Into `outputs` (output_set.hpp). Returns the number of pixels clipped to
+// fit the format (0 for PFM).
+long long write_intensity_image(OutputSet& outputs, const std::string& path,
+                                const golden::Image& image);
 
 // The datapath's output codes of `bits` bits: PFM as code / (2^bits - 1);
 // PNG as 8-bit, which holds codes of up to 8 bits exactly (UsageError
 // naming `option` for wider codes).
-void write_code_image(const std::string& option, const std::string& path,
+void write_code_image(OutputSet& outputs, const std::string& option, const std::string& path,
                       const golden::Grid<std::uint16_t>& codes, int bits);
 
 // "dir/name.png" -> "dir/name-<tag>.png"

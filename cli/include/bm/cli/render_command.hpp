@@ -4,8 +4,10 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bm/cli/bump_source.hpp"
+#include "bm/cli/input_output_paths.hpp"
 #include "bm/cli/view_options.hpp"
 #include "bm/golden/render.hpp"
 
@@ -75,6 +77,11 @@ RenderJob prepare_render(const RenderOptions& options);
 std::string describe(const RenderJob& job, const RenderOptions& options);
 // For a scene file, "<command>: <import summary>\n"; nothing otherwise.
 void print_import_summary(std::ostream& out, const std::string& command, const RenderJob& job);
+
+// The files a render or simulation reads: the bump map, the scene file and
+// the parameter file (`params_option` names the last: --params or --config).
+std::vector<NamedPath> render_inputs(const RenderOptions& options, const std::string& params_option,
+                                     const std::string& params);
 
 // Registers the subcommand; the caller runs run_render when it was chosen.
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);

@@ -8,6 +8,8 @@
 
 namespace bm::cli {
 
+class OutputSet;
+
 struct PlotSeries {
   std::string name;
   // Drawn in the given order, joined by a line, each with a marker. A point
@@ -37,7 +39,9 @@ struct PlotSpec {
 std::string render_svg(const PlotSpec& spec);
 
 // render_svg() written to path through write_atomically(): nothing is written
-// if rendering fails.
+// if rendering fails. The overload with an OutputSet writes into the set
+// (output_set.hpp).
 void write_svg(const std::string& path, const PlotSpec& spec);
+void write_svg(OutputSet& outputs, const std::string& path, const PlotSpec& spec);
 
 }  // namespace bm::cli
