@@ -5,6 +5,9 @@
 #include <ostream>
 
 #include "bm/cli/atomic_file.hpp"
+#include "bm/cli/input_output_paths.hpp"
+#include "bm/cli/intensity_image.hpp"
+#include "bm/cli/option_values.hpp"
 #include "bm/cli/params_file.hpp"
 #include "bm/golden/normal_map.hpp"
 #include "bm/model/host_interface.hpp"
@@ -25,6 +28,13 @@ CLI::App* add_angular_map_command(CLI::App& app, AngularMapOptions& o) {
 }
 
 void run_angular_map(const AngularMapOptions& o, std::ostream& out) {
+  // $readmemh text under an image's name would mislead every later reader.
+  if (lower_extension(o.out) != ".memh") {
+    throw UsageError("--out: '" + o.out + "' must end in .memh; angular-map writes $readmemh text");
+  }
+  refuse_overwriting_inputs({{"--out", o.out}}, {{"--height-map", o.bump.height_map},
+                                                 {"--normal-map", o.bump.normal_map},
+                                                 {"--params", o.params}});
   const model::Params p = load_params(o.params);
   const BumpSource bump = load_bump_source(o.bump, {256, 256});
   const golden::NormalMap normals = golden::normal_map_from_gradients(bump.gradients);

@@ -4,6 +4,8 @@
 #include <ostream>
 
 #include "bm/cli/image_io.hpp"
+#include "bm/cli/input_output_paths.hpp"
+#include "bm/cli/intensity_image.hpp"
 #include "bm/golden/normal_map.hpp"
 
 namespace bm::cli {
@@ -20,6 +22,12 @@ void run_normal_map(const NormalMapOptions& o, std::ostream& out) {
   if (!o.bump.normal_map.empty()) {
     throw UsageError("normal-map: the input must be a height map, not --normal-map");
   }
+  // The bytes are PNG whatever the name says; a name that says otherwise
+  // would mislead every later reader.
+  if (lower_extension(o.out) != ".png") {
+    throw UsageError("--out: '" + o.out + "' must end in .png; normal-map writes an RGB8 PNG");
+  }
+  refuse_overwriting_inputs({{"--out", o.out}}, {{"--height-map", o.bump.height_map}});
   const BumpSource bump = load_bump_source(o.bump, {256, 256});
   const golden::NormalMap normals = golden::normal_map_from_gradients(bump.gradients);
   Rgb8Image rgb(normals.width, normals.height);

@@ -345,6 +345,15 @@ run_status simulate --size 16x16 --config "$out/c.json" --report "$out/c.json"
 grep -qF "'$out/c.json' is the input of --config" "$work/stderr" ||
   fail "simulate over its config: $(cat "$work/stderr")"
 [[ $(cat "$out/c.json") == '{}' ]] || fail "simulate overwrote its config"
+run_status angular-map --height-map "$out/m.png" --out "$out/m.png"
+[[ $status -eq 2 ]] || fail "angular-map over its input: exit status $status"
+
+# Output names that say what the bytes are.
+expect_error "normal-map as pfm" 2 "--out: '$out/n.pfm' must end in .png" -- \
+  normal-map --bump bricks --map-size 8x8 --out "$out/n.pfm"
+expect_error "normal-map as text" 2 "must end in .png" -- normal-map --map-size 8x8 --out "$out/n.txt"
+expect_error "angular-map as png" 2 "--out: '$out/a.png' must end in .memh" -- \
+  angular-map --map-size 8x8 --out "$out/a.png"
 
 # --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
 # --- huge and tiny vectors: normalized without overflow, or refused ---------
