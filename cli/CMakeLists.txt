@@ -18,6 +18,7 @@ add_library(bm_cli_lib STATIC
     src/params_command.cpp
     src/params_file.cpp
     src/precision_command.cpp
+    src/quoted_text.cpp
     src/render_command.cpp
     src/render_fixed.cpp
     src/simulate_command.cpp

@@ -123,7 +123,7 @@ expect_error "params unknown key" 2 "light_unit.interp_bitz: unknown key" -- par
 expect_error "params inconsistent" 2 "light_unit.renormalize" -- params --params "$in/inconsistent.json"
 expect_error "params wrong type" 2 "angular_unit.angle_bits: expected an integer" -- params --params "$in/wrong_type.json"
 expect_error "params tables too large" 2 "exceeds the limit" -- params --params "$in/huge_tables.json"
-expect_error "params broken json" 1 "not valid JSON" -- params --params "$in/broken.json"
+expect_error "params broken json" 2 "'$in/broken.json': not valid JSON" -- params --params "$in/broken.json"
 expect_error "params missing file" 1 "cannot open" -- params --params "$in/none.json"
 expect_error "fixed with blinn" 2 "angular method" -- render --impl fixed --method blinn --out "$out/r.png"
 expect_error "params without fixed" 2 "--impl fixed" -- render --params "$in/inconsistent.json" --out "$out/r.png"
@@ -184,7 +184,7 @@ expect_error "simulate zero latency" 2 "microarchitecture.a1_latency" -- "${sim[
 expect_error "simulate negative depth" 2 "microarchitecture.a3_fifo_depth" -- "${sim[@]}" --config "$in/sim_negative_depth.json"
 expect_error "simulate zero rate" 2 "microarchitecture.memory_bytes_per_cycle" -- "${sim[@]}" --config "$in/sim_zero_rate.json"
 expect_error "simulate sink never ready" 2 "microarchitecture.sink_ready_probability" -- "${sim[@]}" --config "$in/sim_never_ready.json"
-expect_error "simulate broken config" 1 "not valid JSON" -- "${sim[@]}" --config "$in/broken.json"
+expect_error "simulate broken config" 2 "'$in/broken.json': not valid JSON" -- "${sim[@]}" --config "$in/broken.json"
 expect_error "simulate missing config" 1 "cannot open" -- "${sim[@]}" --config "$in/none.json"
 expect_error "simulate unknown mode" 2 "--mode" -- "${sim[@]}" --mode fast
 expect_error "simulate window without trace" 2 "--trace" -- "${sim[@]}" --trace-window 0:100
@@ -354,6 +354,52 @@ expect_error "normal-map as pfm" 2 "--out: '$out/n.pfm' must end in .png" -- \
 expect_error "normal-map as text" 2 "must end in .png" -- normal-map --map-size 8x8 --out "$out/n.txt"
 expect_error "angular-map as png" 2 "--out: '$out/a.png' must end in .memh" -- \
   angular-map --map-size 8x8 --out "$out/a.png"
+
+# --- parameter files: hostile content ---------------------------------------------
+printf '{"host": {"frame_bits": 1e400}}' >"$in/overflow.json"
+printf '{"host": {"frame_bits": 12, "frame_bits": 13}}' >"$in/duplicate.json"
+printf '{"microarchitecture": {"seed": 18446744073709551615}}' >"$in/uint64.json"
+{
+  printf '{"host": {"frame_bits": ['
+  head -c 1000000 /dev/zero | tr '\0' '1' | sed 's/1/1,/g'
+  printf '1]}}'
+} >"$in/huge_array.json"
+{
+  printf '{"light_unit": {"vertex_rounding": "'
+  head -c 1000000 /dev/zero | tr '\0' 'x'
+  printf '"}}'
+} >"$in/huge_string.json"
+{
+  printf '{"host": {"'
+  head -c 1000000 /dev/zero | tr '\0' 'k'
+  printf '": 1}}'
+} >"$in/huge_key.json"
+{
+  printf '{"host": {"frame_bits": "'
+  head -c 1000000 /dev/zero | tr '\0' 'u'
+} >"$in/unterminated.json"
+expect_error "params number overflow" 2 "'$in/overflow.json': not valid JSON: number overflow" -- \
+  params --params "$in/overflow.json"
+expect_error "simulate number overflow" 2 "'$in/overflow.json': not valid JSON" -- \
+  simulate --size 16x16 --config "$in/overflow.json"
+expect_error "params duplicate key" 2 "'$in/duplicate.json': host.frame_bits: duplicate key" -- \
+  params --params "$in/duplicate.json"
+expect_error "params beyond int64" 2 "microarchitecture.seed: 18446744073709551615 is out of range" -- \
+  params --params "$in/uint64.json"
+expect_error "params directory" 1 "'$in': cannot read: Is a directory" -- params --params "$in"
+# A megabyte where a number belongs is quoted by its first 60 characters.
+for f in huge_array huge_string huge_key unterminated; do
+  case $f in
+    huge_array) want="host.frame_bits: expected an integer, got [1,1,1,1,1,1," ;;
+    huge_string) want="light_unit.vertex_rounding: \"xxxxxxxx" ;;
+    huge_key) want="host.kkkkkkkk" ;;
+    unterminated) want="not valid JSON" ;;
+  esac
+  expect_error "params $f" 2 "'$in/$f.json': " -- params --params "$in/$f.json"
+  grep -qF -- "$want" "$work/stderr" || fail "params $f: $(head -c 300 "$work/stderr")"
+  [[ $(wc -c <"$work/stderr") -lt 400 ]] ||
+    fail "params $f: a $(wc -c <"$work/stderr")-byte message"
+done
 
 # --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
 # --- huge and tiny vectors: normalized without overflow, or refused ---------

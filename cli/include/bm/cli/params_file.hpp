@@ -8,8 +8,11 @@
 
 namespace bm::cli {
 
-// FileError for unreadable or malformed JSON, "'<path>': <key>: <problem>" for
-// a parameter error.
+// FileError for a file that cannot be read (missing, a directory);
+// model::ParamError "'<path>': ..." for everything wrong with its content:
+// JSON syntax, numbers beyond a double (1e400), duplicate keys, and then
+// "'<path>': <key>: <problem>" for a parameter error. Values quoted in the
+// messages are shortened (quoted_text.hpp).
 model::Params load_params(const std::string& path);
 nlohmann::json load_json_file(const std::string& path);
 
