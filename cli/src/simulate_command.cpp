@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <vector>
 
 #include "bm/cli/atomic_file.hpp"
@@ -49,8 +50,15 @@ constexpr std::int64_t kFragmentsPerUnit = 1000;
 // runs only.
 class SimulationProgress {
  public:
-  SimulationProgress(std::ostream& err, std::string what)
-      : err_(err), what_(std::move(what)), start_(std::chrono::steady_clock::now()) {}
+  // known_long: the estimate (expected_sink_cycles) already says the run is
+  // long, so the progress starts with it instead of being judged.
+  SimulationProgress(std::ostream& err, std::string what, bool known_long, std::int64_t fragments)
+      : err_(err), what_(std::move(what)), start_(std::chrono::steady_clock::now()) {
+    if (known_long) {
+      progress_ = std::make_unique<Progress>(err_, what_, units(fragments), stderr_is_interactive(),
+                                             "k fragments");
+    }
+  }
 
   void update(std::int64_t done, std::int64_t total) {
     if (!progress_) {
@@ -104,8 +112,9 @@ class SimulationProgress {
 };
 
 SimulationResult run_mode(const model::HostStream& host, const model::Params& p, TimingMode mode,
-                          std::ostream& err, const std::string& what) {
-  SimulationProgress progress(err, what);
+                          std::ostream& err, const std::string& what, bool known_long) {
+  SimulationProgress progress(err, what, known_long,
+                              static_cast<std::int64_t>(host.fragments.size()));
   bm::tlm::SimulationOptions options;
   options.mode = mode;
   options.progress = [&](std::int64_t done, std::int64_t total) { progress.update(done, total); };
@@ -182,7 +191,34 @@ std::string light_json_kind(const golden::Light& l) {
   return l.kind == golden::LightKind::kPoint ? "point" : "directional";
 }
 
+// Refuses a frame whose sink would poll beyond kMaxExpectedSinkCycles
+// (unless --allow-long-run), and says on stderr what to expect of one beyond
+// kLongRunNoticeCycles. True for a long run, whose progress then starts at
+// once.
+bool check_run_length(const model::HostStream& host, const model::Params& p,
+                      const SimulateOptions& o, std::ostream& err, const std::string& label) {
+  const double probability = p.microarchitecture.sink_ready_probability;
+  const auto fragments = static_cast<std::int64_t>(host.fragments.size());
+  const double cycles = expected_sink_cycles(fragments, probability) * (o.compare_modes ? 2 : 1);
+  if (cycles <= kLongRunNoticeCycles) return false;
+  std::ostringstream estimate;
+  estimate << std::setprecision(3) << "microarchitecture.sink_ready_probability " << probability
+           << ": about " << cycles << " sink cycles expected for " << fragments << " fragments"
+           << (o.compare_modes ? " in both modes" : "") << " (fragments / probability)";
+  if (cycles > kMaxExpectedSinkCycles && !o.allow_long_run) {
+    estimate << ", beyond the limit of " << kMaxExpectedSinkCycles
+             << "; raise the probability, shrink the frame, or pass --allow-long-run";
+    throw UsageError(estimate.str());
+  }
+  err << "bumpsim simulate" << label << ": " << estimate.str() << "; this run is long\n";
+  return true;
+}
+
 }  // namespace
+
+double expected_sink_cycles(std::int64_t fragments, double sink_ready_probability) {
+  return static_cast<double>(fragments) / sink_ready_probability;
+}
 
 double ModeComparison::loose_error_percent() const {
   return exact_cycles > 0 ? 100.0 * static_cast<double>(loose_cycles - exact_cycles) / exact_cycles
@@ -401,6 +437,9 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
                                  "Cycles A:B to trace, from A to before B, at most 1000000");
   trace->needs(window);
   window->needs(trace);
+  cmd->add_flag("--allow-long-run", o.allow_long_run,
+                "Run even when the expected sink cycles (fragments / sink_ready_probability) "
+                "exceed 1e10, about a minute of simulation; without it such a run is refused");
   return cmd;
 }
 
@@ -470,6 +509,7 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       const auto stream_start = std::chrono::steady_clock::now();
       const model::HostStream host =
           model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p);
+      const bool long_run = check_run_length(host, p, o, err, label);
       SimulationReport report;
       report.import_seconds = k == 0 ? import_seconds : 0.0;
       report.stream_seconds = seconds_since(stream_start);
@@ -501,13 +541,13 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       report.visibility = describe_visibility(v, job.settings.depth);
       if (!job.import_summary.empty()) report.scene["import"] = job.import_summary;
       report.params = p;
-      report.result = run_mode(host, p, mode, err, "simulate" + label);
+      report.result = run_mode(host, p, mode, err, "simulate" + label, long_run);
       if (o.compare_modes) {
         const TimingMode other =
             mode == TimingMode::kExact ? TimingMode::kLoose : TimingMode::kExact;
         const SimulationResult second =
             run_mode(host, p, other, err,
-                     "simulate" + label + " (" + bm::tlm::to_string(other) + ")");
+                     "simulate" + label + " (" + bm::tlm::to_string(other) + ")", long_run);
         const SimulationResult& exact = mode == TimingMode::kExact ? report.result : second;
         const SimulationResult& loose = mode == TimingMode::kExact ? second : report.result;
         report.comparison =

@@ -401,6 +401,20 @@ for f in huge_array huge_string huge_key unterminated; do
     fail "params $f: a $(wc -c <"$work/stderr")-byte message"
 done
 
+# --- simulate: configurations whose run time is absurd ---------------------------
+printf '{"microarchitecture": {"sink_ready_probability": 1e-9}}' >"$in/sink_1e-9.json"
+printf '{"microarchitecture": {"sink_ready_probability": 1e-6}}' >"$in/sink_1e-6.json"
+expect_error "simulate absurd sink" 2 "microarchitecture.sink_ready_probability 1e-09: about 1.02e+12 sink cycles expected for 1024 fragments" -- \
+  simulate --scene flat --size 32x32 --config "$in/sink_1e-9.json"
+grep -qF -- "--allow-long-run" "$work/stderr" || fail "simulate absurd sink: no way out: $(cat "$work/stderr")"
+# 420 fragments at 1e-6: 4.2e8 expected cycles, just past the notice (two seconds).
+if expect_ok "simulate slow sink" simulate --scene flat --size 20x21 --config "$in/sink_1e-6.json"; then
+  grep -q "sink cycles expected for 420 fragments.*this run is long" "$work/stderr" ||
+    fail "simulate slow sink: no notice: $(cat "$work/stderr")"
+  grep -q "^simulate: .* k fragments" "$work/stderr" ||
+    fail "simulate slow sink: no progress: $(cat "$work/stderr")"
+fi
+
 # --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
 # --- huge and tiny vectors: normalized without overflow, or refused ---------
 for light in 1e155,0,1e155 1e-200,0,1e-200; do

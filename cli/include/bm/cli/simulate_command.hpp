@@ -37,7 +37,24 @@ struct SimulateOptions {
   std::string trace_window;
   std::string mode = "exact";
   bool compare_modes = false;
+  bool allow_long_run = false;  // --allow-long-run: no limit on the expected sink cycles
 };
+
+// The sink polls its seeded ready pattern once per cycle until it is high:
+// about 1 / sink_ready_probability polls per fragment, so the simulation's
+// time grows as fragments / sink_ready_probability, summed over the pipes,
+// whatever else the configuration does (every other wait is computed, not
+// counted out).
+double expected_sink_cycles(std::int64_t fragments, double sink_ready_probability);
+
+// A poll costs about 5 ns. Above kMaxExpectedSinkCycles expected sink
+// cycles (about a minute of simulation) simulate refuses to start without
+// --allow-long-run; above kLongRunNoticeCycles (about two seconds) it says
+// on stderr before the run what to expect and shows its progress from the
+// start, because the TLM reports progress every 4096 fragments of a pipe and
+// a slow sink can hold back the first report for minutes.
+inline constexpr double kMaxExpectedSinkCycles = 1e10;
+inline constexpr double kLongRunNoticeCycles = 4e8;
 
 // --compare-modes: both modes' cycle counts for the same frame.
 struct ModeComparison {
