@@ -7,14 +7,18 @@ add_library(bm_cli_lib STATIC
     src/bump_source.cpp
     src/file_scene.cpp
     src/image_io.cpp
+    src/input_output_paths.cpp
     src/intensity_image.cpp
+    src/interrupt_cleanup.cpp
     src/normal_map_command.cpp
     src/number_text.cpp
     src/option_values.cpp
+    src/output_set.cpp
     src/parallel.cpp
     src/params_command.cpp
     src/params_file.cpp
     src/precision_command.cpp
+    src/quoted_text.cpp
     src/render_command.cpp
     src/render_fixed.cpp
     src/simulate_command.cpp

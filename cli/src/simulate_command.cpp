@@ -11,12 +11,14 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <vector>
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
 #include "bm/cli/number_text.hpp"
+#include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
 #include "bm/cli/params_file.hpp"
 #include "bm/model/host_interface.hpp"
@@ -48,8 +50,15 @@ constexpr std::int64_t kFragmentsPerUnit = 1000;
 // runs only.
 class SimulationProgress {
  public:
-  SimulationProgress(std::ostream& err, std::string what)
-      : err_(err), what_(std::move(what)), start_(std::chrono::steady_clock::now()) {}
+  // known_long: the estimate (expected_sink_cycles) already says the run is
+  // long, so the progress starts with it instead of being judged.
+  SimulationProgress(std::ostream& err, std::string what, bool known_long, std::int64_t fragments)
+      : err_(err), what_(std::move(what)), start_(std::chrono::steady_clock::now()) {
+    if (known_long) {
+      progress_ = std::make_unique<Progress>(err_, what_, units(fragments), stderr_is_interactive(),
+                                             "k fragments");
+    }
+  }
 
   void update(std::int64_t done, std::int64_t total) {
     if (!progress_) {
@@ -103,8 +112,9 @@ class SimulationProgress {
 };
 
 SimulationResult run_mode(const model::HostStream& host, const model::Params& p, TimingMode mode,
-                          std::ostream& err, const std::string& what) {
-  SimulationProgress progress(err, what);
+                          std::ostream& err, const std::string& what, bool known_long) {
+  SimulationProgress progress(err, what, known_long,
+                              static_cast<std::int64_t>(host.fragments.size()));
   bm::tlm::SimulationOptions options;
   options.mode = mode;
   options.progress = [&](std::int64_t done, std::int64_t total) { progress.update(done, total); };
@@ -158,36 +168,57 @@ ordered_json stage_json(const StageReport& s) {
   return j;
 }
 
-// The output codes as render --impl fixed writes them, so that the two files
-// are the same byte for byte: 8-bit PNG of round(255 code / (2^B - 1)), or
-// PFM of code / (2^B - 1).
-void write_trace(const std::string& path, const SimulationResult& result, const model::Params& p,
-                 bm::tlm::TraceWindow window) {
-  write_atomically(path, [&](const std::string& temp) {
-    // SystemC appends ".vcd" to the name it is given.
-    const std::string vcd = temp + ".vcd";
-    try {
-      bm::tlm::write_vcd_trace(vcd, result, p, window);
-    } catch (const std::exception& e) {
-      std::remove(vcd.c_str());
-      std::string message = e.what();
-      const std::size_t at = message.find(vcd);
-      if (at != std::string::npos) message.replace(at, vcd.size(), path);
-      throw FileError(message);
-    }
-    if (std::rename(vcd.c_str(), temp.c_str()) != 0) {
-      const int error = errno;
-      std::remove(vcd.c_str());
-      throw FileError("'" + path + "': cannot write: " + std::strerror(error));
-    }
-  });
+// SystemC appends ".vcd" to the name it is given, so the temporary ends in
+// ".vcd" (write_vcd_trace strips it again); its messages name the target.
+void write_trace(OutputSet& files, const std::string& path, const SimulationResult& result,
+                 const model::Params& p, bm::tlm::TraceWindow window) {
+  files.write(
+      path,
+      [&](const std::string& temp) {
+        try {
+          bm::tlm::write_vcd_trace(temp, result, p, window);
+        } catch (const std::exception& e) {
+          std::string message = e.what();
+          const std::size_t at = message.find(temp);
+          if (at != std::string::npos) message.replace(at, temp.size(), path);
+          throw FileError(message);
+        }
+      },
+      ".vcd");
 }
 
 std::string light_json_kind(const golden::Light& l) {
   return l.kind == golden::LightKind::kPoint ? "point" : "directional";
 }
 
+// Refuses a frame whose sink would poll beyond kMaxExpectedSinkCycles
+// (unless --allow-long-run), and says on stderr what to expect of one beyond
+// kLongRunNoticeCycles. True for a long run, whose progress then starts at
+// once.
+bool check_run_length(const model::HostStream& host, const model::Params& p,
+                      const SimulateOptions& o, std::ostream& err, const std::string& label) {
+  const double probability = p.microarchitecture.sink_ready_probability;
+  const auto fragments = static_cast<std::int64_t>(host.fragments.size());
+  const double cycles = expected_sink_cycles(fragments, probability) * (o.compare_modes ? 2 : 1);
+  if (cycles <= kLongRunNoticeCycles) return false;
+  std::ostringstream estimate;
+  estimate << std::setprecision(3) << "microarchitecture.sink_ready_probability " << probability
+           << ": about " << cycles << " sink cycles expected for " << fragments << " fragments"
+           << (o.compare_modes ? " in both modes" : "") << " (fragments / probability)";
+  if (cycles > kMaxExpectedSinkCycles && !o.allow_long_run) {
+    estimate << ", beyond the limit of " << kMaxExpectedSinkCycles
+             << "; raise the probability, shrink the frame, or pass --allow-long-run";
+    throw UsageError(estimate.str());
+  }
+  err << "bumpsim simulate" << label << ": " << estimate.str() << "; this run is long\n";
+  return true;
+}
+
 }  // namespace
+
+double expected_sink_cycles(std::int64_t fragments, double sink_ready_probability) {
+  return static_cast<double>(fragments) / sink_ready_probability;
+}
 
 double ModeComparison::loose_error_percent() const {
   return exact_cycles > 0 ? 100.0 * static_cast<double>(loose_cycles - exact_cycles) / exact_cycles
@@ -406,6 +437,9 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
                                  "Cycles A:B to trace, from A to before B, at most 1000000");
   trace->needs(window);
   window->needs(trace);
+  cmd->add_flag("--allow-long-run", o.allow_long_run,
+                "Run even when the expected sink cycles (fragments / sink_ready_probability) "
+                "exceed 1e10, about a minute of simulation; without it such a run is refused");
   return cmd;
 }
 
@@ -447,6 +481,12 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                      std::to_string(frames));
   }
   for (const auto& [option, path] : outputs) require_writable_directory(option, path);
+  std::vector<NamedPath> files_written = {{"--report", o.report}, {"--trace", o.trace}};
+  if (!o.image.empty()) {
+    for (int k = 0; k < frames; ++k)
+      files_written.push_back({"--image", frame_path(o.image, k, frames)});
+  }
+  refuse_overwriting_inputs(files_written, render_inputs(o.render, "--config", o.config));
 
   // The stream refers to the texture, which therefore outlives it.
   const model::AngularTexture texture = model::quantize_texture(job.texture.gradients, p);
@@ -456,14 +496,13 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
     mips = model::texel_mip_chain(job.texture, p);
   }
   const double import_seconds = seconds_since(import_start);  // with the texture's conversion
-  // All outputs or none: a failure on a later file or frame removes the
-  // earlier ones.
-  std::vector<std::string> written;
+  // All outputs or none: they appear together once the last one is written.
+  OutputSet files;
   nlohmann::ordered_json frame_reports = nlohmann::json::array();
   std::int64_t total_fragments = 0;
   bm::tlm::Cycle total_cycles = 0;
   double total_wall = 0.0;
-  try {
+  {
     for (int k = 0; k < frames; ++k) {
       job.scene.camera = cameras[static_cast<std::size_t>(k)];
       const std::string label = frame_label(k, frames);
@@ -471,6 +510,7 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       const model::HostStream host =
           model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p,
                                    mips ? &*mips : nullptr);
+      const bool long_run = check_run_length(host, p, o, err, label);
       SimulationReport report;
       report.import_seconds = k == 0 ? import_seconds : 0.0;
       report.stream_seconds = seconds_since(stream_start);
@@ -502,25 +542,23 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       report.visibility = describe_visibility(v, job.settings.depth);
       if (!job.import_summary.empty()) report.scene["import"] = job.import_summary;
       report.params = p;
-      report.result = run_mode(host, p, mode, err, "simulate" + label);
+      report.result = run_mode(host, p, mode, err, "simulate" + label, long_run);
       if (o.compare_modes) {
         const TimingMode other =
             mode == TimingMode::kExact ? TimingMode::kLoose : TimingMode::kExact;
-        const SimulationResult second = run_mode(
-            host, p, other, err, "simulate" + label + " (" + bm::tlm::to_string(other) + ")");
+        const SimulationResult second =
+            run_mode(host, p, other, err,
+                     "simulate" + label + " (" + bm::tlm::to_string(other) + ")", long_run);
         const SimulationResult& exact = mode == TimingMode::kExact ? report.result : second;
         const SimulationResult& loose = mode == TimingMode::kExact ? second : report.result;
         report.comparison =
             ModeComparison{exact.cycles, loose.cycles, exact.wall_seconds, loose.wall_seconds};
       }
       if (!o.image.empty()) {
-        written.push_back(frame_path(o.image, k, frames));
-        write_code_image("--image", written.back(), report.result.codes, bits);
+        write_code_image(files, "--image", frame_path(o.image, k, frames), report.result.codes,
+                         bits);
       }
-      if (!o.trace.empty()) {
-        written.push_back(o.trace);
-        write_trace(o.trace, report.result, p, window);
-      }
+      if (!o.trace.empty()) write_trace(files, o.trace, report.result, p, window);
       if (k == 0) print_import_summary(out, "bumpsim simulate", job);
       if (frames == 1) {
         print_report(out, report);
@@ -553,13 +591,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                        total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0},
                       {"wall_seconds", total_wall}};
       }
-      write_text_atomically(o.report, j.dump(2) + "\n");
-      written.push_back(o.report);
+      write_text(files, o.report, j.dump(2) + "\n");
     }
-  } catch (...) {
-    for (const std::string& path : written) std::remove(path.c_str());
-    throw;
   }
+  const std::vector<std::string> written = files.paths();
+  files.commit();
 
   if (frames > 1) {
     out << "bumpsim simulate: total " << frames << " frames, " << total_fragments

@@ -25,6 +25,8 @@ macro(_bm_rtl_build_paths)
   set(_bm_rtl_build_sources
       ${PROJECT_SOURCE_DIR}/cli/tools/bm_rtl_build.cpp
       ${PROJECT_SOURCE_DIR}/cli/src/atomic_file.cpp
+      ${PROJECT_SOURCE_DIR}/cli/src/output_set.cpp
+      ${PROJECT_SOURCE_DIR}/cli/src/interrupt_cleanup.cpp
       ${PROJECT_SOURCE_DIR}/golden/src/sampler_mode.cpp
       ${PROJECT_SOURCE_DIR}/model/src/fixed.cpp
       ${PROJECT_SOURCE_DIR}/model/src/params.cpp
@@ -34,6 +36,8 @@ macro(_bm_rtl_build_paths)
       ${PROJECT_SOURCE_DIR}/model/src/pipe_state.cpp)
   set(_bm_rtl_build_headers
       ${PROJECT_SOURCE_DIR}/cli/include/bm/cli/atomic_file.hpp
+      ${PROJECT_SOURCE_DIR}/cli/include/bm/cli/output_set.hpp
+      ${PROJECT_SOURCE_DIR}/cli/include/bm/cli/interrupt_cleanup.hpp
       ${PROJECT_SOURCE_DIR}/golden/include/bm/golden/sampler_mode.hpp
       ${PROJECT_SOURCE_DIR}/model/include/bm/model/fixed.hpp
       ${PROJECT_SOURCE_DIR}/model/include/bm/model/params.hpp

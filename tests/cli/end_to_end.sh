@@ -26,7 +26,7 @@ expect_error() {
   checks=$((checks + 1))
   rm -rf "$out" && mkdir -p "$out"
   local status=0
-  "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" || status=$?
+  timeout 120 "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" || status=$?
   local lines
   lines=$(wc -l <"$work/stderr")
   if [[ $status -ne $want_status ]]; then
@@ -123,7 +123,7 @@ expect_error "params unknown key" 2 "light_unit.interp_bitz: unknown key" -- par
 expect_error "params inconsistent" 2 "light_unit.renormalize" -- params --params "$in/inconsistent.json"
 expect_error "params wrong type" 2 "angular_unit.angle_bits: expected an integer" -- params --params "$in/wrong_type.json"
 expect_error "params tables too large" 2 "exceeds the limit" -- params --params "$in/huge_tables.json"
-expect_error "params broken json" 1 "not valid JSON" -- params --params "$in/broken.json"
+expect_error "params broken json" 2 "'$in/broken.json': not valid JSON" -- params --params "$in/broken.json"
 expect_error "params missing file" 1 "cannot open" -- params --params "$in/none.json"
 expect_error "fixed with blinn" 2 "angular method" -- render --impl fixed --method blinn --out "$out/r.png"
 expect_error "params without fixed" 2 "--impl fixed" -- render --params "$in/inconsistent.json" --out "$out/r.png"
@@ -184,7 +184,7 @@ expect_error "simulate zero latency" 2 "microarchitecture.a1_latency" -- "${sim[
 expect_error "simulate negative depth" 2 "microarchitecture.a3_fifo_depth" -- "${sim[@]}" --config "$in/sim_negative_depth.json"
 expect_error "simulate zero rate" 2 "microarchitecture.memory_bytes_per_cycle" -- "${sim[@]}" --config "$in/sim_zero_rate.json"
 expect_error "simulate sink never ready" 2 "microarchitecture.sink_ready_probability" -- "${sim[@]}" --config "$in/sim_never_ready.json"
-expect_error "simulate broken config" 1 "not valid JSON" -- "${sim[@]}" --config "$in/broken.json"
+expect_error "simulate broken config" 2 "'$in/broken.json': not valid JSON" -- "${sim[@]}" --config "$in/broken.json"
 expect_error "simulate missing config" 1 "cannot open" -- "${sim[@]}" --config "$in/none.json"
 expect_error "simulate unknown mode" 2 "--mode" -- "${sim[@]}" --mode fast
 expect_error "simulate window without trace" 2 "--trace" -- "${sim[@]}" --trace-window 0:100
@@ -242,6 +242,177 @@ if expect_ok "simulate orbit" simulate --scene torus --size 32x32 --frames 3 --o
   grep -q '^bumpsim simulate: total 3 frames' "$work/stdout" ||
     fail "simulate orbit: no total line: $(tail -2 "$work/stdout")"
   grep -q '"frames": 3' "$out/orbit.json" || fail "simulate orbit: the report has no total"
+fi
+
+# --- outputs: all or none, whatever ends the run --------------------------------
+# run_status <args...>: runs bumpsim, sets $status; stdout and stderr in $work.
+run_status() {
+  checks=$((checks + 1))
+  status=0
+  timeout 120 "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" || status=$?
+}
+no_temporaries() {
+  local left
+  left=$(find "$out" -name '*.tmp.*')
+  [[ -z $left ]] || fail "$1: temporaries left behind: $left"
+}
+# interrupt <name> <pattern> -- args...: starts bumpsim in the background,
+# sends SIGTERM once a file matching <pattern> appears in $out (the outputs
+# are being written), and expects death by the signal with nothing left.
+interrupt() {
+  local name=$1 pattern=$2
+  shift 3
+  checks=$((checks + 1))
+  rm -rf "$out" && mkdir -p "$out"
+  "$BUMPSIM" "$@" >"$work/stdout" 2>"$work/stderr" &
+  local pid=$! k
+  for ((k = 0; k < 1000; ++k)); do
+    [[ -n $(find "$out" -name "$pattern" -print -quit) ]] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.01
+  done
+  [[ -n $(find "$out" -name "$pattern" -print -quit) ]] || fail "$name: no $pattern appeared"
+  kill -TERM "$pid" 2>/dev/null
+  local status=0
+  wait "$pid" || status=$?
+  [[ $status -eq 143 ]] || fail "$name: exit status $status, expected 143 (SIGTERM)"
+  [[ -z $(ls -A "$out") ]] || fail "$name: left output behind: $(ls -A "$out" | head -5 | tr '\n' ' ')"
+}
+interrupt "render interrupted while writing" '*.tmp.*' -- \
+  render --scene sphere --size 128x128 --frames 100 --orbit 360 --method all --out "$out/o.png"
+interrupt "simulate interrupted while tracing" '*.tmp.*.vcd' -- \
+  simulate --size 64x64 --image "$out/i.png" --report "$out/r.json" \
+  --trace "$out/t.vcd" --trace-window 0:1000000
+
+# A failed run leaves the files that were there before it as they were.
+rm -rf "$out" && mkdir -p "$out"
+echo old >"$out/x-blinn.png"
+mkdir "$out/x-angular.png"
+run_status render --scene flat --map-size 16x16 --method all --out "$out/x.png"
+[[ $status -eq 1 ]] || fail "render onto a directory: exit status $status"
+grep -qF "'$out/x-angular.png': cannot write: Is a directory" "$work/stderr" ||
+  fail "render onto a directory: $(cat "$work/stderr")"
+[[ $(cat "$out/x-blinn.png") == old ]] || fail "a failed render replaced or removed x-blinn.png"
+[[ ! -e $out/x-peercy.png ]] || fail "a failed render left x-peercy.png"
+no_temporaries "render onto a directory"
+rm -rf "$out" && mkdir -p "$out" "$out/t.vcd"
+echo old >"$out/s.png"
+echo old >"$out/s.json"
+run_status simulate --size 16x16 --image "$out/s.png" --report "$out/s.json" \
+  --trace "$out/t.vcd" --trace-window 0:10
+[[ $status -eq 1 ]] || fail "simulate trace onto a directory: exit status $status"
+[[ $(cat "$out/s.png") == old && $(cat "$out/s.json") == old ]] ||
+  fail "a failed simulate replaced or removed the old image or report"
+no_temporaries "simulate trace onto a directory"
+
+# precision: all four files or none, and the reason when one fails.
+rm -rf "$out" && mkdir -p "$out/p/precision_vs_table_bytes.svg"
+run_status precision --size 16x16 --out-dir "$out/p"
+[[ $status -eq 1 ]] || fail "precision onto a directory: exit status $status"
+grep -qF "precision_vs_table_bytes.svg': cannot write (--out-dir): Is a directory" "$work/stderr" ||
+  fail "precision onto a directory: $(cat "$work/stderr")"
+[[ ! -e $out/p/precision.csv && ! -e $out/p/precision.json ]] ||
+  fail "precision left $(ls "$out/p" | tr '\n' ' ')"
+# A file size limit stands in for a full disk: precision.csv fits in 8 KiB,
+# precision.json does not; SIGXFSZ is ignored, so write() fails with EFBIG.
+rm -rf "$out" && mkdir -p "$out/p"
+checks=$((checks + 1))
+status=0
+(trap '' XFSZ && ulimit -f 8 && exec "$BUMPSIM" precision --size 16x16 --out-dir "$out/p") \
+  >"$work/stdout" 2>"$work/stderr" || status=$?
+[[ $status -eq 1 ]] || fail "precision on a full disk: exit status $status"
+grep -qF "precision.json': cannot write: File too large" "$work/stderr" ||
+  fail "precision on a full disk gives no reason: $(cat "$work/stderr")"
+[[ -z $(ls -A "$out/p") ]] || fail "precision on a full disk left $(ls -A "$out/p" | tr '\n' ' ')"
+checks=$((checks + 1))
+status=0
+(trap '' XFSZ && ulimit -f 1 && exec "$BUMPSIM" params --out "$out/params.json") \
+  >"$work/stdout" 2>"$work/stderr" || status=$?
+[[ $status -eq 1 ]] || fail "params --out on a full disk: exit status $status"
+grep -qF "params.json': cannot write: File too large" "$work/stderr" ||
+  fail "params --out on a full disk gives no reason: $(cat "$work/stderr")"
+
+# An output never replaces an input of the same run.
+rm -rf "$out" && mkdir -p "$out"
+cp "$in/gray.png" "$out/m.png"
+printf '{}' >"$out/c.json"
+run_status render --scene plane --size 16x16 --height-map "$out/m.png" --method blinn --out "$out/./m.png"
+[[ $status -eq 2 ]] || fail "render over its height map: exit status $status"
+grep -qF "is the input of --height-map" "$work/stderr" || fail "render over its input: $(cat "$work/stderr")"
+cmp -s "$in/gray.png" "$out/m.png" || fail "render overwrote its height map"
+run_status simulate --size 16x16 --config "$out/c.json" --report "$out/c.json"
+[[ $status -eq 2 ]] || fail "simulate over its config: exit status $status"
+grep -qF "'$out/c.json' is the input of --config" "$work/stderr" ||
+  fail "simulate over its config: $(cat "$work/stderr")"
+[[ $(cat "$out/c.json") == '{}' ]] || fail "simulate overwrote its config"
+run_status angular-map --height-map "$out/m.png" --out "$out/m.png"
+[[ $status -eq 2 ]] || fail "angular-map over its input: exit status $status"
+
+# Output names that say what the bytes are.
+expect_error "normal-map as pfm" 2 "--out: '$out/n.pfm' must end in .png" -- \
+  normal-map --bump bricks --map-size 8x8 --out "$out/n.pfm"
+expect_error "normal-map as text" 2 "must end in .png" -- normal-map --map-size 8x8 --out "$out/n.txt"
+expect_error "angular-map as png" 2 "--out: '$out/a.png' must end in .memh" -- \
+  angular-map --map-size 8x8 --out "$out/a.png"
+
+# --- parameter files: hostile content ---------------------------------------------
+printf '{"host": {"frame_bits": 1e400}}' >"$in/overflow.json"
+printf '{"host": {"frame_bits": 12, "frame_bits": 13}}' >"$in/duplicate.json"
+printf '{"microarchitecture": {"seed": 18446744073709551615}}' >"$in/uint64.json"
+{
+  printf '{"host": {"frame_bits": ['
+  head -c 1000000 /dev/zero | tr '\0' '1' | sed 's/1/1,/g'
+  printf '1]}}'
+} >"$in/huge_array.json"
+{
+  printf '{"light_unit": {"vertex_rounding": "'
+  head -c 1000000 /dev/zero | tr '\0' 'x'
+  printf '"}}'
+} >"$in/huge_string.json"
+{
+  printf '{"host": {"'
+  head -c 1000000 /dev/zero | tr '\0' 'k'
+  printf '": 1}}'
+} >"$in/huge_key.json"
+{
+  printf '{"host": {"frame_bits": "'
+  head -c 1000000 /dev/zero | tr '\0' 'u'
+} >"$in/unterminated.json"
+expect_error "params number overflow" 2 "'$in/overflow.json': not valid JSON: number overflow" -- \
+  params --params "$in/overflow.json"
+expect_error "simulate number overflow" 2 "'$in/overflow.json': not valid JSON" -- \
+  simulate --size 16x16 --config "$in/overflow.json"
+expect_error "params duplicate key" 2 "'$in/duplicate.json': host.frame_bits: duplicate key" -- \
+  params --params "$in/duplicate.json"
+expect_error "params beyond int64" 2 "microarchitecture.seed: 18446744073709551615 is out of range" -- \
+  params --params "$in/uint64.json"
+expect_error "params directory" 1 "'$in': cannot read: Is a directory" -- params --params "$in"
+# A megabyte where a number belongs is quoted by its first 60 characters.
+for f in huge_array huge_string huge_key unterminated; do
+  case $f in
+    huge_array) want="host.frame_bits: expected an integer, got [1,1,1,1,1,1," ;;
+    huge_string) want="light_unit.vertex_rounding: \"xxxxxxxx" ;;
+    huge_key) want="host.kkkkkkkk" ;;
+    unterminated) want="not valid JSON" ;;
+  esac
+  expect_error "params $f" 2 "'$in/$f.json': " -- params --params "$in/$f.json"
+  grep -qF -- "$want" "$work/stderr" || fail "params $f: $(head -c 300 "$work/stderr")"
+  [[ $(wc -c <"$work/stderr") -lt 400 ]] ||
+    fail "params $f: a $(wc -c <"$work/stderr")-byte message"
+done
+
+# --- simulate: configurations whose run time is absurd ---------------------------
+printf '{"microarchitecture": {"sink_ready_probability": 1e-9}}' >"$in/sink_1e-9.json"
+printf '{"microarchitecture": {"sink_ready_probability": 1e-6}}' >"$in/sink_1e-6.json"
+expect_error "simulate absurd sink" 2 "microarchitecture.sink_ready_probability 1e-09: about 1.02e+12 sink cycles expected for 1024 fragments" -- \
+  simulate --scene flat --size 32x32 --config "$in/sink_1e-9.json"
+grep -qF -- "--allow-long-run" "$work/stderr" || fail "simulate absurd sink: no way out: $(cat "$work/stderr")"
+# 420 fragments at 1e-6: 4.2e8 expected cycles, just past the notice (two seconds).
+if expect_ok "simulate slow sink" simulate --scene flat --size 20x21 --config "$in/sink_1e-6.json"; then
+  grep -q "sink cycles expected for 420 fragments.*this run is long" "$work/stderr" ||
+    fail "simulate slow sink: no notice: $(cat "$work/stderr")"
+  grep -q "^simulate: .* k fragments" "$work/stderr" ||
+    fail "simulate slow sink: no progress: $(cat "$work/stderr")"
 fi
 
 # --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
