@@ -1,5 +1,7 @@
 #include "bm/golden/fragment_stream.hpp"
 
+#include <array>
+
 #include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
 
@@ -25,15 +27,26 @@ Frame back_side(const Frame& f) { return {-f.t, -f.b, -f.n}; }
 
 namespace {
 
+// An early-depth candidate without its derivatives (kept apart, and only
+// when asked for): a large frame holds millions of them.
 struct Drawn {
-  int triangle;
-  Fragment fragment;
+  int triangle = 0;
+  int x = 0;
+  int y = 0;
+  bool front = true;
+  double depth = 0.0;
+  std::array<double, 3> weights{};
+};
+
+struct DrawnDerivatives {
+  std::array<double, 3> dx{};
+  std::array<double, 3> dy{};
 };
 
 // Rasterizes every triangle in drawing order, culling back faces except in
 // double-sided draws; calls emit(triangle, fragment).
 void rasterize_scene(const Scene& scene, const std::vector<VertexInput>& vertices, int width,
-                     int height, RasterStats& stats,
+                     int height, RasterStats& stats, bool derivatives,
                      const std::function<void(int, const Fragment&)>& emit) {
   const auto& triangles = scene.mesh.triangles;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
@@ -49,7 +62,8 @@ void rasterize_scene(const Scene& scene, const std::vector<VertexInput>& vertice
             counted = true;
           }
           emit(index, f);
-        });
+        },
+        derivatives);
   }
 }
 
@@ -57,7 +71,8 @@ void rasterize_scene(const Scene& scene, const std::vector<VertexInput>& vertice
 
 void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
                               int width, int height, DepthTest depth, RasterStats& stats,
-                              const std::function<void(int, const Fragment&, bool)>& visit) {
+                              const std::function<void(int, const Fragment&, bool)>& visit,
+                              bool derivatives) {
   DepthBuffer z(width, height);
   Grid<std::uint8_t> covered(width, height, 0);
   auto shade = [&](int t, const Fragment& f, bool writes) {
@@ -75,18 +90,33 @@ void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>
     // The fragments that pass at their time are the candidates; the last to
     // pass at a pixel is its nearest (the first drawn among equals).
     std::vector<Drawn> candidates;
+    std::vector<DrawnDerivatives> candidate_derivatives;
     Grid<int> nearest(width, height, -1);
-    rasterize_scene(scene, vertices, width, height, stats, [&](int t, const Fragment& f) {
-      if (!z.test_and_set(f.x, f.y, f.depth)) return;
-      nearest.at(f.x, f.y) = t;
-      candidates.push_back({t, f});
-    });
-    for (const Drawn& d : candidates) {
-      if (nearest.at(d.fragment.x, d.fragment.y) == d.triangle) shade(d.triangle, d.fragment, true);
+    rasterize_scene(scene, vertices, width, height, stats, derivatives,
+                    [&](int t, const Fragment& f) {
+                      if (!z.test_and_set(f.x, f.y, f.depth)) return;
+                      nearest.at(f.x, f.y) = t;
+                      candidates.push_back({t, f.x, f.y, f.front, f.depth, f.weights});
+                      if (derivatives) candidate_derivatives.push_back({f.weights_dx, f.weights_dy});
+                    });
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const Drawn& d = candidates[k];
+      if (nearest.at(d.x, d.y) != d.triangle) continue;
+      Fragment f;
+      f.x = d.x;
+      f.y = d.y;
+      f.depth = d.depth;
+      f.weights = d.weights;
+      f.front = d.front;
+      if (derivatives) {
+        f.weights_dx = candidate_derivatives[k].dx;
+        f.weights_dy = candidate_derivatives[k].dy;
+      }
+      shade(d.triangle, f, true);
     }
     return;
   }
-  rasterize_scene(scene, vertices, width, height, stats, [&](int t, const Fragment& f) {
+  rasterize_scene(scene, vertices, width, height, stats, derivatives, [&](int t, const Fragment& f) {
     const bool passes = z.test_and_set(f.x, f.y, f.depth);
     shade(t, f, depth == DepthTest::kNone || passes);
   });

@@ -214,7 +214,7 @@ bool inside(const Setup& t, Fixed px, Fixed py, std::array<Fixed, 3>& e) {
 
 // Visits the pixel centres of the bounding box clipped to the viewport.
 void scan(const Setup& t, int width, int height, RasterStats& stats,
-          const std::function<void(const Fragment&)>& emit) {
+          const std::function<void(const Fragment&)>& emit, bool derivatives) {
   const auto [min_x, max_x] = std::minmax({t.s[0].x, t.s[1].x, t.s[2].x});
   const auto [min_y, max_y] = std::minmax({t.s[0].y, t.s[1].y, t.s[2].y});
   const int x0 = first_centre_at_or_after(min_x, width);
@@ -231,6 +231,11 @@ void scan(const Setup& t, int width, int height, RasterStats& stats,
       Fragment f = shade(t, x, y, e);
       // A negated range test, so that a NaN depth is skipped as well.
       if (!(f.depth >= -1.0 && f.depth <= 1.0)) continue;
+      if (!derivatives) {
+        ++stats.fragments;
+        emit(f);
+        continue;
+      }
       if (!(quad.coarse && quad_x == x / 2 && quad_y == y / 2)) {
         quad = quad_derivatives(t, x, y);
         quad_x = x / 2;
@@ -275,13 +280,14 @@ bool set_up(CullMode cull, RasterStats& stats, Setup& t) {
 }  // namespace
 
 void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
-                        RasterStats& stats, const std::function<void(const Fragment&)>& emit) {
+                        RasterStats& stats, const std::function<void(const Fragment&)>& emit,
+                        bool derivatives) {
   validate_inputs(v, width, height);
   Setup t;
   t.order = {0, 1, 2};
   for (int i = 0; i < 3; ++i) t.s[i] = to_screen(v[i], width, height);
   ++stats.triangles_in;  // only now: a rejected triangle leaves the stats alone
-  if (set_up(cull, stats, t)) scan(t, width, height, stats, emit);
+  if (set_up(cull, stats, t)) scan(t, width, height, stats, emit, derivatives);
 }
 
 UvDerivatives uv_derivatives(const Fragment& f, const std::array<Vec2, 3>& uv) {

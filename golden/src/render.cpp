@@ -318,7 +318,8 @@ RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSet
         }
         r.min_light_length = std::fmin(r.min_light_length, light_length);
         ++r.shaded;
-      });
+      },
+      s.sampler != SamplerMode::kNearest && s.method != Method::kBlinn);
   return r;
 }
 

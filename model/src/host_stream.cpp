@@ -108,7 +108,8 @@ HostStream build_host_stream(const golden::Scene& scene, const AngularTexture& t
                                                static_cast<int>(mips->levels.size()), format);
         }
         h.fragments.push_back({t, word, f.x, f.y, writes});
-      });
+      },
+      filtered);
   // Each later part's state ahead of its first visible fragment (fragments
   // come in triangle order).
   for (std::size_t i = 1; i < scene.parts.size(); ++i) {

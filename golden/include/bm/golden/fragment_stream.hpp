@@ -48,10 +48,13 @@ Frame back_side(const Frame& f);
 
 // Calls visit(triangle index, fragment, writes) for every fragment the bump
 // pipe shades, in drawing order; writes says whether its result reaches the
-// image. Fills stats (raster.hpp), the depth test's counts included.
+// image. Fills stats (raster.hpp), the depth test's counts included. With
+// `derivatives` the fragments carry their quad's weight derivatives (for the
+// level of detail), else those are 0 (rasterize_triangle).
 void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
                               int width, int height, DepthTest depth, RasterStats& stats,
-                              const std::function<void(int, const Fragment&, bool)>& visit);
+                              const std::function<void(int, const Fragment&, bool)>& visit,
+                              bool derivatives = true);
 
 // The screen-space UV derivatives of the 2x2 quad of fragment f of triangle
 // t (raster.hpp: coarse differences at the quad's pixel centres), from the

@@ -80,8 +80,12 @@ double overdraw(const RasterStats& s);
 // lies in [-1, 1]. No near/far clipping: throws InputError if any vertex has
 // w <= 0 or is not finite, or lies outside the guard band (about 2 million
 // pixels from the viewport), or if width / height are not in [1, 2^20].
+// Without `derivatives` the fragments' weights_dx and weights_dy stay 0: only
+// a filtering sampler reads them, and the quad's three extra evaluations are
+// most of a fragment's cost.
 void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
-                        RasterStats& stats, const std::function<void(const Fragment&)>& emit);
+                        RasterStats& stats, const std::function<void(const Fragment&)>& emit,
+                        bool derivatives = true);
 
 // A z buffer cleared to +infinity, so that every depth in [-1, 1] passes.
 class DepthBuffer {
