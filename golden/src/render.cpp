@@ -84,8 +84,8 @@ class FragmentShader {
     if (s_.method == Method::kBlinn) {
       Gradient g = bump_.gradients.at(i, j);
       if (s_.sampler != SamplerMode::kNearest) {
-        const TexelFootprint taps = bilinear_footprint(
-            bump_.gradients.width, bump_.gradients.height, uv, bump_.edge);
+        const TexelFootprint taps =
+            bilinear_footprint(bump_.gradients.width, bump_.gradients.height, uv, bump_.edge);
         g = {0.0, 0.0};
         for (int k = 0; k < taps.count; ++k) {
           const TexelTap& tap = taps.taps[static_cast<std::size_t>(k)];
@@ -103,19 +103,18 @@ class FragmentShader {
       h = -h;
     }
     if (s_.sampler != SamplerMode::kNearest) {
-      const double lambda =
-          level_of_detail(uv_derivatives(f, {v[0]->uv, v[1]->uv, v[2]->uv}),
-                          bump_.gradients.width, bump_.gradients.height);
+      const double lambda = level_of_detail(uv_derivatives(f, {v[0]->uv, v[1]->uv, v[2]->uv}),
+                                            bump_.gradients.width, bump_.gradients.height);
       const bool vectors = s_.blend == BlendDomain::kVector;
       if (s_.method == Method::kPeercy) {
-        const Vec3 n = vectors ? sample_vector_domain(mips_, uv, lambda, bump_.edge, s_.sampler)
-                               : from_angles(sample_angle_domain(mips_, uv, lambda, bump_.edge,
-                                                                 s_.sampler));
+        const Vec3 n =
+            vectors ? sample_vector_domain(mips_, uv, lambda, bump_.edge, s_.sampler)
+                    : from_angles(sample_angle_domain(mips_, uv, lambda, bump_.edge, s_.sampler));
         return shade(dot(n, l), dot(n, h), material);
       }
-      const Angles n = vectors ? to_angles(sample_vector_domain(mips_, uv, lambda, bump_.edge,
-                                                                s_.sampler))
-                               : sample_angle_domain(mips_, uv, lambda, bump_.edge, s_.sampler);
+      const Angles n =
+          vectors ? to_angles(sample_vector_domain(mips_, uv, lambda, bump_.edge, s_.sampler))
+                  : sample_angle_domain(mips_, uv, lambda, bump_.edge, s_.sampler);
       return shade(angular_cosine(n, to_angles(l)), angular_cosine(n, to_angles(h)), material);
     }
     if (s_.method == Method::kPeercy) {
@@ -232,18 +231,17 @@ BumpTexture make_bump_texture(GradientMap gradients, Edge edge) {
 
 Vec3 BumpTexture::normal(int i, int j) const { return tangent_space_normal(gradients.at(i, j)); }
 
+int resolve_texel_index(double k, int n, Edge edge) {
+  if (edge == Edge::kWrap) {
+    const double m = std::fmod(k, static_cast<double>(n));
+    return static_cast<int>(m < 0 ? m + n : m);
+  }
+  return static_cast<int>(k < 0 ? 0 : (k >= n ? n - 1 : k));
+}
+
 void texel_of(Vec2 uv, int width, int height, Edge edge, int& i, int& j) {
-  const double x = std::floor(uv.x * width);
-  const double y = std::floor((1.0 - uv.y) * height);
-  auto resolve = [edge](double k, int n) {
-    if (edge == Edge::kWrap) {
-      const double m = std::fmod(k, static_cast<double>(n));
-      return static_cast<int>(m < 0 ? m + n : m);
-    }
-    return static_cast<int>(k < 0 ? 0 : (k >= n ? n - 1 : k));
-  };
-  i = resolve(x, width);
-  j = resolve(y, height);
+  i = resolve_texel_index(std::floor(uv.x * width), width, edge);
+  j = resolve_texel_index(std::floor((1.0 - uv.y) * height), height, edge);
 }
 
 namespace {

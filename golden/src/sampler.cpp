@@ -14,16 +14,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
-// A texel index (an integer-valued double, possibly far outside the level)
-// resolved by the edge mode, as texel_of resolves it.
-int resolve(double k, int n, Edge edge) {
-  if (edge == Edge::kWrap) {
-    const double m = std::fmod(k, static_cast<double>(n));
-    return static_cast<int>(m < 0 ? m + n : m);
-  }
-  return static_cast<int>(k < 0 ? 0 : (k >= n ? n - 1 : k));
-}
-
 // Appends the 2x2 bilinear taps of `level`, each weight times `scale`.
 void add_bilinear(int width, int height, int level, Vec2 uv, Edge edge, double scale,
                   TexelFootprint& out) {
@@ -31,8 +21,10 @@ void add_bilinear(int width, int height, int level, Vec2 uv, Edge edge, double s
   const double t = (1.0 - uv.y) * height - 0.5;
   const double i0 = std::floor(s), j0 = std::floor(t);
   const double a = s - i0, b = t - j0;
-  const int columns[2] = {resolve(i0, width, edge), resolve(i0 + 1.0, width, edge)};
-  const int rows[2] = {resolve(j0, height, edge), resolve(j0 + 1.0, height, edge)};
+  const int columns[2] = {resolve_texel_index(i0, width, edge),
+                          resolve_texel_index(i0 + 1.0, width, edge)};
+  const int rows[2] = {resolve_texel_index(j0, height, edge),
+                       resolve_texel_index(j0 + 1.0, height, edge)};
   const double column_weights[2] = {1.0 - a, a};
   const double row_weights[2] = {1.0 - b, b};
   for (int r = 0; r < 2; ++r) {

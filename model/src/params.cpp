@@ -32,15 +32,7 @@ void validate_host(const HostParams& h) {
   require_range(h.texel_theta_bits, 2, 16, "host.texel_theta_bits");
   require_range(h.texel_phi_bits, 2, 16, "host.texel_phi_bits");
   require_range(h.coef_frac_bits, 2, 16, "host.coef_frac_bits");
-  require_range(h.texel_vector_bits, 4, 16, "host.texel_vector_bits");
-  require_range(h.uv_frac_bits, 4, 24, "host.uv_frac_bits");
-  require_range(h.lod_frac_bits, 0, 8, "host.lod_frac_bits");
-  // The blend (DATAPATH.md 5a) holds V - 1 + 2U + Lambda fraction bits, a
-  // sign and 3 integer bits in 64.
-  const int blend = h.texel_vector_bits - 1 + 2 * h.uv_frac_bits + h.lod_frac_bits;
-  require(blend <= 52, "host.uv_frac_bits",
-          "the filter blend's " + std::to_string(blend) +
-              " fraction bits (texel_vector_bits - 1 + 2 uv_frac_bits + lod_frac_bits) exceed 52");
+  validate_filter_widths(h.texel_vector_bits, h.uv_frac_bits, h.lod_frac_bits);
 }
 
 void validate_light_unit(const LightUnitParams& l) {
@@ -141,6 +133,18 @@ int texel_bytes(const Params& p) {
   int stride = 1;
   while (stride < bytes) stride *= 2;
   return stride;
+}
+
+void validate_filter_widths(int texel_vector_bits, int uv_frac_bits, int lod_frac_bits) {
+  require_range(texel_vector_bits, 4, 16, "host.texel_vector_bits");
+  require_range(uv_frac_bits, 4, 24, "host.uv_frac_bits");
+  require_range(lod_frac_bits, 0, 8, "host.lod_frac_bits");
+  // The blend (DATAPATH.md 5a) holds V - 1 + 2U + Lambda fraction bits, a
+  // sign and 3 integer bits in 64.
+  const int blend = texel_vector_bits - 1 + 2 * uv_frac_bits + lod_frac_bits;
+  require(blend <= 52, "host.uv_frac_bits",
+          "the filter blend's " + std::to_string(blend) +
+              " fraction bits (texel_vector_bits - 1 + 2 uv_frac_bits + lod_frac_bits) exceed 52");
 }
 
 void validate(const Params& p) {

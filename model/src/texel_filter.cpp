@@ -10,20 +10,10 @@ namespace bm::model {
 
 namespace {
 
-void require_width(int value, int lo, int hi, const char* key) {
-  if (value < lo || value > hi) {
-    throw ParamError(std::string(key) + ": " + std::to_string(value) + " is outside [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-}
-
-// A texel index resolved by the edge mode, as golden's texel_of resolves it.
+// A tap's index resolved by the edge mode, as golden's texel_of resolves it
+// (the indices are small integers, exact in double).
 int resolve(std::int64_t k, int n, golden::Edge edge) {
-  if (edge == golden::Edge::kWrap) {
-    const std::int64_t m = k % n;
-    return static_cast<int>(m < 0 ? m + n : m);
-  }
-  return static_cast<int>(k < 0 ? 0 : (k >= n ? n - 1 : k));
+  return golden::resolve_texel_index(static_cast<double>(k), n, edge);
 }
 
 // The 2x2 taps of one level, each bilinear weight times level_weight.
@@ -55,14 +45,7 @@ FilterFormat filter_format(const Params& p) {
 }
 
 void validate(const FilterFormat& f) {
-  require_width(f.vector_bits, 4, 16, "host.texel_vector_bits");
-  require_width(f.uv_frac_bits, 4, 24, "host.uv_frac_bits");
-  require_width(f.lod_frac_bits, 0, 8, "host.lod_frac_bits");
-  if (blend_frac_bits(f) > 52) {
-    throw ParamError("host.uv_frac_bits: the blend's " + std::to_string(blend_frac_bits(f)) +
-                     " fraction bits (texel_vector_bits - 1 + 2 uv_frac_bits + lod_frac_bits) "
-                     "exceed 52");
-  }
+  validate_filter_widths(f.vector_bits, f.uv_frac_bits, f.lod_frac_bits);
 }
 
 int blend_frac_bits(const FilterFormat& f) {
@@ -96,8 +79,8 @@ VectorMipChain texel_mip_chain(const golden::BumpTexture& bump, const Params& p)
       golden::build_mip_chain(golden::normal_map_from_gradients(bump.gradients)), filter_format(p));
 }
 
-FilterCoords quantize_filter_coords(golden::Vec2 uv, double lambda, golden::Edge edge,
-                                    int levels, const FilterFormat& f) {
+FilterCoords quantize_filter_coords(golden::Vec2 uv, double lambda, golden::Edge edge, int levels,
+                                    const FilterFormat& f) {
   validate(f);
   if (!(std::isfinite(uv.x) && std::isfinite(uv.y))) {
     throw golden::InputError("texture coordinate must be finite");
@@ -198,9 +181,9 @@ VectorTexel unpack_vector_texel(std::uint64_t word, int vector_bits) {
 FxAngles filtered_texel_angles(const VectorMipChain& chain, const FilterCoords& c,
                                golden::Edge edge, const Params& p, const Tables& t) {
   const FilterFormat f = filter_format(p);
-  return vector_to_angles(blend_texels(chain, fixed_footprint(chain, c, edge,
-                                                              p.angular_unit.sampler, f)),
-                          blend_frac_bits(f), p, t);
+  return vector_to_angles(
+      blend_texels(chain, fixed_footprint(chain, c, edge, p.angular_unit.sampler, f)),
+      blend_frac_bits(f), p, t);
 }
 
 }  // namespace bm::model

@@ -91,6 +91,10 @@ RenderResult render(const Scene& scene, const BumpTexture& bump, const RenderSet
 // The texel a texture coordinate falls in: i = floor(u W), j = floor((1 - v) H),
 // resolved by the edge mode.
 void texel_of(Vec2 uv, int width, int height, Edge edge, int& i, int& j);
+// A texel index k (an integer, possibly outside [0, n)) resolved by the edge
+// mode: wrapped modulo n, or clamped to [0, n - 1]; what texel_of and every
+// filter tap use.
+int resolve_texel_index(double k, int n, Edge edge);
 
 std::string to_string(Method m);
 std::string to_string(LightVector lv);

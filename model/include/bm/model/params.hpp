@@ -142,6 +142,10 @@ int texel_bytes(const Params& p);
 
 // Throws ParamError naming the first offending key.
 void validate(const Params& p);
+// The filtering A2's widths (DATAPATH.md 5a), host.texel_vector_bits,
+// uv_frac_bits and lod_frac_bits: each in range, and the blend's
+// V - 1 + 2U + Lambda fraction bits at most 52. Part of validate.
+void validate_filter_widths(int texel_vector_bits, int uv_frac_bits, int lod_frac_bits);
 
 class ParamError : public std::runtime_error {
  public:

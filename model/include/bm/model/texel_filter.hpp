@@ -30,10 +30,10 @@ struct FilterFormat {
 // The widths of a parameter set.
 FilterFormat filter_format(const Params& p);
 
-// Throws ParamError naming the width: V in [4, 16], U in [4, 24], Lambda in
-// [0, 8], and the blend's fraction bits V - 1 + 2U + Lambda at most 52 so
-// that the blend (with its sign and 3 integer bits) fits 64 bits and a level
-// count of up to 16 fits lambda's u4 integer part.
+// Throws ParamError naming the width (validate_filter_widths, params.hpp):
+// V in [4, 16], U in [4, 24], Lambda in [0, 8], and the blend's fraction
+// bits V - 1 + 2U + Lambda at most 52, so that the blend (with its sign and
+// 3 integer bits) fits 64 bits.
 void validate(const FilterFormat& f);
 
 // The blend's fraction bits: V - 1 + 2U + Lambda.
