@@ -17,6 +17,7 @@
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
+#include "bm/cli/memory_report.hpp"
 #include "bm/cli/number_text.hpp"
 #include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
@@ -126,19 +127,6 @@ SimulationResult run_mode(const model::HostStream& host, const model::Params& p,
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() > suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// Of all memory ports, the share of cycles that moved data. Every request
-// of a run has the same size (a texel word, or a cache line with a cache),
-// and holds the port for ceil(size / memory_bytes_per_cycle) cycles.
-double memory_port_busy(const SimulationReport& r) {
-  const SimulationResult& s = r.result;
-  if (s.memory_requests == 0 || s.cycles == 0) return 0.0;
-  const std::int64_t width = r.params.microarchitecture.memory_bytes_per_cycle;
-  const std::int64_t request_bytes = s.memory_bytes / s.memory_requests;
-  const std::int64_t busy = s.memory_requests * ((request_bytes + width - 1) / width);
-  return static_cast<double>(busy) /
-         (static_cast<double>(s.cycles) * r.params.microarchitecture.pipes);
 }
 
 double ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
@@ -271,7 +259,7 @@ ordered_json report_json(const SimulationReport& r) {
   j["memory"] = {{"bytes", s.memory_bytes},
                  {"requests", s.memory_requests},
                  {"bytes_per_fragment", ratio(static_cast<double>(s.memory_bytes), s.fragments)},
-                 {"port_busy_percent", 100.0 * memory_port_busy(r)}};
+                 {"port_busy_percent", 100.0 * memory_busy_share(s, r.params)}};
   if (m.cache_bytes > 0) {
     j["cache"] = {
         {"hits", s.cache_hits},
@@ -281,6 +269,8 @@ ordered_json report_json(const SimulationReport& r) {
   } else {
     j["cache"] = nullptr;
   }
+  j["memory_system"] = memory_system_json(s);
+  j["bound"] = verdict_json(bound_verdict(s, r.params));
   j["datapath_counters"] = counters_json(s.counters);
   // The state changes between draws (TIMING.md section 10), summed over pipes.
   j["state_changes"] = {{"changes", s.state_port.changes},
@@ -345,13 +335,15 @@ void print_report(std::ostream& out, const SimulationReport& r) {
 
   out << "  memory: " << s.memory_bytes << " bytes in " << s.memory_requests << " requests, "
       << fixed(ratio(static_cast<double>(s.memory_bytes), s.fragments), 2)
-      << " bytes/fragment, port busy " << fixed(100.0 * memory_port_busy(r), 1) << "%\n";
+      << " bytes/fragment, port busy " << fixed(100.0 * memory_busy_share(s, r.params), 1) << "%\n";
   if (m.cache_bytes > 0) {
     const std::int64_t lookups = s.cache_hits + s.cache_misses;
     out << "  cache: " << m.cache_bytes << " bytes, hit rate "
         << fixed(100.0 * ratio(static_cast<double>(s.cache_hits), static_cast<double>(lookups)), 2)
         << "% (" << s.cache_hits << " hits, " << s.cache_misses << " misses)\n";
   }
+  print_memory_system(out, s);
+  print_verdict(out, bound_verdict(s, r.params));
   if (s.state_port.changes > 0) {
     out << "  state changes: " << s.state_port.changes << " over the pipes, " << s.state_port.writes
         << " writes; the configuration port waited " << s.state_port.wait_cycles << " cycles for "
@@ -507,9 +499,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       job.scene.camera = cameras[static_cast<std::size_t>(k)];
       const std::string label = frame_label(k, frames);
       const auto stream_start = std::chrono::steady_clock::now();
-      const model::HostStream host =
-          model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p,
-                                   mips ? &*mips : nullptr);
+      const model::HostStream host = model::build_host_stream(
+          job.scene, texture, job.texture.edge, job.settings, p, mips ? &*mips : nullptr);
       const bool long_run = check_run_length(host, p, o, err, label);
       SimulationReport report;
       report.import_seconds = k == 0 ? import_seconds : 0.0;
@@ -584,12 +575,13 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
         j = frame_reports[0];
       } else {
         j["frames"] = frame_reports;
-        j["total"] = {{"frames", frames},
-                      {"fragments", total_fragments},
-                      {"cycles", total_cycles},
-                      {"fragments_per_cycle",
-                       total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0},
-                      {"wall_seconds", total_wall}};
+        j["total"] = {
+            {"frames", frames},
+            {"fragments", total_fragments},
+            {"cycles", total_cycles},
+            {"fragments_per_cycle",
+             total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0},
+            {"wall_seconds", total_wall}};
       }
       write_text(files, o.report, j.dump(2) + "\n");
     }
@@ -598,8 +590,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   files.commit();
 
   if (frames > 1) {
-    out << "bumpsim simulate: total " << frames << " frames, " << total_fragments
-        << " fragments, " << total_cycles << " cycles, "
+    out << "bumpsim simulate: total " << frames << " frames, " << total_fragments << " fragments, "
+        << total_cycles << " cycles, "
         << fixed(total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0, 3)
         << " fragments/cycle, " << fixed(total_wall, 2) << " s\n";
   }

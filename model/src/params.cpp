@@ -119,6 +119,18 @@ void validate_microarchitecture(const MicroArchParams& m, const Params& p) {
               m.sink_ready_probability <= 1.0,
           k + "sink_ready_probability", "must be in (0, 1]; at 0 the sink never accepts");
   require(m.seed >= 0, k + "seed", "must not be negative");
+  const MemorySystemParams& ms = m.memory_system;
+  validate_layout_block(ms.layout_block);
+  if (ms.kind == MemorySystemKind::kShared) {
+    require(m.cache_bytes == 0, k + "cache_bytes",
+            "is the private port's cache; the shared memory system's L1 is memory_system.l1_bytes");
+    validate(static_cast<const MemoryHierarchyParams&>(ms));
+    for (const auto& [level, c] : {std::pair{"l1", &ms.l1}, std::pair{"l2", &ms.l2}}) {
+      require(c->bytes == 0 || c->line_bytes >= texel_bytes(p),
+              std::string("memory_system.") + level + "_line_bytes",
+              "must hold at least one texel (" + std::to_string(texel_bytes(p)) + " bytes)");
+    }
+  }
 }
 
 }  // namespace

@@ -79,6 +79,28 @@ void visit_environment_fields(P& p, F&& f) {
   f("microarchitecture", "cache_hit_latency", m.cache_hit_latency);
   f("microarchitecture", "sink_ready_probability", m.sink_ready_probability);
   f("microarchitecture", "seed", m.seed);
+  auto& ms = m.memory_system;
+  f("memory_system", "kind", ms.kind);
+  f("memory_system", "l1_bytes", ms.l1.bytes);
+  f("memory_system", "l1_line_bytes", ms.l1.line_bytes);
+  f("memory_system", "l1_ways", ms.l1.ways);
+  f("memory_system", "l1_replacement", ms.l1.replacement);
+  f("memory_system", "l1_hit_latency", ms.l1.hit_latency);
+  f("memory_system", "l1_mshrs", ms.l1.mshrs);
+  f("memory_system", "l2_bytes", ms.l2.bytes);
+  f("memory_system", "l2_line_bytes", ms.l2.line_bytes);
+  f("memory_system", "l2_ways", ms.l2.ways);
+  f("memory_system", "l2_replacement", ms.l2.replacement);
+  f("memory_system", "l2_hit_latency", ms.l2.hit_latency);
+  f("memory_system", "l2_mshrs", ms.l2.mshrs);
+  f("memory_system", "bytes_per_cycle", ms.bytes_per_cycle);
+  f("memory_system", "queue_depth", ms.queue_depth);
+  f("memory_system", "dram_banks", ms.dram.banks);
+  f("memory_system", "dram_row_bytes", ms.dram.row_bytes);
+  f("memory_system", "dram_row_hit_latency", ms.dram.row_hit_latency);
+  f("memory_system", "dram_row_miss_latency", ms.dram.row_miss_latency);
+  f("memory_system", "layout", ms.layout);
+  f("memory_system", "layout_block", ms.layout_block);
 }
 
 template <typename P, typename F>
@@ -93,6 +115,9 @@ json value_json(Rounding v) { return to_string(v); }
 json value_json(Renormalize v) { return to_string(v); }
 json value_json(Domain v) { return to_string(v); }
 json value_json(golden::SamplerMode v) { return golden::to_string(v); }
+json value_json(MemorySystemKind v) { return to_string(v); }
+json value_json(Replacement v) { return to_string(v); }
+json value_json(LayoutKind v) { return to_string(v); }
 
 std::string choices(const std::vector<std::string>& names) {
   std::string s;
@@ -131,6 +156,15 @@ void read_value(const json& v, const std::string& key, Domain& out) {
 }
 void read_value(const json& v, const std::string& key, golden::SamplerMode& out) {
   read_enum(v, key, out, golden::parse_sampler_mode, "nearest, bilinear, trilinear");
+}
+void read_value(const json& v, const std::string& key, MemorySystemKind& out) {
+  read_enum(v, key, out, parse_memory_system_kind, "private, shared");
+}
+void read_value(const json& v, const std::string& key, Replacement& out) {
+  read_enum(v, key, out, parse_replacement, "lru, random");
+}
+void read_value(const json& v, const std::string& key, LayoutKind& out) {
+  read_enum(v, key, out, parse_layout_kind, "linear, blocked, morton");
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ macro(_bm_rtl_build_paths)
       ${PROJECT_SOURCE_DIR}/model/src/fixed.cpp
       ${PROJECT_SOURCE_DIR}/model/src/params.cpp
       ${PROJECT_SOURCE_DIR}/model/src/params_json.cpp
+      ${PROJECT_SOURCE_DIR}/model/src/memory_system_params.cpp
       ${PROJECT_SOURCE_DIR}/model/src/tables.cpp
       ${PROJECT_SOURCE_DIR}/model/src/rtl_build.cpp
       ${PROJECT_SOURCE_DIR}/model/src/pipe_state.cpp)

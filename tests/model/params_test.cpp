@@ -378,3 +378,59 @@ TEST(ParamsNames, EnumNamesRoundTrip) {
 
 }  // namespace
 }  // namespace bm::model
+
+namespace bm::model {
+namespace {
+
+// The memory_system section: read and written like every other, its
+// impossible configurations named by key before any run.
+TEST(ParamsMemorySystem, SectionRoundTripsAndReadsIntoTheFields) {
+  const json j = json::parse(R"({"microarchitecture": {"pipes": 2},
+    "memory_system": {"kind": "shared", "l1_bytes": 2048, "l1_ways": 4, "l1_replacement": "random",
+                      "l2_bytes": 65536, "l2_line_bytes": 128, "bytes_per_cycle": 16,
+                      "dram_banks": 8, "dram_row_miss_latency": 60, "layout": "blocked",
+                      "layout_block": 8}})");
+  const Params p = params_from_json(j);
+  const MemorySystemParams& ms = p.microarchitecture.memory_system;
+  EXPECT_EQ(ms.kind, MemorySystemKind::kShared);
+  EXPECT_EQ(ms.l1.bytes, 2048);
+  EXPECT_EQ(ms.l1.ways, 4);
+  EXPECT_EQ(ms.l1.replacement, Replacement::kRandom);
+  EXPECT_EQ(ms.l1.line_bytes, 32);  // the default
+  EXPECT_EQ(ms.l2.bytes, 65536);
+  EXPECT_EQ(ms.l2.line_bytes, 128);
+  EXPECT_EQ(ms.bytes_per_cycle, 16);
+  EXPECT_EQ(ms.dram.banks, 8);
+  EXPECT_EQ(ms.dram.row_miss_latency, 60);
+  EXPECT_EQ(ms.layout, LayoutKind::kBlocked);
+  EXPECT_EQ(ms.layout_block, 8);
+  EXPECT_EQ(to_json(params_from_json(to_json(p))), to_json(p));
+  EXPECT_EQ(to_json(p)["memory_system"]["layout"], "blocked");
+  // The private port is the default: the section changes nothing there.
+  EXPECT_EQ(Params{}.microarchitecture.memory_system.kind, MemorySystemKind::kPrivate);
+}
+
+TEST(ParamsMemorySystem, ImpossibleConfigurationsNameTheirKey) {
+  const auto shared = [](const std::string& body) {
+    return json::parse(R"({"memory_system": {"kind": "shared", )" + body + "}}");
+  };
+  expect_key_error(shared(R"("l1_ways": 0)"), "memory_system.l1_ways");
+  expect_key_error(shared(R"("l1_bytes": 16, "l1_line_bytes": 32)"), "memory_system.l1_line_bytes");
+  expect_key_error(shared(R"("l1_bytes": 3072)"), "memory_system.l1_bytes");
+  expect_key_error(shared(R"("l1_mshrs": 65)"), "memory_system.l1_mshrs");
+  expect_key_error(shared(R"("bytes_per_cycle": 0)"), "memory_system.bytes_per_cycle");
+  expect_key_error(shared(R"("dram_banks": 3)"), "memory_system.dram_banks");
+  expect_key_error(shared(R"("l1_line_bytes": 2, "l1_bytes": 1024)"),
+                   "memory_system.l1_line_bytes");  // narrower than a 4-byte texel
+  expect_key_error(shared(R"("layout": "hilbert")"), "memory_system.layout");
+  expect_key_error(shared(R"("layout_block": 6)"), "memory_system.layout_block");
+  expect_key_error(shared(R"("l3_bytes": 6)"), "memory_system.l3_bytes");
+  expect_key_error(json::parse(R"({"memory_system": {"kind": "both"}})"), "memory_system.kind");
+  // The private port's cache and the shared L1 are not both meant.
+  expect_key_error(json::parse(R"({"microarchitecture": {"cache_bytes": 4096},
+                                   "memory_system": {"kind": "shared"}})"),
+                   "microarchitecture.cache_bytes");
+}
+
+}  // namespace
+}  // namespace bm::model

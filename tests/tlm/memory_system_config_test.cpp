@@ -37,33 +37,33 @@ TEST(MemorySystemConfig, DefaultsAndThePrivatePortAreValid) {
 TEST(MemorySystemConfig, ImpossibleConfigurationsNameTheirKey) {
   const std::vector<Bad> bad = {
       {"memory_system.pipes", [](auto& c) { c.pipes = 0; }},
-      {"memory_system.l1.ways", [](auto& c) { c.l1.ways = 0; }},
-      {"memory_system.l1.ways", [](auto& c) { c.l1.ways = kMaxCacheWays + 1; }},
-      {"memory_system.l1.line_bytes", [](auto& c) { c.l1.line_bytes = 8192; }},
-      {"memory_system.l1.line_bytes",
+      {"memory_system.l1_ways", [](auto& c) { c.l1.ways = 0; }},
+      {"memory_system.l1_ways", [](auto& c) { c.l1.ways = kMaxCacheWays + 1; }},
+      {"memory_system.l1_line_bytes", [](auto& c) { c.l1.line_bytes = 8192; }},
+      {"memory_system.l1_line_bytes",
        [](auto& c) {
          c.l1.bytes = 64;
          c.l1.line_bytes = 128;
          c.l1.ways = 1;
        }},
-      {"memory_system.l1.line_bytes", [](auto& c) { c.l1.line_bytes = 48; }},
-      {"memory_system.l1.bytes", [](auto& c) { c.l1.bytes = 3 * 64; }},  // 3 sets
-      {"memory_system.l1.bytes", [](auto& c) { c.l1.bytes = 100; }},
-      {"memory_system.l1.bytes", [](auto& c) { c.l1.bytes = -1; }},
-      {"memory_system.l1.hit_latency", [](auto& c) { c.l1.hit_latency = 0; }},
-      {"memory_system.l1.mshrs", [](auto& c) { c.l1.mshrs = 0; }},
-      {"memory_system.l1.mshrs", [](auto& c) { c.l1.mshrs = kMaxMshrs + 1; }},
-      {"memory_system.l2.ways",
+      {"memory_system.l1_line_bytes", [](auto& c) { c.l1.line_bytes = 48; }},
+      {"memory_system.l1_bytes", [](auto& c) { c.l1.bytes = 3 * 64; }},  // 3 sets
+      {"memory_system.l1_bytes", [](auto& c) { c.l1.bytes = 100; }},
+      {"memory_system.l1_bytes", [](auto& c) { c.l1.bytes = -1; }},
+      {"memory_system.l1_hit_latency", [](auto& c) { c.l1.hit_latency = 0; }},
+      {"memory_system.l1_mshrs", [](auto& c) { c.l1.mshrs = 0; }},
+      {"memory_system.l1_mshrs", [](auto& c) { c.l1.mshrs = kMaxMshrs + 1; }},
+      {"memory_system.l2_ways",
        [](auto& c) {
          c.l2.bytes = 65536;
          c.l2.ways = 0;
        }},
-      {"memory_system.l2.mshrs",
+      {"memory_system.l2_mshrs",
        [](auto& c) {
          c.l2.bytes = 65536;
          c.l2.mshrs = 65;
        }},
-      {"memory_system.l2.line_bytes",
+      {"memory_system.l2_line_bytes",
        [](auto& c) {
          c.l2.bytes = 65536;
          c.l2.line_bytes = 16;  // below the L1's 32
@@ -71,12 +71,12 @@ TEST(MemorySystemConfig, ImpossibleConfigurationsNameTheirKey) {
       {"memory_system.bytes_per_cycle", [](auto& c) { c.bytes_per_cycle = 0; }},
       {"memory_system.queue_depth", [](auto& c) { c.queue_depth = 0; }},
       {"memory_system.queue_depth", [](auto& c) { c.queue_depth = kMaxQueueDepth + 1; }},
-      {"memory_system.dram.banks", [](auto& c) { c.dram.banks = 0; }},
-      {"memory_system.dram.banks", [](auto& c) { c.dram.banks = 3; }},
-      {"memory_system.dram.row_bytes", [](auto& c) { c.dram.row_bytes = 1000; }},
-      {"memory_system.dram.row_bytes", [](auto& c) { c.dram.row_bytes = 16; }},  // < a line
-      {"memory_system.dram.row_hit_latency", [](auto& c) { c.dram.row_hit_latency = 0; }},
-      {"memory_system.dram.row_miss_latency", [](auto& c) { c.dram.row_miss_latency = 5; }},
+      {"memory_system.dram_banks", [](auto& c) { c.dram.banks = 0; }},
+      {"memory_system.dram_banks", [](auto& c) { c.dram.banks = 3; }},
+      {"memory_system.dram_row_bytes", [](auto& c) { c.dram.row_bytes = 1000; }},
+      {"memory_system.dram_row_bytes", [](auto& c) { c.dram.row_bytes = 16; }},  // < a line
+      {"memory_system.dram_row_hit_latency", [](auto& c) { c.dram.row_hit_latency = 0; }},
+      {"memory_system.dram_row_miss_latency", [](auto& c) { c.dram.row_miss_latency = 5; }},
       {"memory_system.response_interval", [](auto& c) { c.response_interval = -1; }},
   };
   for (const Bad& b : bad) {
@@ -111,7 +111,7 @@ TEST(MemorySystemConfig, MessagesSayWhy) {
     FAIL();
   } catch (const model::ParamError& e) {
     EXPECT_STREQ(e.what(),
-                 "memory_system.l1.mshrs: 100 outstanding misses are above the limit of 64");
+                 "memory_system.l1_mshrs: 100 outstanding misses are above the limit of 64");
   }
   c = MemorySystemConfig{};
   c.l1 = {64, 128, 1, Replacement::kLru, 2, 4};
@@ -120,7 +120,7 @@ TEST(MemorySystemConfig, MessagesSayWhy) {
     FAIL();
   } catch (const model::ParamError& e) {
     EXPECT_STREQ(e.what(),
-                 "memory_system.l1.line_bytes: a line of 128 bytes is larger than the 64-byte "
+                 "memory_system.l1_line_bytes: a line of 128 bytes is larger than the 64-byte "
                  "cache");
   }
 }

@@ -8,6 +8,7 @@
 #include "bm/tlm/angle_unit_module.hpp"
 #include "bm/tlm/light_unit_module.hpp"
 #include "bm/tlm/shade_unit_module.hpp"
+#include "bm/tlm/shared_memory_module.hpp"
 #include "bm/tlm/sim_context.hpp"
 #include "bm/tlm/source_module.hpp"
 #include "bm/tlm/texel_cache_module.hpp"
@@ -93,6 +94,11 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
     by_pipe[k % static_cast<std::size_t>(m.pipes)].push_back(static_cast<std::int64_t>(k));
   }
   std::vector<std::int64_t> done(static_cast<std::size_t>(m.pipes), 0);
+  // TIMING.md section 11: one memory system for all pipes, whose pipes then
+  // run as threads (SharedMemoryModule waits for the others' requests).
+  const bool shared = m.memory_system.kind == model::MemorySystemKind::kShared;
+  std::unique_ptr<SharedMemoryModule> shared_memory;
+  if (shared) shared_memory = std::make_unique<SharedMemoryModule>("memory_system", p, host, clock);
   std::vector<std::unique_ptr<Pipe>> pipes;
   for (int i = 0; i < m.pipes; ++i) {
     auto pipe = std::make_unique<Pipe>();
@@ -106,23 +112,28 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
       for (std::int64_t d : done) all += d;
       options.progress(all, r.fragments);
     };
-    pipe->source = std::make_unique<SourceModule>((n + "source").c_str(), c,
-                                                  by_pipe[static_cast<std::size_t>(i)],
-                                                  exact ? 1 : options.loose_batch, progress);
+    pipe->source = std::make_unique<SourceModule>(
+        (n + "source").c_str(), c, by_pipe[static_cast<std::size_t>(i)],
+        exact ? 1 : options.loose_batch, progress, shared, [&shared_memory, i] {
+          if (shared_memory) shared_memory->finished(i);
+        });
     pipe->light = std::make_unique<LightUnitModule>((n + "light_unit").c_str(), c);
     pipe->angle = std::make_unique<AngleUnitModule>((n + "angle_unit").c_str(), c);
     pipe->fetch = std::make_unique<TexelFetchModule>((n + "texel_fetch").c_str(), c);
-    pipe->memory = std::make_unique<TextureMemoryModule>((n + "texture_memory").c_str(), c);
     pipe->shade = std::make_unique<ShadeUnitModule>((n + "shade_unit").c_str(), c);
     pipe->sink = std::make_unique<SinkModule>((n + "sink").c_str(), c, r.records);
     pipe->source->out.bind(pipe->light->in);
     pipe->light->out.bind(pipe->angle->in);
     pipe->angle->out.bind(pipe->fetch->in);
-    if (m.cache_bytes > 0) {
+    if (shared) {
+      pipe->fetch->memory.bind(shared_memory->socket);
+    } else if (m.cache_bytes > 0) {
+      pipe->memory = std::make_unique<TextureMemoryModule>((n + "texture_memory").c_str(), c);
       pipe->cache = std::make_unique<TexelCacheModule>((n + "texel_cache").c_str(), c);
       pipe->fetch->memory.bind(pipe->cache->in);
       pipe->cache->memory.bind(pipe->memory->socket);
     } else {
+      pipe->memory = std::make_unique<TextureMemoryModule>((n + "texture_memory").c_str(), c);
       pipe->fetch->memory.bind(pipe->memory->socket);
     }
     pipe->fetch->out.bind(pipe->shade->in);
@@ -143,8 +154,10 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
     add_stage(r.stages, "a3", pipe->shade->timer(), r.cycles);
     r.stages[1].setup_stall += pipe->light->setup_stall();
     r.stages[3].memory_stall += pipe->fetch->memory_stall();
-    r.memory_bytes += pipe->memory->bytes_read();
-    r.memory_requests += pipe->memory->requests();
+    if (pipe->memory) {
+      r.memory_bytes += pipe->memory->bytes_read();
+      r.memory_requests += pipe->memory->requests();
+    }
     if (pipe->cache) {
       r.cache_hits += pipe->cache->hits();
       r.cache_misses += pipe->cache->misses();
@@ -155,6 +168,14 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
     r.state_port.writes += sp.writes;
     r.state_port.wait_cycles += sp.wait_cycles;
     r.state_held_cycles += pipe->source->state_held_cycles();
+  }
+  if (shared_memory) {
+    r.memory_system = shared_memory->stats();
+    r.memory_bytes = r.memory_system->memory.bytes;
+    r.memory_requests = r.memory_system->memory.requests;
+    const CacheStats l1 = r.memory_system->l1_total();
+    r.cache_hits = l1.hits + l1.merges;
+    r.cache_misses = l1.misses;
   }
   StageReport sink;
   sink.name = "sink";
@@ -178,6 +199,7 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
     r.covered.at(f.x, f.y) = 1;
   }
   pipes.clear();
+  shared_memory.reset();
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;

@@ -21,16 +21,22 @@ std::vector<Cycle> offer_cycles(const model::MicroArchParams& m, int pipe, std::
 
 SourceModule::SourceModule(sc_core::sc_module_name name, PipeContext& context,
                            std::vector<std::int64_t> fragments, std::size_t batch,
-                           std::function<void(std::int64_t)> progress)
+                           std::function<void(std::int64_t)> progress, bool threaded,
+                           std::function<void()> done)
     : sc_core::sc_module(name),
       out("out"),
       context_(context),
       fragments_(std::move(fragments)),
       batch_size_(batch == 0 ? 1 : batch),
       progress_(std::move(progress)),
+      done_(std::move(done)),
       state_port_(context.params->microarchitecture.state_buffers) {
   SC_HAS_PROCESS(SourceModule);
-  SC_METHOD(run);
+  if (threaded) {
+    SC_THREAD(run_thread);
+  } else {
+    SC_METHOD(run);
+  }
 }
 
 void SourceModule::transport(std::vector<FragmentToken>& batch) {
@@ -77,10 +83,22 @@ void SourceModule::state_changes_before(std::int64_t index) {
 }
 
 void SourceModule::run() {
-  // An SC_METHOD, not a thread: it runs until the quantum keeper asks for a
-  // synchronization, then returns with next_trigger() at the local time and
-  // carries on from there when SystemC time has caught up. No coroutine
-  // stacks (cheaper, and AddressSanitizer can follow it).
+  // An SC_METHOD, not a thread, where no module downstream waits: it runs
+  // until the quantum keeper asks for a synchronization, then returns with
+  // next_trigger() at the local time and carries on from there when SystemC
+  // time has caught up. No coroutine stacks (cheaper, and AddressSanitizer
+  // can follow it).
+  sc_core::sc_time sync;
+  if (send_until_sync(sync)) next_trigger(sync);
+}
+
+void SourceModule::run_thread() {
+  sc_core::sc_time sync;
+  while (send_until_sync(sync)) sc_core::wait(sync);
+  if (done_) done_();
+}
+
+bool SourceModule::send_until_sync(sc_core::sc_time& sync) {
   if (!started_) {
     offers_ = offer_cycles(context_.params->microarchitecture, context_.pipe, fragments_.size());
     batch_.reserve(batch_size_);
@@ -108,15 +126,20 @@ void SourceModule::run() {
     if (progress_ && (k + 1) % 4096 == 0) progress_(static_cast<std::int64_t>(k + 1));
     if (batch_.size() == batch_size_ || next_ == fragments_.size()) {
       flush();
-      // Temporal decoupling: run ahead of SystemC time up to a quantum.
-      keeper_.set(context_.clock.at(offer) - sc_core::sc_time_stamp());
+      // Temporal decoupling: run ahead of SystemC time up to a quantum. (A
+      // memory that waited for the other pipes may have let SystemC time
+      // pass this pipe's cycles: then there is nothing to run ahead of.)
+      const sc_core::sc_time at = context_.clock.at(offer);
+      const sc_core::sc_time now = sc_core::sc_time_stamp();
+      keeper_.set(at > now ? at - now : sc_core::SC_ZERO_TIME);
       if (keeper_.need_sync() && next_ < fragments_.size()) {
-        next_trigger(keeper_.get_local_time());
-        return;
+        sync = keeper_.get_local_time();
+        return true;
       }
     }
   }
   if (progress_) progress_(static_cast<std::int64_t>(fragments_.size()));
+  return false;
 }
 
 }  // namespace bm::tlm

@@ -31,13 +31,25 @@ TexelFetchModule::TexelFetchModule(sc_core::sc_module_name name, PipeContext& co
       memory("memory"),
       timer_({1, 1, context.params->microarchitecture.a2_fifo_depth}, context.credits) {
   const model::MicroArchParams& m = context.params->microarchitecture;
-  unloaded_latency_ = m.cache_bytes > 0 ? m.cache_hit_latency : m.memory_latency;
+  if (m.memory_system.kind == model::MemorySystemKind::kShared) {
+    const model::MemorySystemParams& ms = m.memory_system;
+    unloaded_latency_ = ms.l1.bytes > 0   ? ms.l1.hit_latency
+                        : ms.l2.bytes > 0 ? ms.l2.hit_latency
+                                          : ms.dram.row_hit_latency;
+  } else {
+    unloaded_latency_ = m.cache_bytes > 0 ? m.cache_hit_latency : m.memory_latency;
+  }
+  request_.set_extension(&accept_);
   if (context.host->mips != nullptr) {
     level_bases_ = mip_level_bases(*context.host->mips, model::texel_bytes(*context.params));
   }
 }
 
+TexelFetchModule::~TexelFetchModule() { request_.clear_extension(&accept_); }
+
 Cycle TexelFetchModule::read(Cycle issue, std::uint64_t address, int bytes, unsigned char* data) {
+  issue = std::max(issue, last_accepted_ + 1);
+  accept_.accepted = -1;
   request_.set_command(::tlm::TLM_READ_COMMAND);
   request_.set_address(address);
   request_.set_data_ptr(data);
@@ -50,7 +62,10 @@ Cycle TexelFetchModule::read(Cycle issue, std::uint64_t address, int bytes, unsi
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   sc_core::sc_time delay = context_.clock.at(issue) - now;
   send(memory, request_, delay, name());
-  return context_.clock.cycle_of(now + delay);
+  last_accepted_ = accept_.accepted >= 0 ? accept_.accepted : issue;
+  // TIMING.md section 4: the port hands A2 one texel a cycle, in order.
+  last_response_ = std::max(context_.clock.cycle_of(now + delay), last_response_ + 1);
+  return last_response_;
 }
 
 void TexelFetchModule::process(FragmentToken& t) {
@@ -66,12 +81,14 @@ void TexelFetchModule::process(FragmentToken& t) {
     unsigned char data[8] = {};
     data_cycle = read(a, texel_address(host, t.fragment->word, bytes), bytes, data);
     t.texel = decode_texel_word(data, bytes, p);
+    last_issue = last_accepted_;
+    timer_.next_not_before(last_accepted_ + 1);
   } else {
     // TIMING.md section 4: the footprint's requests on consecutive cycles,
     // in its order; the fragment's data are there when the last arrives.
-    const model::FixedFootprint taps = model::fixed_footprint(
-        *host.mips, t.fragment->word.filter, host.edge, p.angular_unit.sampler,
-        model::filter_format(p));
+    const model::FixedFootprint taps =
+        model::fixed_footprint(*host.mips, t.fragment->word.filter, host.edge,
+                               p.angular_unit.sampler, model::filter_format(p));
     std::array<model::VectorTexel, 8> texels{};
     for (int k = 0; k < taps.count; ++k) {
       const model::FixedTap& tap = taps.taps[static_cast<std::size_t>(k)];
@@ -82,23 +99,22 @@ void TexelFetchModule::process(FragmentToken& t) {
            static_cast<std::uint64_t>(tap.i)) *
               static_cast<std::uint64_t>(bytes);
       unsigned char data[8] = {};
-      last_issue = a + k;
-      data_cycle = std::max(data_cycle, read(last_issue, address, bytes, data));
+      data_cycle = std::max(data_cycle, read(a + k, address, bytes, data));
+      last_issue = last_accepted_;
       std::uint64_t word = 0;
       for (int b = 0; b < bytes; ++b) word |= static_cast<std::uint64_t>(data[b]) << (8 * b);
       texels[static_cast<std::size_t>(k)] =
           model::unpack_vector_texel(word, p.host.texel_vector_bits);
     }
-    timer_.next_not_before(a + taps.count);
+    timer_.next_not_before(std::max(a + taps.count, last_accepted_ + 1));
     t.filtered = true;
     t.texel_angles =
         model::vector_to_angles(model::blend_texels(taps, texels),
                                 model::blend_frac_bits(model::filter_format(p)), p, host.tables);
   }
 
-  const Cycle r = std::max(data_cycle, last_response_ + 1);
+  const Cycle r = data_cycle;  // the last request's response
   memory_stall_ += r - (last_issue + unloaded_latency_);
-  last_response_ = r;
   timer_.arrived(r);
   t.stamps.a2_response = r;
   t.ready = r;

@@ -79,23 +79,4 @@ std::uint64_t TextureLayout::level_bytes(std::uint32_t width, std::uint32_t heig
   return 0;
 }
 
-std::string to_string(LayoutKind k) {
-  switch (k) {
-    case LayoutKind::kLinear:
-      return "linear";
-    case LayoutKind::kBlocked:
-      return "blocked";
-    case LayoutKind::kMorton:
-      return "morton";
-  }
-  return "linear";
-}
-
-std::optional<LayoutKind> parse_layout_kind(const std::string& name) {
-  if (name == "linear") return LayoutKind::kLinear;
-  if (name == "blocked") return LayoutKind::kBlocked;
-  if (name == "morton") return LayoutKind::kMorton;
-  return std::nullopt;
-}
-
 }  // namespace bm::tlm

@@ -11,6 +11,7 @@
 
 #include "bm/golden/sampler_mode.hpp"
 #include "bm/model/fixed.hpp"
+#include "bm/model/memory_system_params.hpp"
 
 namespace bm::model {
 
@@ -117,6 +118,9 @@ struct EnvironmentParams {
   // The sink accepts on a cycle with this probability (1: always ready).
   double sink_ready_probability = 1.0;
   int seed = 1;
+  // Which texture memory the pipes share (the "memory_system" section):
+  // private, the port above per pipe; shared, TIMING.md section 11.
+  MemorySystemParams memory_system;
 };
 
 // The parameter file's "microarchitecture" section: both parts, so that a

@@ -8,45 +8,22 @@
 #include <cstdint>
 #include <string>
 
+#include "bm/model/memory_system_params.hpp"
 #include "bm/model/params.hpp"
 
 namespace bm::tlm {
 
-enum class Replacement {
-  kLru,     // least recently used (hits, merges and fills count as uses)
-  kRandom,  // a way drawn from the cache's own seeded generator
-};
+// The cache, DRAM and hierarchy parameters are the parameter file's
+// (bm/model/memory_system_params.hpp); a configuration adds the pipes and
+// whether they share one path.
+using model::CacheParams;
+using model::DramParams;
+using model::Replacement;
+using CacheConfig = model::CacheParams;
+using DramConfig = model::DramParams;
 
-// One cache level. At L1 there is one such cache per pipe; at L2 one for all
-// pipes (or one per pipe with MemorySystemConfig::private_paths).
-struct CacheConfig {
-  int bytes = 0;  // 0: no cache at this level
-  int line_bytes = 32;
-  int ways = 2;
-  Replacement replacement = Replacement::kLru;
-  int hit_latency = 2;  // cycles from lookup to data for a line that is there
-  // Miss status holding registers: distinct lines in flight from the level
-  // below. A miss to a line already in flight merges and takes none.
-  int mshrs = 4;
-};
-
-// The memory behind the queue: open-page DRAM timing. The byte address of a
-// request maps to row index = address / row_bytes, bank = row index mod banks,
-// row = row index / banks (consecutive rows in consecutive banks).
-struct DramConfig {
-  int banks = 4;
-  int row_bytes = 2048;
-  int row_hit_latency = 20;   // the row is open in its bank: column access only
-  int row_miss_latency = 40;  // another row (or none) is open: precharge, activate
-};
-
-struct MemorySystemConfig {
+struct MemorySystemConfig : model::MemoryHierarchyParams {
   int pipes = 1;
-  CacheConfig l1{4096, 32, 2, Replacement::kLru, 2, 4};  // per pipe
-  CacheConfig l2{0, 64, 8, Replacement::kLru, 10, 16};   // shared; absent by default
-  int bytes_per_cycle = 4;                               // the memory's total bandwidth
-  int queue_depth = 8;                                   // memory requests waiting for the memory
-  DramConfig dram;
   // Cycles between two responses of one pipe (1: one texel a cycle, as A2
   // takes them; 0: any number on one cycle).
   int response_interval = 1;
@@ -58,10 +35,10 @@ struct MemorySystemConfig {
 
 // Limits the hardware is sized for.
 inline constexpr int kMaxMemoryPipes = 64;
-inline constexpr int kMaxMshrs = 64;  // per cache: a fully associative CAM of line addresses
-inline constexpr int kMaxCacheWays = 64;
-inline constexpr int kMaxQueueDepth = 1024;
-inline constexpr int kMaxDramBanks = 64;
+using model::kMaxCacheWays;
+using model::kMaxDramBanks;
+using model::kMaxMshrs;
+using model::kMaxQueueDepth;
 
 // Throws model::ParamError ("memory_system.<key>: <why>") naming the first key
 // that cannot work.
@@ -77,6 +54,12 @@ void validate(const MemorySystemConfig& c);
 // bounds both by a2_fifo_depth a pipe), with linear texel addresses.
 MemorySystemConfig private_port_config(const model::MicroArchParams& m);
 
-std::string to_string(Replacement r);
+// The texture memory the parameters choose (memory_system.kind): private,
+// private_port_config; shared, the memory_system section's hierarchy for
+// microarchitecture.pipes pipes, A2 taking one response a cycle, the
+// random replacement seeded by microarchitecture.seed.
+MemorySystemConfig memory_system_config(const model::Params& p);
+
+using model::to_string;
 
 }  // namespace bm::tlm

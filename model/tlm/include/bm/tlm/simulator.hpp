@@ -6,6 +6,7 @@
 // sweeps), one after another.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "bm/model/host_stream.hpp"
 #include "bm/model/metrics.hpp"
 #include "bm/model/params.hpp"
+#include "bm/tlm/memory_system.hpp"
 #include "bm/tlm/sink_module.hpp"
 #include "bm/tlm/state_port_timer.hpp"
 
@@ -57,6 +59,11 @@ struct SimulationResult {
   std::int64_t memory_requests = 0;
   std::int64_t cache_hits = 0;
   std::int64_t cache_misses = 0;
+  // With memory_system.kind = shared (TIMING.md section 11): the system's own
+  // figures (per-pipe L1s, the L2, the memory, the queueing delays); then
+  // memory_bytes and memory_requests are the memory's, and cache_hits and
+  // cache_misses the L1s' (hits and merges, and misses).
+  std::optional<MemorySystemStats> memory_system;
   model::DatapathCounters counters;
   // State changes (TIMING.md section 10), summed over pipes: the changes each
   // pipe executed, their writes, the cycles the configuration port waited

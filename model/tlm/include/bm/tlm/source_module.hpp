@@ -25,9 +25,13 @@ class SourceModule : public sc_core::sc_module {
   // fragments: this pipe's fragment indices into the host stream, in order.
   // batch: tokens per transaction (1 in the exact mode). progress is called
   // with the number of fragments sent so far, now and then.
+  // threaded: run as an SC_THREAD, so that a memory downstream may wait()
+  // in b_transport (the shared memory system); `done` is then called once
+  // the last fragment came back.
   SourceModule(sc_core::sc_module_name name, PipeContext& context,
                std::vector<std::int64_t> fragments, std::size_t batch,
-               std::function<void(std::int64_t)> progress);
+               std::function<void(std::int64_t)> progress, bool threaded = false,
+               std::function<void()> done = {});
 
   // The configuration port's figures (state changes ahead of this pipe's
   // fragments), and the cycles the first fragment of each draw was held past
@@ -36,7 +40,13 @@ class SourceModule : public sc_core::sc_module {
   std::int64_t state_held_cycles() const { return state_held_; }
 
  private:
+  // The SC_METHOD: sends until a synchronization is due, then returns with
+  // next_trigger(). The SC_THREAD: sends, wait()s for each synchronization.
   void run();
+  void run_thread();
+  // Sends fragments until the quantum keeper asks for a synchronization
+  // (true, with the local time to wait in `sync`) or the last is sent.
+  bool send_until_sync(sc_core::sc_time& sync);
   void transport(std::vector<FragmentToken>& batch);
   // Sends the batch, then tells the state port when its fragments entered
   // L2 and A3.
@@ -48,6 +58,7 @@ class SourceModule : public sc_core::sc_module {
   std::vector<std::int64_t> fragments_;
   std::size_t batch_size_;
   std::function<void(std::int64_t)> progress_;
+  std::function<void()> done_;
   // Where run() resumes after a synchronization.
   bool started_ = false;
   std::vector<Cycle> offers_;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bm/tlm/shared_memory_module.hpp"
 #include "bm/tlm/stage_module.hpp"
 
 namespace bm::tlm {
@@ -17,18 +18,24 @@ class TexelFetchModule : public StageModule {
   tlm_utils::simple_initiator_socket<TexelFetchModule> memory;
 
   TexelFetchModule(sc_core::sc_module_name name, PipeContext& context);
+  ~TexelFetchModule() override;
   const StageTimer& timer() const { return timer_; }
   Cycle memory_stall() const { return memory_stall_; }
 
  private:
   void process(FragmentToken& token) override;
   void returned(const FragmentToken& token) override;
-  // One texel read issued on cycle `issue`; returns its data cycle.
+  // One texel read presented on cycle `issue`, no earlier than the cycle
+  // after the previous one was accepted (the port takes one request a
+  // cycle); returns the cycle A2 receives it (in order, one a cycle) and
+  // sets last_accepted_.
   Cycle read(Cycle issue, std::uint64_t address, int bytes, unsigned char* data);
 
   StageTimer timer_;
   ::tlm::tlm_generic_payload request_;
   Cycle last_response_ = -1;
+  Cycle last_accepted_ = -1;
+  MemoryAcceptExtension accept_;
   Cycle unloaded_latency_ = 0;
   Cycle memory_stall_ = 0;
   std::vector<std::uint64_t> level_bases_;  // a filtering sampler's mip levels

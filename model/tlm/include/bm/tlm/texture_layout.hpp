@@ -9,13 +9,11 @@
 #include <optional>
 #include <string>
 
+#include "bm/model/memory_system_params.hpp"
+
 namespace bm::tlm {
 
-enum class LayoutKind {
-  kLinear,   // row-major texels: today's (j * width + i) * texel bytes
-  kBlocked,  // B x B blocks of row-major texels, blocks in row-major order
-  kMorton,   // Z order: the bits of x and y interleaved, x in the even bits
-};
+using model::LayoutKind;
 
 struct TextureLayout {
   LayoutKind kind = LayoutKind::kLinear;
@@ -43,7 +41,7 @@ std::uint64_t morton_index(std::uint32_t x, std::uint32_t y);
 // Throws std::invalid_argument unless block is a power of two in [1, 256].
 void validate(const TextureLayout& layout);
 
-std::string to_string(LayoutKind k);
-std::optional<LayoutKind> parse_layout_kind(const std::string& name);
+using model::parse_layout_kind;
+using model::to_string;
 
 }  // namespace bm::tlm
