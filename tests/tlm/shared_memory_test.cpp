@@ -200,6 +200,85 @@ TEST(SharedMemory, EveryTapOfAFilteringSamplerIsARequest) {
   EXPECT_EQ(r.memory_system->l1_total().requests, taps);
 }
 
+// Hakura and Gupta's (1997) qualitative results on the plane seen at an
+// angle and turned 30 degrees about the vertical, so that texel rows run
+// diagonally across the screen.
+struct Locality {
+  double l1_hit_rate;
+  double texel_bytes_per_fragment;
+  double memory_bytes_per_fragment;
+};
+
+Locality locality(golden::SamplerMode mode, model::LayoutKind layout, int l1_bytes) {
+  model::Params p;
+  p.angular_unit.sampler = mode;
+  model::MemorySystemParams& ms = p.microarchitecture.memory_system;
+  ms.kind = model::MemorySystemKind::kShared;
+  ms.l1.bytes = l1_bytes;
+  ms.layout = layout;
+  auto w = std::make_unique<Workload>();
+  w->scene = golden::make_scene(golden::SceneKind::kPlane, 96, 96);
+  w->scene.camera.eye = {2.5, -4.33, 4.0};
+  w->scene.camera.target = {0.0, 0.0, 0.0};
+  w->scene.camera.up = {0.0, 0.0, 1.0};
+  w->settings.light = golden::directional_light(w->scene.default_light);
+  w->settings.width = w->settings.height = 96;
+  w->bump = golden::make_bump_texture(
+      golden::gradients(golden::bricks(128, 128), golden::Filter::kCentral, golden::Edge::kWrap,
+                        4.0),
+      golden::Edge::kWrap);
+  w->texture = std::make_unique<model::AngularTexture>(model::quantize_texture(w->bump.gradients, p));
+  if (mode != golden::SamplerMode::kNearest) {
+    w->mips = std::make_unique<model::VectorMipChain>(model::texel_mip_chain(w->bump, p));
+  }
+  w->host = model::build_host_stream(w->scene, *w->texture, w->bump.edge, w->settings, p,
+                                     w->mips.get());
+  const SimulationResult r = simulate(w->host, p, {});
+  const double fragments = static_cast<double>(r.fragments);
+  const CacheStats l1 = r.memory_system->l1_total();
+  return {l1.hit_rate(), static_cast<double>(l1.bytes_requested) / fragments,
+          static_cast<double>(r.memory_system->memory.bytes) / fragments};
+}
+
+TEST(SharedMemoryLocality, TiledLayoutsBeatLinearOnARotatedPlane) {
+  const Locality linear = locality(golden::SamplerMode::kBilinear, model::LayoutKind::kLinear, 1024);
+  const Locality blocked =
+      locality(golden::SamplerMode::kBilinear, model::LayoutKind::kBlocked, 1024);
+  const Locality morton = locality(golden::SamplerMode::kBilinear, model::LayoutKind::kMorton, 1024);
+  EXPECT_GT(blocked.l1_hit_rate, linear.l1_hit_rate + 0.05);
+  EXPECT_GT(morton.l1_hit_rate, linear.l1_hit_rate + 0.05);
+  EXPECT_LT(blocked.memory_bytes_per_fragment, 0.5 * linear.memory_bytes_per_fragment);
+  // The layout moves texels, not requests.
+  EXPECT_DOUBLE_EQ(blocked.texel_bytes_per_fragment, linear.texel_bytes_per_fragment);
+}
+
+TEST(SharedMemoryLocality, TrilinearAsksForMoreThanBilinearAndBilinearThanNearest) {
+  const auto at = [](golden::SamplerMode m) { return locality(m, model::LayoutKind::kBlocked, 4096); };
+  const Locality nearest = at(golden::SamplerMode::kNearest);
+  const Locality bilinear = at(golden::SamplerMode::kBilinear);
+  const Locality trilinear = at(golden::SamplerMode::kTrilinear);
+  EXPECT_DOUBLE_EQ(nearest.texel_bytes_per_fragment, 4.0);   // one 4-byte word
+  EXPECT_DOUBLE_EQ(bilinear.texel_bytes_per_fragment, 16.0);  // four
+  EXPECT_GT(trilinear.texel_bytes_per_fragment, 16.0);        // eight where lambda > 0
+  EXPECT_LE(trilinear.texel_bytes_per_fragment, 32.0);
+  EXPECT_GT(trilinear.memory_bytes_per_fragment, bilinear.memory_bytes_per_fragment);
+}
+
+TEST(SharedMemoryLocality, HitRateRisesWithTheCacheSizeUntilTheWorkingSetFits) {
+  double last = 0.0;
+  std::vector<double> rates;
+  for (int bytes : {256, 1024, 4096, 16384, 65536, 262144}) {
+    rates.push_back(locality(golden::SamplerMode::kTrilinear, model::LayoutKind::kBlocked, bytes)
+                        .l1_hit_rate);
+    EXPECT_GE(rates.back(), last) << bytes << " bytes";
+    last = rates.back();
+  }
+  EXPECT_GT(rates[2], rates[0] + 0.02);
+  // The whole 128x128 chain (about 87 KiB of 4-byte texels) fits in 256 KiB:
+  // only the compulsory misses are left, and doubling again changes little.
+  EXPECT_LT(rates[5] - rates[4], rates[1] - rates[0]);
+}
+
 TEST(SharedMemory, ThePrivatePortReportsNoMemorySystem) {
   model::Params p;
   const auto w = workload(p, golden::SceneKind::kSphere, 32);
