@@ -227,12 +227,13 @@ Locality locality(golden::SamplerMode mode, model::LayoutKind layout, int l1_byt
       golden::gradients(golden::bricks(128, 128), golden::Filter::kCentral, golden::Edge::kWrap,
                         4.0),
       golden::Edge::kWrap);
-  w->texture = std::make_unique<model::AngularTexture>(model::quantize_texture(w->bump.gradients, p));
+  w->texture =
+      std::make_unique<model::AngularTexture>(model::quantize_texture(w->bump.gradients, p));
   if (mode != golden::SamplerMode::kNearest) {
     w->mips = std::make_unique<model::VectorMipChain>(model::texel_mip_chain(w->bump, p));
   }
-  w->host = model::build_host_stream(w->scene, *w->texture, w->bump.edge, w->settings, p,
-                                     w->mips.get());
+  w->host =
+      model::build_host_stream(w->scene, *w->texture, w->bump.edge, w->settings, p, w->mips.get());
   const SimulationResult r = simulate(w->host, p, {});
   const double fragments = static_cast<double>(r.fragments);
   const CacheStats l1 = r.memory_system->l1_total();
@@ -241,10 +242,12 @@ Locality locality(golden::SamplerMode mode, model::LayoutKind layout, int l1_byt
 }
 
 TEST(SharedMemoryLocality, TiledLayoutsBeatLinearOnARotatedPlane) {
-  const Locality linear = locality(golden::SamplerMode::kBilinear, model::LayoutKind::kLinear, 1024);
+  const Locality linear =
+      locality(golden::SamplerMode::kBilinear, model::LayoutKind::kLinear, 1024);
   const Locality blocked =
       locality(golden::SamplerMode::kBilinear, model::LayoutKind::kBlocked, 1024);
-  const Locality morton = locality(golden::SamplerMode::kBilinear, model::LayoutKind::kMorton, 1024);
+  const Locality morton =
+      locality(golden::SamplerMode::kBilinear, model::LayoutKind::kMorton, 1024);
   EXPECT_GT(blocked.l1_hit_rate, linear.l1_hit_rate + 0.05);
   EXPECT_GT(morton.l1_hit_rate, linear.l1_hit_rate + 0.05);
   EXPECT_LT(blocked.memory_bytes_per_fragment, 0.5 * linear.memory_bytes_per_fragment);
@@ -253,11 +256,13 @@ TEST(SharedMemoryLocality, TiledLayoutsBeatLinearOnARotatedPlane) {
 }
 
 TEST(SharedMemoryLocality, TrilinearAsksForMoreThanBilinearAndBilinearThanNearest) {
-  const auto at = [](golden::SamplerMode m) { return locality(m, model::LayoutKind::kBlocked, 4096); };
+  const auto at = [](golden::SamplerMode m) {
+    return locality(m, model::LayoutKind::kBlocked, 4096);
+  };
   const Locality nearest = at(golden::SamplerMode::kNearest);
   const Locality bilinear = at(golden::SamplerMode::kBilinear);
   const Locality trilinear = at(golden::SamplerMode::kTrilinear);
-  EXPECT_DOUBLE_EQ(nearest.texel_bytes_per_fragment, 4.0);   // one 4-byte word
+  EXPECT_DOUBLE_EQ(nearest.texel_bytes_per_fragment, 4.0);    // one 4-byte word
   EXPECT_DOUBLE_EQ(bilinear.texel_bytes_per_fragment, 16.0);  // four
   EXPECT_GT(trilinear.texel_bytes_per_fragment, 16.0);        // eight where lambda > 0
   EXPECT_LE(trilinear.texel_bytes_per_fragment, 32.0);
@@ -268,8 +273,8 @@ TEST(SharedMemoryLocality, HitRateRisesWithTheCacheSizeUntilTheWorkingSetFits) {
   double last = 0.0;
   std::vector<double> rates;
   for (int bytes : {256, 1024, 4096, 16384, 65536, 262144}) {
-    rates.push_back(locality(golden::SamplerMode::kTrilinear, model::LayoutKind::kBlocked, bytes)
-                        .l1_hit_rate);
+    rates.push_back(
+        locality(golden::SamplerMode::kTrilinear, model::LayoutKind::kBlocked, bytes).l1_hit_rate);
     EXPECT_GE(rates.back(), last) << bytes << " bytes";
     last = rates.back();
   }
