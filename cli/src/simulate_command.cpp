@@ -362,8 +362,11 @@ void print_report(std::ostream& out, const SimulationReport& r) {
       << fixed(100.0 * ratio(r.import_seconds + r.stream_seconds, s.wall_seconds), 1)
       << "% of the simulation\n";
   if (loose) {
-    out << "  note: loosely timed (FIFOs taken as infinite): the figures are approximate and "
-           "the cycles can only be undercounted\n";
+    out << "  note: loosely timed (the FIFOs of L1, L2 and A1 taken as infinite): the figures "
+           "are approximate and "
+        << (r.result.memory_system ? "the cycles may be off either way (shared memory system)"
+                                   : "the cycles can only be undercounted")
+        << "\n";
   }
   if (r.comparison) {
     const ModeComparison& cmp = *r.comparison;

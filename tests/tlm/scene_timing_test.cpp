@@ -249,10 +249,11 @@ TEST(SceneTiming, LooseEqualsExactWhenNoCreditBinds) {
   }
 }
 
-TEST(SceneTiming, LooseUndercountsWhenBackpressureFillsFifos) {
+TEST(SceneTiming, LooseKeepsTheCreditsTheSinkDecides) {
   // With a slow sink the exact mode's FIFOs fill and hold the upstream
-  // stages; the loose mode misses that, but it is still never slower, and
-  // the sink, the bottleneck, keeps the two close.
+  // stages. The loose mode keeps A3's and A2's credits (their pops follow
+  // from the sink's ready pattern), so it sees the sink hold A3, and drops
+  // L1's, L2's and A1's: never slower, and close.
   model::Params p;
   p.microarchitecture.sink_ready_probability = 0.5;
   const auto w = make_workload(SceneKind::kTorus, kSize, Map::kNoise, kSize, p);
@@ -260,7 +261,10 @@ TEST(SceneTiming, LooseUndercountsWhenBackpressureFillsFifos) {
   const SimulationResult loose = run(w->host, p, TimingMode::kLoose);
   EXPECT_LE(loose.cycles, exact.cycles);
   EXPECT_GT(exact.stages[4].credit_stall, 0);  // a3
-  EXPECT_EQ(loose.stages[4].credit_stall, 0);
+  EXPECT_GT(loose.stages[4].credit_stall, 0);
+  EXPECT_EQ(loose.stages[0].credit_stall, 0);  // l1
+  EXPECT_GE(static_cast<double>(loose.cycles), 0.98 * static_cast<double>(exact.cycles))
+      << loose.cycles << " against " << exact.cycles;
 }
 
 }  // namespace

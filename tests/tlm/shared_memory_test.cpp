@@ -284,6 +284,32 @@ TEST(SharedMemoryLocality, HitRateRisesWithTheCacheSizeUntilTheWorkingSetFits) {
   EXPECT_LT(rates[5] - rates[4], rates[1] - rates[0]);
 }
 
+// The loosely-timed mode on the shared memory system, on the standard
+// scenes: A2's and A3's credits are kept (TIMING.md section 8), so the
+// memory latency A2's FIFO must cover and a slow sink limit it as they limit
+// the exact mode; within 2% of exact cycles.
+TEST(SharedMemory, LooseIsWithinTwoPercentOfExactOnTheStandardScenes) {
+  model::Params slow = shared(2);
+  slow.microarchitecture.sink_ready_probability = 0.5;
+  slow.microarchitecture.memory_system.dram = {4, 1024, 100, 200};
+  model::Params trilinear = shared(3);
+  trilinear.angular_unit.sampler = golden::SamplerMode::kTrilinear;
+  trilinear.microarchitecture.memory_system.layout = model::LayoutKind::kBlocked;
+  for (const model::Params& p : {shared(1), shared(2), slow, trilinear}) {
+    for (golden::SceneKind kind : {golden::SceneKind::kFlat, golden::SceneKind::kPlane,
+                                   golden::SceneKind::kSphere, golden::SceneKind::kTorus}) {
+      const auto w = workload(p, kind, 64);
+      SimulationOptions loose;
+      loose.mode = TimingMode::kLoose;
+      const double exact = static_cast<double>(simulate(w->host, p, {}).cycles);
+      const double approximate = static_cast<double>(simulate(w->host, p, loose).cycles);
+      EXPECT_NEAR(approximate / exact, 1.0, 0.02)
+          << golden::to_string(kind) << ", " << p.microarchitecture.pipes << " pipes: loose "
+          << approximate << ", exact " << exact;
+    }
+  }
+}
+
 TEST(SharedMemory, ThePrivatePortReportsNoMemorySystem) {
   model::Params p;
   const auto w = workload(p, golden::SceneKind::kSphere, 32);

@@ -268,8 +268,11 @@ Reference reference(const model::HostStream& h, const model::Params& p, bool cre
     }
     Cycle memory_free = 0;
     int last_triangle = -1;
-    const auto credit = [&](const std::vector<Cycle>& pops, std::size_t n, int depth) {
-      return credits && n >= static_cast<std::size_t>(depth)
+    // Loosely timed, A2 and A3 keep their credits (their pops follow from
+    // the arrivals: StageTimer::bound_pops_by); L1, L2 and A1 drop theirs.
+    const auto credit = [&](const std::vector<Cycle>& pops, std::size_t n, int depth,
+                            bool kept_loose = false) {
+      return (credits || kept_loose) && n >= static_cast<std::size_t>(depth)
                  ? pops[n - static_cast<std::size_t>(depth)] + 1
                  : kNone;
     };
@@ -303,7 +306,7 @@ Reference reference(const model::HostStream& h, const model::Params& p, bool cre
       s.a1 = a1[n];
       // A2: one request per cycle, its FIFO popped by A3.
       a2[n] = accept(a1[n] + m.a1.latency, n == 0 ? kNone : a2[n - 1] + 1,
-                     credit(a3, n, m.a2_fifo_depth), a2s);
+                     credit(a3, n, m.a2_fifo_depth, true), a2s);
       s.a2 = a2[n];
       const std::uint64_t address = (static_cast<std::uint64_t>(f.word.texel_j) *
                                          static_cast<std::uint64_t>(h.texture->width) +
@@ -331,8 +334,8 @@ Reference reference(const model::HostStream& h, const model::Params& p, bool cre
           r[n] - (a2[n] + (m.cache_bytes > 0 ? m.cache_hit_latency : m.memory_latency));
       s.a2_response = r[n];
       // A3, popped by the sink.
-      a3[n] =
-          accept(r[n], n == 0 ? kNone : a3[n - 1] + m.a3.ii, credit(sink, n, m.a3.fifo_depth), a3s);
+      a3[n] = accept(r[n], n == 0 ? kNone : a3[n - 1] + m.a3.ii,
+                     credit(sink, n, m.a3.fifo_depth, true), a3s);
       s.a3 = a3[n];
       // Sink: the first ready cycle.
       Cycle c = std::max(a3[n] + m.a3.latency, n == 0 ? kNone : sink[n - 1] + 1);

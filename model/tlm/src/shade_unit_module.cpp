@@ -1,10 +1,17 @@
 #include "bm/tlm/shade_unit_module.hpp"
 
+#include "bm/tlm/sink_module.hpp"
+
 namespace bm::tlm {
 
 ShadeUnitModule::ShadeUnitModule(sc_core::sc_module_name name, PipeContext& context)
     : FixedStageModule(name, context, context.params->microarchitecture.a3, &StageStamps::a3,
-                       &StageStamps::sink) {}
+                       &StageStamps::sink) {
+  // The sink's accept is a function of its ready pattern alone.
+  const model::MicroArchParams& m = context.params->microarchitecture;
+  const int pipe = context.pipe;
+  bound_pops_by([&m, pipe](Cycle earliest) { return sink_ready_cycle(m, pipe, earliest); });
+}
 
 void ShadeUnitModule::compute(FragmentToken& t) {
   // The state of the fragment's draw (the power table and material it reads

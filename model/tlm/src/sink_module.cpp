@@ -6,6 +6,15 @@
 
 namespace bm::tlm {
 
+Cycle sink_ready_cycle(const model::MicroArchParams& m, int pipe, Cycle earliest) {
+  Cycle c = earliest;
+  while (!pattern_event(static_cast<std::uint64_t>(m.seed), sink_stream(pipe),
+                        static_cast<std::uint64_t>(c), m.sink_ready_probability)) {
+    ++c;
+  }
+  return c;
+}
+
 SinkModule::SinkModule(sc_core::sc_module_name name, const PipeContext& context,
                        FragmentRecords& records)
     : sc_core::sc_module(name), in("in"), context_(context), records_(records) {
@@ -17,12 +26,7 @@ void SinkModule::b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_ti
   const model::MicroArchParams& m = context_.params->microarchitecture;
   for (std::size_t k = 0; k < batch.count; ++k) {
     FragmentToken& t = batch.tokens[k];
-    const Cycle earliest = std::max(t.ready, last_ + 1);
-    Cycle c = earliest;
-    while (!pattern_event(static_cast<std::uint64_t>(m.seed), sink_stream(context_.pipe),
-                          static_cast<std::uint64_t>(c), m.sink_ready_probability)) {
-      ++c;
-    }
+    const Cycle c = sink_ready_cycle(m, context_.pipe, std::max(t.ready, last_ + 1));
     backpressure_stall_ += c - t.ready;  // TIMING.md section 6
     t.stamps.sink = c;
     last_ = c;

@@ -6,7 +6,10 @@
 namespace bm::tlm {
 
 StageTimer::StageTimer(model::StageTiming timing, bool credits)
-    : timing_(timing), credits_(credits), pops_(static_cast<std::size_t>(timing.fifo_depth)) {}
+    : timing_(timing),
+      credits_(credits),
+      pops_(static_cast<std::size_t>(timing.fifo_depth)),
+      estimated_pops_(credits ? 0 : static_cast<std::size_t>(timing.fifo_depth)) {}
 
 Cycle StageTimer::accept(Cycle in) {
   const std::int64_t k = stats_.items;
@@ -27,6 +30,15 @@ Cycle StageTimer::accept(Cycle in) {
       a = by_credit;
     }
   }
+  if (!credits_ && next_accept_ && k >= timing_.fifo_depth) {
+    // Loosely timed: the pops are not known yet, so the credit is taken
+    // from the next stage's accept as bound_pops_by computes it.
+    const Cycle by_estimate = estimated_pops_[static_cast<std::size_t>(k % timing_.fifo_depth)] + 1;
+    if (by_estimate > a) {
+      stats_.credit_stall += by_estimate - a;
+      a = by_estimate;
+    }
+  }
   last_accept_ = a;
   any_ = true;
   ++stats_.items;
@@ -34,6 +46,14 @@ Cycle StageTimer::accept(Cycle in) {
 }
 
 void StageTimer::arrived(Cycle done) {
+  if (!credits_ && next_accept_) {
+    // The next stage takes at most one item a cycle, and none before it
+    // arrives: p[k] = its accept from max(done[k], p[k-1] + 1).
+    const Cycle estimate = next_accept_(std::max(done, last_estimated_pop_ + 1));
+    estimated_pops_[static_cast<std::size_t>(arrivals_ % timing_.fifo_depth)] = estimate;
+    last_estimated_pop_ = estimate;
+    ++arrivals_;
+  }
   pending_arrivals_.push_back(done);
   count_arrivals();
 }

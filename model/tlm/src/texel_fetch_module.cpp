@@ -4,6 +4,7 @@
 
 #include "bm/model/angle.hpp"
 #include "bm/model/cordic.hpp"
+#include "bm/tlm/sink_module.hpp"
 #include "bm/tlm/texture_memory_module.hpp"
 
 namespace bm::tlm {
@@ -40,6 +41,27 @@ TexelFetchModule::TexelFetchModule(sc_core::sc_module_name name, PipeContext& co
     unloaded_latency_ = m.cache_bytes > 0 ? m.cache_hit_latency : m.memory_latency;
   }
   request_.set_extension(&accept_);
+  if (!context.credits) {
+    // Loosely timed, A2's pops (A3's accepts) come back only with the
+    // batch. A3 and the sink depend on nothing but A2's output and the
+    // sink's ready pattern, so their recurrence, run here on A2's arrivals
+    // (a shadow of A3's timer, credits and all), gives the pops exactly.
+    struct Tail {
+      StageTimer a3;
+      Cycle last_sink = -1;
+    };
+    auto tail = std::make_shared<Tail>(Tail{StageTimer(m.a3, true)});
+    const int pipe = context.pipe;
+    const model::MicroArchParams* mp = &m;
+    timer_.bound_pops_by([tail, pipe, mp](Cycle earliest) {
+      const Cycle a3 = tail->a3.accept(earliest);
+      const Cycle done = tail->a3.done(a3);
+      tail->a3.arrived(done);
+      tail->last_sink = sink_ready_cycle(*mp, pipe, std::max(done, tail->last_sink + 1));
+      tail->a3.popped(tail->last_sink);
+      return a3;
+    });
+  }
   if (context.host->mips != nullptr) {
     level_bases_ = mip_level_bases(*context.host->mips, model::texel_bytes(*context.params));
   }

@@ -14,6 +14,11 @@ class FixedStageModule : public StageModule {
   // accepted: the stamp this stage sets; popped_by: the next stage's stamp.
   FixedStageModule(sc_core::sc_module_name name, PipeContext& context, model::StageTiming timing,
                    Cycle StageStamps::*accepted, Cycle StageStamps::*popped_by);
+  // Loosely timed, the next stage's accept from the cycle it could take an
+  // item (StageTimer::bound_pops_by).
+  void bound_pops_by(std::function<Cycle(Cycle)> next_accept) {
+    timer_.bound_pops_by(std::move(next_accept));
+  }
   // The stage's datapath work on one fragment.
   virtual void compute(FragmentToken& token) = 0;
 

@@ -19,6 +19,10 @@ struct FragmentRecords {
   std::vector<StageStamps> stamps;
 };
 
+// The first cycle at or after `earliest` on which pipe `pipe`'s sink is
+// ready (TIMING.md section 5).
+Cycle sink_ready_cycle(const model::MicroArchParams& m, int pipe, Cycle earliest);
+
 class SinkModule : public sc_core::sc_module {
  public:
   tlm_utils::simple_target_socket<SinkModule> in;

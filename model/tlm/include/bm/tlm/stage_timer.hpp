@@ -2,6 +2,10 @@
 // The timing recurrence of one fixed-latency stage with an output FIFO and
 // credit flow control (TIMING.md section 3):
 //   a[k] = max(in[k], a[k-1] + II, p[k-D] + 1)
+// Loosely timed the pops come back only with the batch: the FIFO term is
+// dropped, unless the next stage's accept can be computed here from the
+// arrivals alone (bound_pops_by: A3's pops from the sink's ready pattern,
+// A2's from A3's recurrence), and then it is kept exactly.
 // Items arrive in order; after item k is accepted the caller reports its FIFO
 // arrival and then its pop cycle p[k] (the next stage's accept), which with
 // credits must come before item k+1 is offered. Without credits (loosely
@@ -9,6 +13,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <vector>
 
 #include "bm/model/params.hpp"
@@ -27,7 +32,7 @@ struct StageStats {
 class StageTimer {
  public:
   // latency is the cycles from accept to the output FIFO; credits = false
-  // drops the FIFO term (the loosely-timed mode).
+  // (the loosely-timed mode) drops the FIFO term but for bound_pops_by.
   StageTimer(model::StageTiming timing, bool credits);
 
   // a[k] for an item available at `in`; the caller then reports when the
@@ -38,6 +43,12 @@ class StageTimer {
   // fragment n cycles after this one.
   void next_not_before(Cycle c) { not_before_ = std::max(not_before_, c); }
   void arrived(Cycle done);
+  // Loosely timed: the next stage's accept of an item it could take from
+  // `earliest` on, where that is a function of this stage's arrivals alone;
+  // the FIFO term then uses it.
+  void bound_pops_by(std::function<Cycle(Cycle)> next_accept) {
+    next_accept_ = std::move(next_accept);
+  }
   void popped(Cycle p);
 
   Cycle done(Cycle accepted) const { return accepted + timing_.latency; }
@@ -63,6 +74,12 @@ class StageTimer {
   std::deque<Cycle> later_pops_;
   std::int64_t gone_ = 0;
   std::deque<Cycle> pending_arrivals_;
+  // Loosely timed with bound_pops_by: each pop, from the arrivals, in a ring
+  // like pops_, for the FIFO term.
+  std::vector<Cycle> estimated_pops_;
+  Cycle last_estimated_pop_ = -1;
+  std::function<Cycle(Cycle)> next_accept_;
+  std::int64_t arrivals_ = 0;
   std::int64_t counted_ = 0;
   StageStats stats_;
 };

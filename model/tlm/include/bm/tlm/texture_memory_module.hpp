@@ -1,9 +1,9 @@
 #pragma once
 // The texture memory of one pipe: a TLM-2.0 target holding the bump texture
-// words (or, for a filtering sampler, the vector texels' mip chain), answering reads in order after `memory_latency` cycles, with a port
-// that moves `memory_bytes_per_cycle` (TIMING.md section 4; the arithmetic is
-// MemoryPort's). A loosely-timed target: it adds to the annotated delay and
-// never waits.
+// words (or, for a filtering sampler, the vector texels' mip chain), answering reads in order after
+// `memory_latency` cycles, with a port that moves `memory_bytes_per_cycle` (TIMING.md section 4;
+// the arithmetic is MemoryPort's). A loosely-timed target: it adds to the annotated delay and never
+// waits.
 #include <tlm_utils/simple_target_socket.h>
 
 #include <cstdint>
