@@ -12,6 +12,7 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "bm/cli/atomic_file.hpp"
@@ -22,9 +23,11 @@
 #include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
 #include "bm/cli/params_file.hpp"
+#include "bm/cli/svg_plot.hpp"
 #include "bm/model/host_interface.hpp"
 #include "bm/model/host_stream.hpp"
 #include "bm/model/params_json.hpp"
+#include "bm/tlm/interval_series.hpp"
 
 namespace bm::cli {
 
@@ -240,6 +243,32 @@ bm::tlm::TraceWindow parse_trace_window(const std::string& text) {
   return w;
 }
 
+// Throughput, memory busy and how full A2's and A3's FIFOs were, per pipe,
+// over the frame: every series a share in [0, 1].
+PlotSpec interval_plot(const bm::tlm::IntervalSeries& s, const model::Params& p,
+                       const std::string& scene) {
+  const model::MicroArchParams& m = p.microarchitecture;
+  PlotSpec spec;
+  spec.title = "bumpsim simulate: " + scene + ", " + std::to_string(m.pipes) + " pipe(s), " +
+               std::to_string(s.interval) + "-cycle intervals";
+  spec.x_label = "cycle";
+  spec.y_label = "share (per pipe)";
+  PlotSeries done{"fragments per cycle per pipe", {}};
+  PlotSeries busy{"memory bus busy", {}};
+  PlotSeries a2{"A2 FIFO fill (fetching or waiting for A3)", {}};
+  PlotSeries a3{"A3 FIFO fill waiting for the sink", {}};
+  for (const bm::tlm::IntervalRow& r : s.rows) {
+    const double x = 0.5 * static_cast<double>(r.start + r.end);
+    const double cycles = static_cast<double>(r.end - r.start);
+    done.points.push_back({x, static_cast<double>(r.fragments_done) / cycles / m.pipes});
+    busy.points.push_back({x, r.memory_busy});
+    a2.points.push_back({x, (r.fetch + r.a3_input) / m.pipes / m.a2_fifo_depth});
+    a3.points.push_back({x, r.sink / m.pipes / m.a3.fifo_depth});
+  }
+  spec.series = {done, busy, a2, a3};
+  return spec;
+}
+
 ordered_json report_json(const SimulationReport& r) {
   const SimulationResult& s = r.result;
   const model::MicroArchParams& m = r.params.microarchitecture;
@@ -432,6 +461,17 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
                                  "Cycles A:B to trace, from A to before B, at most 1000000");
   trace->needs(window);
   window->needs(trace);
+  cmd->add_option("--intervals", o.intervals,
+                  "Write the interval series as CSV (.csv): per --interval cycles, the fragments "
+                  "done, the mean fragments waiting at each stage and in A2's fetch, and memory "
+                  "busy");
+  cmd->add_option("--intervals-svg", o.intervals_svg,
+                  "Plot the interval series (.svg): throughput, memory busy and FIFO fill over "
+                  "the frame");
+  cmd->add_option("--interval", o.interval,
+                  "Cycles per interval of --intervals, a multiple of 16 (default: about 200 "
+                  "intervals)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--allow-long-run", o.allow_long_run,
                 "Run even when the expected sink cycles (fragments / sink_ready_probability) "
                 "exceed 1e10, about a minute of simulation; without it such a run is refused");
@@ -455,7 +495,22 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                      "-bit output codes; write .pfm");
   }
   const std::vector<std::pair<std::string, std::string>> outputs = {
-      {"--report", o.report}, {"--image", o.image}, {"--trace", o.trace}};
+      {"--report", o.report},
+      {"--image", o.image},
+      {"--trace", o.trace},
+      {"--intervals", o.intervals},
+      {"--intervals-svg", o.intervals_svg}};
+  for (const auto& [option, path, extension] :
+       {std::tuple{"--intervals", o.intervals, ".csv"},
+        std::tuple{"--intervals-svg", o.intervals_svg, ".svg"}}) {
+    if (!path.empty() && lower_extension(path) != extension) {
+      throw UsageError(std::string(option) + ": '" + path + "' must end in " + extension);
+    }
+  }
+  if (o.interval % bm::tlm::kBusyGrain != 0) {
+    throw UsageError("--interval: " + std::to_string(o.interval) + " cycles is not a multiple of " +
+                     std::to_string(bm::tlm::kBusyGrain));
+  }
   for (std::size_t a = 0; a < outputs.size(); ++a) {
     for (std::size_t b = a + 1; b < outputs.size(); ++b) {
       if (!outputs[a].second.empty() && outputs[a].second == outputs[b].second) {
@@ -475,8 +530,19 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
     throw UsageError("--trace: traces one frame; it cannot be combined with --frames " +
                      std::to_string(frames));
   }
+  for (const auto& [option, path] :
+       {std::pair{"--intervals", o.intervals}, std::pair{"--intervals-svg", o.intervals_svg}}) {
+    if (frames > 1 && !path.empty()) {
+      throw UsageError(std::string(option) +
+                       ": a series of one frame; it cannot be combined with --frames " +
+                       std::to_string(frames));
+    }
+  }
   for (const auto& [option, path] : outputs) require_writable_directory(option, path);
-  std::vector<NamedPath> files_written = {{"--report", o.report}, {"--trace", o.trace}};
+  std::vector<NamedPath> files_written = {{"--report", o.report},
+                                          {"--trace", o.trace},
+                                          {"--intervals", o.intervals},
+                                          {"--intervals-svg", o.intervals_svg}};
   if (!o.image.empty()) {
     for (int k = 0; k < frames; ++k)
       files_written.push_back({"--image", frame_path(o.image, k, frames)});
@@ -553,6 +619,14 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                          bits);
       }
       if (!o.trace.empty()) write_trace(files, o.trace, report.result, p, window);
+      if (!o.intervals.empty() || !o.intervals_svg.empty()) {
+        const bm::tlm::IntervalSeries series =
+            bm::tlm::interval_series(report.result, p, static_cast<bm::tlm::Cycle>(o.interval));
+        if (!o.intervals.empty()) write_text(files, o.intervals, bm::tlm::interval_csv(series));
+        if (!o.intervals_svg.empty()) {
+          write_svg(files, o.intervals_svg, interval_plot(series, p, o.render.scene));
+        }
+      }
       if (k == 0) print_import_summary(out, "bumpsim simulate", job);
       if (frames == 1) {
         print_report(out, report);

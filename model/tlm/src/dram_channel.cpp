@@ -50,6 +50,7 @@ DramChannel::Access DramChannel::serve(Cycle enqueue, std::uint64_t address, int
   const bool row_hit = bank.open && bank.row == row;
   const int latency = row_hit ? dram_.row_hit_latency : dram_.row_miss_latency;
   bus_free_ = start + (static_cast<Cycle>(bytes) + bytes_per_cycle_ - 1) / bytes_per_cycle_;
+  if (timeline_ != nullptr) timeline_->add(start, bus_free_ - start);
   // Open page: the row stays open. A miss holds the bank for its precharge
   // and activate, the part of its latency a row hit does not pay.
   if (!row_hit && bank.open) ++stats_.row_conflicts;

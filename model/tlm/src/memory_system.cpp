@@ -222,6 +222,10 @@ MemoryResponse MemorySystem::request(Cycle cycle, const MemoryRequest& r) {
   return arbitrate(cycle, {r})[0];
 }
 
+void MemorySystem::record_busy(BusyTimeline* timeline) {
+  for (const auto& path : paths_) path->dram.record_busy(timeline);
+}
+
 const MemorySystemStats& MemorySystem::stats() const {
   stats_.memory = MemoryStats{};
   for (const auto& path : paths_) stats_.memory += path->dram.stats();

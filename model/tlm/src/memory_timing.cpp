@@ -16,6 +16,7 @@ Cycle MemoryPort::serve(Cycle issue, int bytes) {
   if (bytes < 1) throw std::invalid_argument("MemoryPort: a request of no bytes");
   const Cycle start = std::max(issue, free_);
   free_ = start + (static_cast<Cycle>(bytes) + bytes_per_cycle_ - 1) / bytes_per_cycle_;
+  if (timeline_ != nullptr) timeline_->add(start, free_ - start);
   bytes_read_ += bytes;
   ++requests_;
   return start + latency_;

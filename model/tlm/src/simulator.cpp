@@ -98,11 +98,17 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
   // run as threads (SharedMemoryModule waits for the others' requests).
   const bool shared = m.memory_system.kind == model::MemorySystemKind::kShared;
   std::unique_ptr<SharedMemoryModule> shared_memory;
-  if (shared) shared_memory = std::make_unique<SharedMemoryModule>("memory_system", p, host, clock);
+  if (shared) {
+    shared_memory = std::make_unique<SharedMemoryModule>("memory_system", p, host, clock);
+    shared_memory->record_busy(&r.memory_busy);
+    r.memory_channels = shared_memory->config().private_paths ? m.pipes : 1;
+  } else {
+    r.memory_channels = m.pipes;
+  }
   std::vector<std::unique_ptr<Pipe>> pipes;
   for (int i = 0; i < m.pipes; ++i) {
     auto pipe = std::make_unique<Pipe>();
-    pipe->context = {&p, &host, clock, i, exact, {}};
+    pipe->context = {&p, &host, clock, i, exact, {}, &r.memory_busy};
     PipeContext& c = pipe->context;
     const std::string n = "pipe" + std::to_string(i) + "_";
     auto progress = [&, i](std::int64_t sent) {

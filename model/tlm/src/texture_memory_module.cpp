@@ -61,6 +61,7 @@ TextureMemoryModule::TextureMemoryModule(sc_core::sc_module_name name, const Pip
       port_(context.params->microarchitecture.memory_latency,
             context.params->microarchitecture.memory_bytes_per_cycle) {
   socket.register_b_transport(this, &TextureMemoryModule::b_transport);
+  port_.record_busy(context.memory_busy);
 }
 
 void TextureMemoryModule::b_transport(::tlm::tlm_generic_payload& payload,

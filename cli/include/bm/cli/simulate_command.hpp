@@ -35,6 +35,9 @@ struct SimulateOptions {
   std::string image;     // .png or .pfm
   std::string trace;     // .vcd
   std::string trace_window;
+  std::string intervals;      // CSV of the interval series
+  std::string intervals_svg;  // its plot
+  long long interval = 0;     // cycles per interval; 0: about 200 intervals
   std::string mode = "exact";
   bool compare_modes = false;
   bool allow_long_run = false;  // --allow-long-run: no limit on the expected sink cycles

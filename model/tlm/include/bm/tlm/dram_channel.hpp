@@ -9,6 +9,7 @@
 #include <deque>
 #include <vector>
 
+#include "bm/tlm/busy_timeline.hpp"
 #include "bm/tlm/delay_histogram.hpp"
 #include "bm/tlm/memory_system_config.hpp"
 #include "bm/tlm/stage_timer.hpp"
@@ -50,6 +51,8 @@ class DramChannel {
   Access serve(Cycle enqueue, std::uint64_t address, int bytes);
 
   const MemoryStats& stats() const { return stats_; }
+  // Each request's bus cycles are also added here (not owned; may be null).
+  void record_busy(BusyTimeline* timeline) { timeline_ = timeline; }
 
  private:
   struct Bank {
@@ -65,6 +68,7 @@ class DramChannel {
   std::vector<Bank> banks_;
   std::deque<Cycle> starts_;  // the last queue_depth start cycles
   MemoryStats stats_;
+  BusyTimeline* timeline_ = nullptr;
 };
 
 }  // namespace bm::tlm

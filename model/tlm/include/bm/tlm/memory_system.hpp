@@ -81,6 +81,8 @@ class MemorySystem {
   int arbiter_pointer() const { return pointer_; }
   const MemorySystemConfig& config() const { return config_; }
   const MemorySystemStats& stats() const;
+  // Every memory's bus cycles are also added to `timeline` (not owned).
+  void record_busy(BusyTimeline* timeline);
 
  private:
   struct Path;  // arbiter grant, L2, queue and memory: shared, or one per pipe

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "bm/tlm/busy_timeline.hpp"
 #include "bm/model/params.hpp"
 #include "bm/tlm/stage_timer.hpp"
 
@@ -20,6 +21,8 @@ class MemoryPort {
  public:
   MemoryPort(int latency, int bytes_per_cycle);
   Cycle serve(Cycle issue, int bytes);  // the data cycle
+  // Each request's bus cycles are also added here (not owned; may be null).
+  void record_busy(BusyTimeline* timeline) { timeline_ = timeline; }
   std::int64_t bytes_read() const;
   std::int64_t requests() const;
 
@@ -29,6 +32,7 @@ class MemoryPort {
   Cycle free_ = 0;  // first cycle the port is free
   std::int64_t bytes_read_ = 0;
   std::int64_t requests_ = 0;
+  BusyTimeline* timeline_ = nullptr;
 };
 
 // The texel cache's tags (TIMING.md §4): sets x ways, LRU, allocate on miss.

@@ -4,6 +4,7 @@
 #include "bm/model/host_stream.hpp"
 #include "bm/model/params.hpp"
 #include "bm/model/pipeline.hpp"
+#include "bm/tlm/busy_timeline.hpp"
 #include "bm/tlm/token.hpp"
 
 namespace bm::tlm {
@@ -15,6 +16,7 @@ struct PipeContext {
   int pipe = 0;
   bool credits = true;  // false in the loosely-timed mode
   model::DatapathCounters counters;
+  BusyTimeline* memory_busy = nullptr;  // the memories' bus cycles, all pipes
 };
 
 }  // namespace bm::tlm

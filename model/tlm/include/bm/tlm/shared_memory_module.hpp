@@ -50,6 +50,7 @@ class SharedMemoryModule : public sc_core::sc_module {
   // Pipe `pipe` presents no more requests (its source has sent its last
   // fragment and that fragment came back).
   void finished(int pipe);
+  void record_busy(BusyTimeline* timeline) { system_.record_busy(timeline); }
   const MemorySystemStats& stats() const { return system_.stats(); }
   const MemorySystemConfig& config() const { return system_.config(); }
 

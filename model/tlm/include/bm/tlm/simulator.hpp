@@ -14,6 +14,7 @@
 #include "bm/model/host_stream.hpp"
 #include "bm/model/metrics.hpp"
 #include "bm/model/params.hpp"
+#include "bm/tlm/busy_timeline.hpp"
 #include "bm/tlm/memory_system.hpp"
 #include "bm/tlm/sink_module.hpp"
 #include "bm/tlm/state_port_timer.hpp"
@@ -64,6 +65,10 @@ struct SimulationResult {
   // memory_bytes and memory_requests are the memory's, and cache_hits and
   // cache_misses the L1s' (hits and merges, and misses).
   std::optional<MemorySystemStats> memory_system;
+  // The memories' bus cycles over the frame (summed over memory_channels:
+  // one per pipe with the private ports, else the shared system's).
+  BusyTimeline memory_busy;
+  int memory_channels = 0;
   model::DatapathCounters counters;
   // State changes (TIMING.md section 10), summed over pipes: the changes each
   // pipe executed, their writes, the cycles the configuration port waited
