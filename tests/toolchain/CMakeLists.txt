@@ -14,4 +14,4 @@ verilate(bm_toolchain_tests SYSTEMC
   OPT_FAST -O3
   VERILATOR_ARGS -Wall)
 verilator_link_systemc(bm_toolchain_tests)
-gtest_discover_tests(bm_toolchain_tests PROPERTIES LABELS toolchain DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(bm_toolchain_tests PROPERTIES LABELS "toolchain;long" DISCOVERY_TIMEOUT 60)
