@@ -1,6 +1,7 @@
 #include "bm/cli/bump_source.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <sstream>
 
 #include "bm/cli/image_io.hpp"
@@ -220,6 +221,16 @@ BumpSource load_bump_source(const BumpSourceOptions& o, Size default_size) {
   b.description += " " + std::to_string(b.gradients.width) + "x" +
                    std::to_string(b.gradients.height) + ", scale " + format_scale(scale) + ", " +
                    o.edge;
+  // A built-in pattern smaller than its features comes out without relief
+  // (bricks at 8x8: all mortar); the summaries say so.
+  const bool flat =
+      std::all_of(b.gradients.data.begin(), b.gradients.data.end(),
+                  [](const golden::Gradient& g) { return g.fu == 0.0 && g.fv == 0.0; });
+  if (flat && scale != 0.0) {
+    b.description += " (warning: flat, every gradient is 0";
+    if (!bump_source_is_file(o)) b.description += "; a larger --map-size gives the pattern relief";
+    b.description += ")";
+  }
   return b;
 }
 

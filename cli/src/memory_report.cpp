@@ -61,17 +61,14 @@ std::string histogram_text(const DelayHistogram& h) {
 
 }  // namespace
 
-double memory_busy_share(const tlm::SimulationResult& s, const model::Params& p) {
-  if (s.cycles == 0) return 0.0;
-  if (s.memory_system) return s.memory_system->memory.utilization(s.cycles);
-  // The private port: every request of a run has the same size (a texel
-  // word, or a cache line with a cache) and holds the port for
-  // ceil(size / memory_bytes_per_cycle) cycles.
-  if (s.memory_requests == 0) return 0.0;
-  const std::int64_t width = p.microarchitecture.memory_bytes_per_cycle;
-  const std::int64_t request_bytes = s.memory_bytes / s.memory_requests;
-  const std::int64_t busy = s.memory_requests * ((request_bytes + width - 1) / width);
-  return static_cast<double>(busy) / (static_cast<double>(s.cycles) * p.microarchitecture.pipes);
+double memory_busy_share(const tlm::SimulationResult& s, const model::Params& /*p*/) {
+  // Over the cycles the memories worked: a transfer longer than the memory
+  // latency (a 4096-byte line at 1 byte a cycle) holds the bus past the data
+  // and so, at the end, past the frame's last cycle.
+  const tlm::Cycle span = std::max(s.cycles, s.memory_busy.end());
+  if (span == 0 || s.memory_channels == 0) return 0.0;
+  return static_cast<double>(s.memory_busy.total()) /
+         (static_cast<double>(span) * s.memory_channels);
 }
 
 std::int64_t texel_requests(const tlm::SimulationResult& s, const model::Params& p) {
@@ -137,7 +134,7 @@ ordered_json memory_system_json(const tlm::SimulationResult& s) {
   j["memory"] = {{"requests", m.memory.requests},
                  {"bytes", m.memory.bytes},
                  {"busy_cycles", m.memory.busy_cycles},
-                 {"utilization_percent", 100.0 * m.memory.utilization(s.cycles)},
+                 {"utilization_percent", 100.0 * memory_busy_share(s, {})},
                  {"row_hit_rate_percent", 100.0 * m.memory.row_hit_rate()},
                  {"row_conflicts", m.memory.row_conflicts},
                  {"queue_delay", histogram_json(m.memory.queue_delay)}};
@@ -173,7 +170,7 @@ void print_memory_system(std::ostream& out, const tlm::SimulationResult& s) {
         << " hits, " << m.l2.merges << " merges, " << m.l2.misses << " misses)\n";
   }
   out << "    memory: " << m.memory.requests << " requests, " << m.memory.bytes
-      << " bytes, bus busy " << fixed(100.0 * m.memory.utilization(s.cycles), 1) << "%, row hits "
+      << " bytes, bus busy " << fixed(100.0 * memory_busy_share(s, {}), 1) << "%, row hits "
       << fixed(100.0 * m.memory.row_hit_rate(), 1) << "%\n";
   out << "    queueing: accept delay mean " << fixed(m.accept_delay.mean(), 2) << " (max "
       << m.accept_delay.max() << "), memory queue mean " << fixed(m.memory.queue_delay.mean(), 2)

@@ -618,7 +618,14 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
         write_code_image(files, "--image", frame_path(o.image, k, frames), report.result.codes,
                          bits);
       }
-      if (!o.trace.empty()) write_trace(files, o.trace, report.result, p, window);
+      if (!o.trace.empty()) {
+        if (window.begin >= report.result.cycles) {
+          throw UsageError("--trace-window: " + o.trace_window + " starts after the run, whose " +
+                           "last cycle is " + std::to_string(report.result.cycles - 1) +
+                           "; nothing would be traced");
+        }
+        write_trace(files, o.trace, report.result, p, window);
+      }
       if (!o.intervals.empty() || !o.intervals_svg.empty()) {
         const bm::tlm::IntervalSeries series =
             bm::tlm::interval_series(report.result, p, static_cast<bm::tlm::Cycle>(o.interval));
@@ -631,8 +638,14 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       if (frames == 1) {
         print_report(out, report);
         if (!o.trace.empty()) {
-          out << "  traced cycles " << window.begin << " to " << window.end - 1 << " of "
-              << report.result.cycles << "\n";
+          const bm::tlm::Cycle last = std::min(window.end, report.result.cycles) - 1;
+          out << "  traced cycles " << window.begin << " to " << last << " of "
+              << report.result.cycles;
+          if (window.end > report.result.cycles) {
+            out << " (the window asked for up to " << window.end - 1 << "; the run ends at "
+                << report.result.cycles - 1 << ")";
+          }
+          out << "\n";
         }
       } else {
         const SimulationResult& r = report.result;

@@ -53,6 +53,8 @@ expect_ok() {
 }
 
 # --- fixtures, made with bumpsim itself and printf ---------------------------
+printf '{"memory_system": {"kind": "shared", "l1_ways": 0}}\n' >"$in/ms_bad.json"
+printf '{"microarchitecture": {"pipes": 2}, "memory_system": {"kind": "shared", "layout": "morton"}}\n' >"$in/ms_shared.json"
 expect_ok "gray png" render --scene flat --bump ripples --size 32x32 --method blinn \
   --out "$in/gray.png"
 expect_ok "normal map" normal-map --bump bricks --map-size 32x32 --out "$in/normal.png"
@@ -187,6 +189,19 @@ expect_error "simulate sink never ready" 2 "microarchitecture.sink_ready_probabi
 expect_error "simulate broken config" 2 "'$in/broken.json': not valid JSON" -- "${sim[@]}" --config "$in/broken.json"
 expect_error "simulate missing config" 1 "cannot open" -- "${sim[@]}" --config "$in/none.json"
 expect_error "simulate unknown mode" 2 "--mode" -- "${sim[@]}" --mode fast
+if expect_ok "simulate shared memory with intervals" "${sim[@]}" --config "$in/ms_shared.json" \
+  --intervals "$work/i.csv" --intervals-svg "$work/i.svg"; then
+  grep -q "memory system (shared)" "$work/stdout" || fail "shared memory: no memory-system lines"
+  grep -q "^  verdict: " "$work/stdout" || fail "shared memory: no verdict"
+  head -1 "$work/i.csv" | grep -q "^start_cycle,end_cycle,fragments_done" || fail "intervals: bad header"
+  grep -q "<svg" "$work/i.svg" || fail "intervals: no SVG"
+fi
+if expect_ok "flat bricks" render --scene flat --bump bricks --map-size 8x8 --method blinn --out "$work/fb.png"; then
+  grep -q "warning: flat, every gradient is 0" "$work/stdout" || fail "flat bricks at 8x8: no warning"
+fi
+if expect_ok "bricks with relief" render --scene flat --bump bricks --map-size 64x64 --method blinn --out "$work/fb.png"; then
+  grep -q "warning: flat" "$work/stdout" && fail "bricks at 64x64 are not flat"
+fi
 expect_error "simulate window without trace" 2 "--trace" -- "${sim[@]}" --trace-window 0:100
 expect_error "simulate trace without window" 2 "--trace-window" -- "${sim[@]}" --trace "$out/t.vcd"
 expect_error "simulate window syntax" 2 "--trace-window" -- "${sim[@]}" --trace "$out/t.vcd" --trace-window 100-200
@@ -194,6 +209,11 @@ expect_error "simulate window negative" 2 "--trace-window" -- "${sim[@]}" --trac
 expect_error "simulate window empty" 2 "A must be less than B" -- "${sim[@]}" --trace "$out/t.vcd" --trace-window 200:100
 expect_error "simulate window too long" 2 "at most 1000000" -- "${sim[@]}" --trace "$out/t.vcd" --trace-window 0:1000001
 expect_error "simulate trace extension" 2 "must end in .vcd" -- "${sim[@]}" --trace "$out/t.txt" --trace-window 0:10
+expect_error "simulate window after the run" 2 "starts after the run" -- "${sim[@]}" --trace "$out/t.vcd" --trace-window 100000000:100000010 --report "$out/r.json"
+expect_error "simulate intervals extension" 2 "must end in .csv" -- "${sim[@]}" --intervals "$out/i.txt"
+expect_error "simulate intervals-svg extension" 2 "must end in .svg" -- "${sim[@]}" --intervals-svg "$out/i.png"
+expect_error "simulate interval not of 16" 2 "multiple of 16" -- "${sim[@]}" --intervals "$out/i.csv" --interval 100
+expect_error "memory system l1 ways" 2 "memory_system.l1_ways" -- "${sim[@]}" --config "$in/ms_bad.json"
 expect_error "simulate image format" 2 "must end in .png or .pfm" -- simulate --size 48x48 --image "$out/s.jpg"
 expect_error "simulate 10-bit png" 2 "cannot hold 10-bit" -- "${sim[@]}" --config "$in/sim_10bit.json"
 expect_error "simulate same file twice" 2 "name the same file" -- simulate --size 48x48 --image "$out/s.png" --report "$out/s.png"

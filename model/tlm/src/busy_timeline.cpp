@@ -9,6 +9,8 @@ void BusyTimeline::add(Cycle start, Cycle cycles) {
   if (start < 0 || cycles < 0) throw std::invalid_argument("BusyTimeline: a negative cycle");
   Cycle c = start;
   const Cycle end = start + cycles;
+  total_ += cycles;
+  if (cycles > 0) end_ = std::max(end_, end);
   while (c < end) {
     const auto bin = static_cast<std::size_t>(c / kBusyGrain);
     const Cycle bin_end = (c / kBusyGrain + 1) * kBusyGrain;

@@ -19,8 +19,13 @@ class BusyTimeline {
   // Busy cycles in [from, to), both multiples of kBusyGrain.
   Cycle busy(Cycle from, Cycle to) const;
   const std::vector<Cycle>& bins() const { return bins_; }
+  Cycle total() const { return total_; }
+  // One past the last busy cycle (0 when nothing was added).
+  Cycle end() const { return end_; }
 
  private:
+  Cycle total_ = 0;
+  Cycle end_ = 0;
   std::vector<Cycle> bins_;  // bin i: cycles [i, i + 1) x kBusyGrain
 };
 
