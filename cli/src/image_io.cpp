@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -428,8 +429,11 @@ golden::Image read_pfm_data(const std::string& path, InputFile& in) {
 // only state is its (never modified) parameters; it returns false after an
 // error, and the caller, an ordinary C++ frame, turns that into a FileError.
 
+constexpr png_alloc_size_t kMaxPngChunkBytes = 64u << 20;
+
 struct PngErrorSink {
   char message[256] = "unknown error";
+  bool extra_image_data = false;  // more rows than the header says
 };
 
 [[noreturn]] void on_png_error(png_structp png, png_const_charp message) {
@@ -442,8 +446,16 @@ struct PngErrorSink {
 }
 
 // Warnings (unknown chunks, odd gamma values...) do not stop a read, and the
-// CLI owns stderr.
-void on_png_warning(png_structp, png_const_charp) {}
+// CLI owns stderr. Image data beyond the header's rows is libpng's benign
+// error, a warning here; the reader refuses it (a file that says 2 rows and
+// holds 6 is not the image it says it is).
+void on_png_warning(png_structp png, png_const_charp message) {
+  auto* sink = static_cast<PngErrorSink*>(png_get_error_ptr(png));
+  if (message != nullptr && (std::strstr(message, "xtra compressed data") != nullptr ||
+                             std::strstr(message, "oo much image data") != nullptr)) {
+    sink->extra_image_data = true;
+  }
+}
 
 void on_png_read(png_structp png, png_bytep out, std::size_t size) {
   auto* in = static_cast<InputFile*>(png_get_io_ptr(png));
@@ -481,7 +493,12 @@ class PngReadStruct {
  public:
   explicit PngReadStruct(PngErrorSink* sink)
       : png_(png_create_read_struct(PNG_LIBPNG_VER_STRING, sink, on_png_error, on_png_warning)),
-        info_(png_ != nullptr ? png_create_info_struct(png_) : nullptr) {}
+        info_(png_ != nullptr ? png_create_info_struct(png_) : nullptr) {
+    // No chunk is read whole beyond this (image data are streamed): a tEXt
+    // chunk whose length field says 2 GB fails at once instead of being
+    // allocated.
+    if (png_ != nullptr) png_set_chunk_malloc_max(png_, kMaxPngChunkBytes);
+  }
   PngReadStruct(const PngReadStruct&) = delete;
   PngReadStruct& operator=(const PngReadStruct&) = delete;
   ~PngReadStruct() { png_destroy_read_struct(&png_, &info_, nullptr); }
@@ -520,8 +537,39 @@ struct PngPixels {
 
 // Reads a PNG; accept() sees the header first and throws for kinds the caller
 // does not take, and returns the bytes per decoded pixel.
+// Walks the chunk headers (length, type) without reading their data: a chunk
+// that claims more bytes than the file has left is refused before libpng
+// allocates its buffer (a 40-byte file whose tEXt says 2 GB would otherwise
+// cost 2 GB of memory before failing).
+void check_png_chunk_lengths(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return;  // the reader reports it
+  std::fseek(f, 0, SEEK_END);
+  const long size = std::ftell(f);
+  long at = 8;  // after the signature
+  unsigned char h[8];
+  while (size > 0 && at + 8 <= size && std::fseek(f, at, SEEK_SET) == 0 &&
+         std::fread(h, 1, 8, f) == 8) {
+    const std::uint64_t length = std::uint64_t{h[0]} << 24 | std::uint64_t{h[1]} << 16 |
+                                 std::uint64_t{h[2]} << 8 | std::uint64_t{h[3]};
+    const auto left = static_cast<std::uint64_t>(size - at - 8);
+    if (length + 4 > left) {
+      std::string type;
+      for (int i = 4; i < 8; ++i) type += std::isalpha(h[i]) != 0 ? static_cast<char>(h[i]) : '?';
+      std::fclose(f);
+      fail(path, "truncated or corrupt PNG data (unexpected end of file: chunk '" + type +
+                     "' at byte " + std::to_string(at) + " claims " + std::to_string(length) +
+                     " bytes and its CRC; the file ends " + std::to_string(left) + " bytes later)");
+    }
+    if (std::memcmp(h + 4, "IEND", 4) == 0) break;
+    at += 12 + static_cast<long>(length);
+  }
+  std::fclose(f);
+}
+
 PngPixels read_png(const std::string& path, InputFile& in,
                    const std::function<std::size_t(const PngHeader&)>& accept) {
+  check_png_chunk_lengths(path);
   // libpng would report a bad size only as a generic IHDR error (and accepts
   // widths up to a million), so check the size in the raw header first.
   if (in.head_size() == kHeadSize && std::memcmp(in.head() + 12, "IHDR", 4) == 0) {
@@ -547,6 +595,11 @@ PngPixels read_png(const std::string& path, InputFile& in,
   for (std::size_t j = 0; j < rows.size(); ++j)
     rows[j] = pixels.bytes.data() + j * pixels.row_bytes;
   if (!png_read_pixels(reader.png(), reader.info(), rows.data())) corrupt();
+  if (sink.extra_image_data) {
+    fail(path, "the PNG holds more image data than its header's " +
+                   std::to_string(pixels.header.width) + "x" +
+                   std::to_string(pixels.header.height) + " pixels");
+  }
   return pixels;
 }
 
@@ -675,7 +728,12 @@ class PngWriteStruct {
  public:
   explicit PngWriteStruct(PngErrorSink* sink)
       : png_(png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, on_png_error, on_png_warning)),
-        info_(png_ != nullptr ? png_create_info_struct(png_) : nullptr) {}
+        info_(png_ != nullptr ? png_create_info_struct(png_) : nullptr) {
+    // No chunk is read whole beyond this (image data are streamed): a tEXt
+    // chunk whose length field says 2 GB fails at once instead of being
+    // allocated.
+    if (png_ != nullptr) png_set_chunk_malloc_max(png_, kMaxPngChunkBytes);
+  }
   PngWriteStruct(const PngWriteStruct&) = delete;
   PngWriteStruct& operator=(const PngWriteStruct&) = delete;
   ~PngWriteStruct() { png_destroy_write_struct(&png_, &info_); }

@@ -531,12 +531,12 @@ TEST_F(ImageIoTest, TruncatedPng) {
   for (const std::size_t size : {gray.size() / 2, gray.size() - 1}) {
     const std::string p = write_bytes("cut.png", gray.substr(0, size));
     expect_error([&] { load_height_map(p); }, p,
-                 {"truncated or corrupt PNG data (unexpected end of file)"});
+                 {"truncated or corrupt PNG data (unexpected end of file"});
   }
   for (const std::size_t size : {rgb.size() / 2, rgb.size() - 1}) {
     const std::string q = write_bytes("cut_rgb.png", rgb.substr(0, size));
     expect_error([&] { load_rgb8_png(q); }, q,
-                 {"truncated or corrupt PNG data (unexpected end of file)"});
+                 {"truncated or corrupt PNG data (unexpected end of file"});
   }
 }
 
@@ -819,6 +819,48 @@ TEST_F(ImageIoTest, WriteOverADirectoryFailsAndLeavesNoTemporary) {
   expect_error([&] { write_pfm(target, golden::Image(2, 2)); }, target, {"cannot write: "});
   EXPECT_EQ(entries(dir_), 1);
   EXPECT_EQ(entries(target), 0);
+}
+
+}  // namespace
+}  // namespace bm::cli
+
+namespace bm::cli {
+namespace {
+
+// zlib's stored (uncompressed) form of `raw`: header, one final stored block,
+// Adler-32. Enough for hand-made image data.
+std::string zlib_stored(const std::string& raw) {
+  std::uint32_t a = 1, b = 0;
+  for (char c : raw) {
+    a = (a + static_cast<unsigned char>(c)) % 65521;
+    b = (b + a) % 65521;
+  }
+  const auto n = static_cast<unsigned>(raw.size());
+  return std::string{0x78, 0x01, 0x01} + static_cast<char>(n & 0xff) + static_cast<char>(n >> 8) +
+         static_cast<char>(~n & 0xff) + static_cast<char>((~n >> 8) & 0xff) + raw +
+         be32((b << 16) | a);
+}
+
+TEST_F(ImageIoTest, APngWithMoreRowsThanItsHeaderIsRefused) {
+  const std::string ihdr = be32(4) + be32(2) + std::string{8, 0, 0, 0, 0};
+  const auto image = [&](int rows) {
+    std::string raw;
+    for (int r = 0; r < rows; ++r)
+      raw += std::string(1, '\0') + std::string(4, static_cast<char>(40 * r));
+    return kPngSignature + png_chunk("IHDR", ihdr) + png_chunk("IDAT", zlib_stored(raw)) +
+           png_chunk("IEND", "");
+  };
+  const std::string ok = write_bytes("two.png", image(2));
+  EXPECT_EQ(load_height_map(ok).at(0, 1), 40 / 255.0);
+  const std::string p = write_bytes("six.png", image(6));
+  expect_error([&] { load_height_map(p); }, p, {"more image data than its header's 4x2 pixels"});
+}
+
+TEST_F(ImageIoTest, AChunkLongerThanTheFileIsRefusedBeforeItIsRead) {
+  const std::string ihdr = be32(4) + be32(2) + std::string{8, 0, 0, 0, 0};
+  const std::string p = write_bytes(
+      "text.png", kPngSignature + png_chunk("IHDR", ihdr) + be32(0x7fffffff) + "tEXtabc");
+  expect_error([&] { load_height_map(p); }, p, {"chunk 'tEXt' at byte 33 claims 2147483647 bytes"});
 }
 
 }  // namespace
