@@ -9,6 +9,7 @@ add_library(bm_cli_lib STATIC
     src/image_io.cpp
     src/input_output_paths.cpp
     src/intensity_image.cpp
+    src/memory_context.cpp
     src/memory_report.cpp
     src/interrupt_cleanup.cpp
     src/normal_map_command.cpp

@@ -1,12 +1,14 @@
 #include "bm/cli/app.hpp"
 
 #include <CLI/CLI.hpp>
+#include <new>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 
 #include "bm/cli/angular_map_command.hpp"
 #include "bm/cli/image_io.hpp"
+#include "bm/cli/memory_context.hpp"
 #include "bm/cli/normal_map_command.hpp"
 #include "bm/cli/params_command.hpp"
 #include "bm/cli/precision_command.hpp"
@@ -101,6 +103,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
   } catch (const UsageError& e) {
     err << "bumpsim: error: " << one_line(e.what()) << "\n";
     return kExitUsage;
+  } catch (const std::bad_alloc&) {
+    err << "bumpsim: error: " << out_of_memory_message() << "\n";
+    return kExitFailure;
   } catch (const std::exception& e) {
     err << "bumpsim: error: " << one_line(e.what()) << "\n";
     return kExitFailure;

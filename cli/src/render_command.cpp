@@ -13,6 +13,7 @@
 
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
+#include "bm/cli/memory_context.hpp"
 #include "bm/cli/output_set.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/golden/render.hpp"
@@ -157,8 +158,8 @@ void parse_shading(const RenderOptions& o, golden::RenderSettings& s) {
   s.material.specular = require_range("--specular", parse_number("--specular", o.specular), 0, 1);
   s.material.shininess =
       require_range("--shininess", parse_number("--shininess", o.shininess), 1, 1024);
-  s.sampler = o.sampler.empty() ? golden::SamplerMode::kNearest
-                                : *golden::parse_sampler_mode(o.sampler);
+  s.sampler =
+      o.sampler.empty() ? golden::SamplerMode::kNearest : *golden::parse_sampler_mode(o.sampler);
   s.blend = *golden::parse_blend_domain(o.blend);
 }
 
@@ -281,6 +282,7 @@ int supersample_factor(const RenderOptions& o, const golden::RenderSettings& s) 
 }  // namespace
 
 void run_render(const RenderOptions& o, std::ostream& out) {
+  const MemoryContext phase("rendering " + o.scene + (o.size.empty() ? "" : " at " + o.size));
   if (o.impl == "fixed") {
     run_render_fixed(o, out);
     return;

@@ -18,6 +18,7 @@
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
+#include "bm/cli/memory_context.hpp"
 #include "bm/cli/memory_report.hpp"
 #include "bm/cli/number_text.hpp"
 #include "bm/cli/output_set.hpp"
@@ -523,6 +524,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
   const auto import_start = std::chrono::steady_clock::now();
+  std::optional<MemoryContext> phase;
+  phase.emplace("importing the scene and its bump map (" + o.render.scene + ")");
   RenderJob job = prepare_render(o.render);
   const std::vector<golden::Camera> cameras = frame_cameras(job.scene, o.render.view);
   const int frames = static_cast<int>(cameras.size());
@@ -550,6 +553,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   refuse_overwriting_inputs(files_written, render_inputs(o.render, "--config", o.config));
 
   // The stream refers to the texture, which therefore outlives it.
+  phase.emplace("converting the " + std::to_string(job.texture.gradients.width) + "x" +
+                std::to_string(job.texture.gradients.height) + " bump map to texels");
   const model::AngularTexture texture = model::quantize_texture(job.texture.gradients, p);
   // A filtering sampler reads the texel vectors' mip chain instead.
   std::optional<model::VectorMipChain> mips;
@@ -568,6 +573,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       job.scene.camera = cameras[static_cast<std::size_t>(k)];
       const std::string label = frame_label(k, frames);
       const auto stream_start = std::chrono::steady_clock::now();
+      phase.emplace("rasterizing the " + std::to_string(job.settings.width) + "x" +
+                    std::to_string(job.settings.height) + " frame into the host stream");
       const model::HostStream host = model::build_host_stream(
           job.scene, texture, job.texture.edge, job.settings, p, mips ? &*mips : nullptr);
       const bool long_run = check_run_length(host, p, o, err, label);
@@ -602,6 +609,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       report.visibility = describe_visibility(v, job.settings.depth);
       if (!job.import_summary.empty()) report.scene["import"] = job.import_summary;
       report.params = p;
+      phase.emplace("simulating " + std::to_string(host.fragments.size()) + " fragments on " +
+                    std::to_string(p.microarchitecture.pipes) + " pipe(s)");
       report.result = run_mode(host, p, mode, err, "simulate" + label, long_run);
       if (o.compare_modes) {
         const TimingMode other =
