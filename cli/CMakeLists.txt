@@ -25,11 +25,15 @@ add_library(bm_cli_lib STATIC
     src/render_fixed.cpp
     src/simulate_command.cpp
     src/svg_plot.cpp
+    src/study.cpp
+    src/study_db.cpp
     src/sweep.cpp
+    src/sweep_command.cpp
     src/tables_command.cpp
     src/view_options.cpp)
 target_include_directories(bm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bm_cli_lib PUBLIC bm_golden bm_scene bm_model bm_tlm PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json
+find_package(SQLite3 REQUIRED)
+target_link_libraries(bm_cli_lib PUBLIC bm_golden bm_scene bm_model bm_tlm PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3
                       PRIVATE bm_warnings)
 # CLI11 and nlohmann/json are header-only and take 1.5 s and 1.3 s to parse;
 # half of the files include them. Precompiled once.

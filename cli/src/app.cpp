@@ -14,6 +14,7 @@
 #include "bm/cli/precision_command.hpp"
 #include "bm/cli/render_command.hpp"
 #include "bm/cli/simulate_command.hpp"
+#include "bm/cli/sweep_command.hpp"
 #include "bm/cli/tables_command.hpp"
 #include "bm/golden/error.hpp"
 #include "bm/model/params.hpp"
@@ -51,6 +52,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
   CLI::App* tables_cmd = add_tables_command(app, tables);
   PrecisionOptions precision;
   CLI::App* precision_cmd = add_precision_command(app, precision);
+  SweepOptions sweep;
+  const SweepCommands sweep_cmds = add_sweep_command(app, sweep);
   AngularMapOptions angular_map;
   CLI::App* angular_map_cmd = add_angular_map_command(app, angular_map);
   SimulateOptions simulate;
@@ -95,6 +98,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
     if (*tables_cmd) run_tables(tables, out);
     if (*angular_map_cmd) run_angular_map(angular_map, out);
     if (*precision_cmd) run_precision(precision, out, err);
+    if (*sweep_cmds.sweep) run_sweep(sweep_cmds, sweep, out, err);
     if (*simulate_cmd) run_simulate(simulate, out, err);
     if (*regress_cmd && !run_regress(out, err)) return kExitFailure;
   } catch (const model::ParamError& e) {
