@@ -57,6 +57,12 @@ add_test(NAME cli.end_to_end
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
 # COST: started among the first (seconds; see synth.units in rtl/).
 set_tests_properties(cli.end_to_end PROPERTIES LABELS cli COST 50)
+# A real single-node Slurm cluster on this machine runs a sweep, whose
+# database must equal the same sweep run by the local engine (root, and
+# Debian's slurm-wlm and munge, which scripts/setup installs).
+add_test(NAME cluster.slurm_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_test.sh $<TARGET_FILE:bumpsim>)
+set_tests_properties(cluster.slurm_sweep PROPERTIES LABELS cluster COST 40 TIMEOUT 300)
 
 if(BM_BUILD_TOOLCHAIN_SMOKE)
   add_subdirectory(toolchain)
