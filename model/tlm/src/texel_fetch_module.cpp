@@ -138,6 +138,7 @@ void TexelFetchModule::process(FragmentToken& t) {
   const Cycle r = data_cycle;  // the last request's response
   memory_stall_ += r - (last_issue + unloaded_latency_);
   timer_.arrived(r);
+  t.stamps.a2_last_request = last_issue;
   t.stamps.a2_response = r;
   t.ready = r;
 }

@@ -17,6 +17,7 @@ struct StageStamps {
   Cycle l2 = -1;
   Cycle a1 = -1;
   Cycle a2 = -1;
+  Cycle a2_last_request = -1;  // the memory took A2's last request for it
   Cycle a2_response = -1;
   Cycle a3 = -1;
   Cycle sink = -1;

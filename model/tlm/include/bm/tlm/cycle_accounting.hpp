@@ -1,0 +1,52 @@
+#pragma once
+// Where a frame's cycles went, per stage, as shares that add up to the
+// frame (TIMING.md section 13). Every cycle of every pipe is, for each stage,
+// exactly one of:
+//   busy      the stage accepted an item
+//   ii        an item was there, held by the initiation interval (A2: still
+//             issuing the previous fragment's texel requests)
+//   blocked   an item was there, interval met, but no credit: the output
+//             FIFO was full (the sink: its ready pattern held it)
+//   setup     L2: the fragment was there, its triangle's set-up was not
+//   memory    A3: the fragment was in A2 waiting for its texels (from the
+//             memory taking its last request to its response)
+//   starved   nothing to take
+// computed from the fragments' stamps after the run. The bottleneck is the
+// stage and cause, of busy, ii, setup, memory and blocked-at-the-sink, with
+// the largest share: starved and blocked are symptoms of a limit elsewhere.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "bm/model/params.hpp"
+#include "bm/tlm/simulator.hpp"
+
+namespace bm::tlm {
+
+enum class CycleUse { kBusy, kIi, kBlocked, kSetup, kMemory, kStarved };
+inline constexpr int kCycleUses = 6;
+
+struct StageAccounting {
+  std::string stage;                       // l1, l2, a1, a2, a3, sink
+  std::array<Cycle, kCycleUses> cycles{};  // summed over pipes
+  Cycle total = 0;                         // pipes x frame cycles
+  double share(CycleUse u) const;
+};
+
+struct Bottleneck {
+  std::string stage;
+  CycleUse use = CycleUse::kBusy;
+  double share = 0.0;
+  std::string explanation;  // one line
+};
+
+struct CycleAccounting {
+  std::vector<StageAccounting> stages;  // pipeline order
+  Bottleneck bottleneck;
+};
+
+CycleAccounting cycle_accounting(const SimulationResult& r, const model::Params& p);
+
+std::string to_string(CycleUse u);
+
+}  // namespace bm::tlm

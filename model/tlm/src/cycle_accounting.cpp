@@ -1,0 +1,150 @@
+#include "bm/tlm/cycle_accounting.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace bm::tlm {
+
+namespace {
+
+// One stage's items in one pipe, in order.
+struct Item {
+  Cycle offer;  // L2: the fragment's offer (before it, the source has not sent it)
+  Cycle in;     // available to the stage
+  Cycle accept;
+  Cycle next_allowed;  // the interval allows the next item from here
+  Cycle held_from;     // A3: the fragment entered A2 (memory) from here
+};
+
+void account(const std::vector<Item>& items, Cycle frame, CycleUse unavailable_late,
+             StageAccounting& out) {
+  auto& c = out.cycles;
+  const auto add = [&](CycleUse u, Cycle from, Cycle to) {
+    if (to > from) c[static_cast<std::size_t>(u)] += to - from;
+  };
+  Cycle after = 0;    // first cycle after the previous accept
+  Cycle allowed = 0;  // the previous item's interval ends here
+  for (const Item& it : items) {
+    // Cycles [after, accept) wait for this item: not there, then there.
+    const Cycle there = std::clamp(it.in, after, it.accept);
+    if (unavailable_late == CycleUse::kStarved) {
+      add(CycleUse::kStarved, after, there);
+    } else {
+      // Before `late`, nothing to take; from it, the item is held upstream
+      // for a reason this stage names (L2: the set-up, A3: memory).
+      const Cycle late =
+          std::clamp(unavailable_late == CycleUse::kSetup ? it.offer : it.held_from, after, there);
+      add(CycleUse::kStarved, after, late);
+      add(unavailable_late, late, there);
+    }
+    const Cycle ii_end = std::clamp(allowed, there, it.accept);
+    add(CycleUse::kIi, there, ii_end);
+    add(CycleUse::kBlocked, ii_end, it.accept);
+    add(CycleUse::kBusy, it.accept, it.accept + 1);
+    after = it.accept + 1;
+    allowed = it.next_allowed;
+  }
+  add(CycleUse::kStarved, after, frame);
+  out.total += frame;
+}
+
+}  // namespace
+
+double StageAccounting::share(CycleUse u) const {
+  return total > 0
+             ? static_cast<double>(cycles[static_cast<std::size_t>(u)]) / static_cast<double>(total)
+             : 0.0;
+}
+
+std::string to_string(CycleUse u) {
+  switch (u) {
+    case CycleUse::kBusy:
+      return "busy";
+    case CycleUse::kIi:
+      return "ii";
+    case CycleUse::kBlocked:
+      return "blocked";
+    case CycleUse::kSetup:
+      return "setup";
+    case CycleUse::kMemory:
+      return "memory";
+    case CycleUse::kStarved:
+      return "starved";
+  }
+  return "busy";
+}
+
+CycleAccounting cycle_accounting(const SimulationResult& r, const model::Params& p) {
+  const model::MicroArchParams& m = p.microarchitecture;
+  CycleAccounting out;
+  for (const char* name : {"l1", "l2", "a1", "a2", "a3", "sink"})
+    out.stages.push_back({name, {}, 0});
+  const auto pipes = static_cast<std::size_t>(m.pipes);
+  const std::vector<StageStamps>& st = r.records.stamps;
+  for (std::size_t pipe = 0; pipe < pipes; ++pipe) {
+    std::vector<Item> l1, l2, a1, a2, a3, sink;
+    Cycle setup_done = 0;
+    for (std::size_t k = pipe; k < st.size(); k += pipes) {
+      const StageStamps& s = st[k];
+      if (s.l1 >= 0) {  // the first fragment of a triangle in this pipe
+        l1.push_back({s.offer, s.offer, s.l1, s.l1 + m.l1.ii, 0});
+        setup_done = s.l1 + m.l1.latency;
+      }
+      l2.push_back({s.offer, std::max(s.offer, setup_done), s.l2, s.l2 + m.l2.ii, 0});
+      a1.push_back({0, s.l2 + m.l2.latency, s.a1, s.a1 + m.a1.ii, 0});
+      a2.push_back({0, s.a1 + m.a1.latency, s.a2, std::max(s.a2, s.a2_last_request) + 1, 0});
+      // From A2's last request to its response the fragment waits for memory;
+      // before it, A2 was still issuing (A2's ii, A3 starved).
+      a3.push_back({0, s.a2_response, s.a3, s.a3 + m.a3.ii, s.a2_last_request});
+      sink.push_back({0, s.a3 + m.a3.latency, s.sink, s.sink + 1, 0});
+    }
+    account(l1, r.cycles, CycleUse::kStarved, out.stages[0]);
+    account(l2, r.cycles, CycleUse::kSetup, out.stages[1]);
+    account(a1, r.cycles, CycleUse::kStarved, out.stages[2]);
+    account(a2, r.cycles, CycleUse::kStarved, out.stages[3]);
+    account(a3, r.cycles, CycleUse::kMemory, out.stages[4]);
+    account(sink, r.cycles, CycleUse::kStarved, out.stages[5]);
+  }
+  // The limit: the largest share of a cause that is not a symptom.
+  Bottleneck& b = out.bottleneck;
+  for (const StageAccounting& s : out.stages) {
+    for (CycleUse u : {CycleUse::kBusy, CycleUse::kIi, CycleUse::kSetup, CycleUse::kMemory,
+                       CycleUse::kBlocked}) {
+      if (u == CycleUse::kBlocked && s.stage != "sink") continue;
+      if (s.share(u) > b.share) {
+        b.stage = s.stage;
+        b.use = u;
+        b.share = s.share(u);
+      }
+    }
+  }
+  std::ostringstream e;
+  e.setf(std::ios::fixed);
+  e.precision(1);
+  const double pct = 100.0 * b.share;
+  if (b.stage == "sink" && b.use == CycleUse::kBlocked) {
+    e << "the sink held fragments on " << pct << "% of the cycles (its ready pattern)";
+  } else if (b.stage == "sink") {
+    e << "the sink took a fragment on " << pct << "% of the cycles: the pipe keeps up";
+  } else {
+    switch (b.use) {
+      case CycleUse::kMemory:
+        e << b.stage << " waited for texels (A2's fetch) on " << pct
+          << "% of the cycles: memory latency or bandwidth";
+        break;
+      case CycleUse::kSetup:
+        e << b.stage << " waited for triangle set-ups (L1) on " << pct << "% of the cycles";
+        break;
+      case CycleUse::kIi:
+        e << b.stage << " was held by its initiation interval on " << pct << "% of the cycles"
+          << (b.stage == "a2" ? " (issuing each footprint's requests, one a cycle)" : "");
+        break;
+      default:
+        e << b.stage << " was busy on " << pct << "% of the cycles";
+    }
+  }
+  b.explanation = e.str();
+  return out;
+}
+
+}  // namespace bm::tlm
