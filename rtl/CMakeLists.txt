@@ -28,6 +28,9 @@ set(BM_RTL_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_delay_stage.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_padded_stage.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_a2_fetch.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_a2_taps.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_vector_to_angles.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/bm_a2_filter.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_state.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_pipe.sv
     ${CMAKE_CURRENT_SOURCE_DIR}/bm_top.sv

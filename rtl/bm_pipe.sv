@@ -65,6 +65,10 @@ module bm_pipe #(
   parameter int unsigned TexelBytes       = bm_pkg::DefaultTexelBytes,
   parameter int unsigned CoordBits        = 16,
   parameter int unsigned AddrBits         = 32,
+  parameter int unsigned TexelVectorBits  = bm_pkg::DefaultTexelVectorBits,  // filtering
+  parameter int unsigned UvFracBits       = bm_pkg::DefaultUvFracBits,
+  parameter int unsigned LodFracBits      = bm_pkg::DefaultLodFracBits,
+  parameter int unsigned MaxLevels        = 16,  // mip levels of a texture below 65536
   // light_unit
   parameter int unsigned VertexBits       = bm_pkg::DefaultVertexBits,
   parameter int unsigned VertexRounding   = bm_pkg::DefaultVertexRounding,
@@ -89,6 +93,7 @@ module bm_pipe #(
   parameter int unsigned SpecEntryBits    = bm_pkg::DefaultSpecEntryBits,
   parameter int unsigned OutputBits       = bm_pkg::DefaultOutputBits,
   parameter int unsigned OutputRounding   = bm_pkg::DefaultOutputRounding,
+  parameter int unsigned Sampler          = bm_pkg::DefaultSampler,  // SamplerNearest ...
   // microarchitecture
   parameter int unsigned L1Latency        = bm_pkg::DefaultL1Latency,
   parameter int unsigned L1Ii             = bm_pkg::DefaultL1Ii,
@@ -133,6 +138,9 @@ module bm_pipe #(
   input  logic [BaryFracBits:0]       w2_i,
   input  logic [CoordBits-1:0]        texel_i_i,
   input  logic [CoordBits-1:0]        texel_j_i,
+  input  logic [UvFracBits:0]         u_i,    // filtering: u0.U (1 when clamped at the edge)
+  input  logic [UvFracBits:0]         v_i,
+  input  logic [LodFracBits+3:0]      lod_i,  // u4.Lambda
   input  logic [CoordBits-1:0]        x_i,
   input  logic [CoordBits-1:0]        y_i,
   input  logic                        last_i,
@@ -144,6 +152,10 @@ module bm_pipe #(
   output logic [3:0]                  cfg_error_o,  // sticky until reset
   // constant over a frame
   input  logic [CoordBits-1:0]        tex_width_i,
+  input  logic [CoordBits-1:0]        tex_height_i,   // filtering: level 0's height,
+  input  logic [4:0]                  tex_levels_i,   // the mip levels,
+  input  logic                        tex_wrap_i,     // the edge mode (1: wrap, 0: clamp)
+  input  logic [MaxLevels*AddrBits-1:0] tex_base_i,   // and each level's byte address
   // texture memory
   output logic                        req_valid_o,
   input  logic                        req_ready_i,
@@ -189,7 +201,10 @@ module bm_pipe #(
   // The set-up: l', h' of the three vertices, as vectors or as angles.
   localparam int unsigned SetupWidth = Angle ? 4 * VertexAnglesWidth : 2 * RotatedWidth;
   localparam int unsigned PixelWidth = 2 * CoordBits;         // x, y
-  localparam int unsigned TexelWidth = 2 * CoordBits;         // texel column, row
+  // The texel's fields: column and row (nearest), or u, v and lambda (filtering).
+  localparam bit          Filter     = Sampler != bm_pkg::SamplerNearest;
+  localparam int unsigned FilterWidth = 2 * (UvFracBits + 1) + LodFracBits + 4;
+  localparam int unsigned TexelWidth = Filter ? FilterWidth : 2 * CoordBits;
   localparam int unsigned VecWidth   = 3 * InterpBits;
   localparam int unsigned FragUserWidth = 1 + TexelWidth + PixelWidth;  // state copy, texel, pixel
   localparam int unsigned AnglesWidth = 4 * AngleBits;        // theta, phi of l' and h'
@@ -359,7 +374,15 @@ module bm_pipe #(
   assign l2_valid_in  = frag_valid_i & setup_valid;
   assign frag_ready_o = l2_ready & setup_valid;
   assign setup_pop    = l2_issue & last_i;
-  assign frag_user    = {texel_i_i, texel_j_i, x_i, y_i};
+  if (Filter) begin : g_filter_fields
+    assign frag_user = {u_i, v_i, lod_i, x_i, y_i};
+    logic unused_texel;
+    assign unused_texel = ^{texel_i_i, texel_j_i};
+  end else begin : g_texel_fields
+    assign frag_user = {texel_i_i, texel_j_i, x_i, y_i};
+    logic unused_filter;
+    assign unused_filter = ^{u_i, v_i, lod_i};
+  end
   assign l2_user      = {frag_copy, frag_user};
 
   bm_padded_stage #(
@@ -602,49 +625,109 @@ module bm_pipe #(
   end
 
   // ================================================================ A2
+  // Nearest: one angular texel per fragment (bm_a2_fetch). Bilinear and
+  // trilinear: the footprint's vector texels, blended and converted
+  // (bm_a2_filter, DATAPATH.md section 5a).
   logic [AnglesWidth-1:0] a2_in_angles;
   logic [1:0]             a2_in_flags;
   logic                   a2_in_copy;
-  logic [CoordBits-1:0]   a2_in_texel_i, a2_in_texel_j;
+  logic [TexelWidth-1:0]  a2_in_texel;
   logic [PixelWidth-1:0]  a2_in_pixel;
   logic                   a2_ready, a2_valid, a2_pop;
   logic [AngleBits-1:0]   a2_normal_theta, a2_normal_phi;
   logic [A2UserWidth-1:0] a2_user;
 
-  assign {a2_in_angles, a2_in_flags, a2_in_copy, a2_in_texel_i, a2_in_texel_j, a2_in_pixel} =
-      a1_data;
+  assign {a2_in_angles, a2_in_flags, a2_in_copy, a2_in_texel, a2_in_pixel} = a1_data;
   assign a1_pop = a1_valid & a2_ready;
 
-  bm_a2_fetch #(
-    .CoordBits     (CoordBits),
-    .AddrBits      (AddrBits),
-    .TexelBytes    (TexelBytes),
-    .TexelThetaBits(TexelThetaBits),
-    .TexelPhiBits  (TexelPhiBits),
-    .AngleBits     (AngleBits),
-    .Depth         (A2Depth),
-    .UserWidth     (A2UserWidth)
-  ) u_a2 (
-    .clk_i         (clk_i),
-    .rst_ni        (rst_ni),
-    .valid_i       (a1_valid),
-    .ready_o       (a2_ready),
-    .texel_i_i     (a2_in_texel_i),
-    .texel_j_i     (a2_in_texel_j),
-    .user_i        ({a2_in_angles, a2_in_flags, a2_in_copy, a2_in_pixel}),
-    .tex_width_i   (tex_width_i),
-    .req_valid_o   (req_valid_o),
-    .req_ready_i   (req_ready_i),
-    .req_addr_o    (req_addr_o),
-    .resp_valid_i  (resp_valid_i),
-    .resp_ready_o  (resp_ready_o),
-    .resp_data_i   (resp_data_i),
-    .valid_o       (a2_valid),
-    .ready_i       (a2_pop),
-    .normal_theta_o(a2_normal_theta),
-    .normal_phi_o  (a2_normal_phi),
-    .user_o        (a2_user)
-  );
+  if (Filter) begin : g_a2_filter
+    logic [UvFracBits:0]    a2_in_u, a2_in_v;
+    logic [LodFracBits+3:0] a2_in_lod;
+    assign {a2_in_u, a2_in_v, a2_in_lod} = a2_in_texel;
+
+    bm_a2_filter #(
+      .CoordBits       (CoordBits),
+      .AddrBits        (AddrBits),
+      .TexelBytes      (TexelBytes),
+      .LevelBits       (5),
+      .MaxLevels       (MaxLevels),
+      .TexelVectorBits (TexelVectorBits),
+      .UvFracBits      (UvFracBits),
+      .LodFracBits     (LodFracBits),
+      .Trilinear       (Sampler == bm_pkg::SamplerTrilinear),
+      .AngleBits       (AngleBits),
+      .CordicIterations(CordicIterations),
+      .CordicFracBits  (CordicFracBits),
+      .CordicGuardBits (CordicGuardBits),
+      .CordicRounding  (CordicRounding),
+      .Depth           (A2Depth),
+      .UserWidth       (A2UserWidth),
+      .AtanFile        (AtanFile),
+      .GainFile        (GainFile)
+    ) u_a2 (
+      .clk_i         (clk_i),
+      .rst_ni        (rst_ni),
+      .valid_i       (a1_valid),
+      .ready_o       (a2_ready),
+      .u_i           (a2_in_u),
+      .v_i           (a2_in_v),
+      .lod_i         (a2_in_lod),
+      .user_i        ({a2_in_angles, a2_in_flags, a2_in_copy, a2_in_pixel}),
+      .tex_width_i   (tex_width_i),
+      .tex_height_i  (tex_height_i),
+      .tex_levels_i  (tex_levels_i),
+      .tex_wrap_i    (tex_wrap_i),
+      .tex_base_i    (tex_base_i),
+      .req_valid_o   (req_valid_o),
+      .req_ready_i   (req_ready_i),
+      .req_addr_o    (req_addr_o),
+      .resp_valid_i  (resp_valid_i),
+      .resp_ready_o  (resp_ready_o),
+      .resp_data_i   (resp_data_i),
+      .valid_o       (a2_valid),
+      .ready_i       (a2_pop),
+      .normal_theta_o(a2_normal_theta),
+      .normal_phi_o  (a2_normal_phi),
+      .user_o        (a2_user)
+    );
+  end else begin : g_a2_fetch
+    logic [CoordBits-1:0] a2_in_texel_i, a2_in_texel_j;
+    assign {a2_in_texel_i, a2_in_texel_j} = a2_in_texel;
+    // The mip chain's description is the filter's.
+    logic unused_mips;
+    assign unused_mips = ^{tex_height_i, tex_levels_i, tex_wrap_i, tex_base_i};
+
+    bm_a2_fetch #(
+      .CoordBits     (CoordBits),
+      .AddrBits      (AddrBits),
+      .TexelBytes    (TexelBytes),
+      .TexelThetaBits(TexelThetaBits),
+      .TexelPhiBits  (TexelPhiBits),
+      .AngleBits     (AngleBits),
+      .Depth         (A2Depth),
+      .UserWidth     (A2UserWidth)
+    ) u_a2 (
+      .clk_i         (clk_i),
+      .rst_ni        (rst_ni),
+      .valid_i       (a1_valid),
+      .ready_o       (a2_ready),
+      .texel_i_i     (a2_in_texel_i),
+      .texel_j_i     (a2_in_texel_j),
+      .user_i        ({a2_in_angles, a2_in_flags, a2_in_copy, a2_in_pixel}),
+      .tex_width_i   (tex_width_i),
+      .req_valid_o   (req_valid_o),
+      .req_ready_i   (req_ready_i),
+      .req_addr_o    (req_addr_o),
+      .resp_valid_i  (resp_valid_i),
+      .resp_ready_o  (resp_ready_o),
+      .resp_data_i   (resp_data_i),
+      .valid_o       (a2_valid),
+      .ready_i       (a2_pop),
+      .normal_theta_o(a2_normal_theta),
+      .normal_phi_o  (a2_normal_phi),
+      .user_o        (a2_user)
+    );
+  end
 
   // ================================================================ A3
   logic [AngleBits-1:0]  a3_light_theta, a3_light_phi, a3_half_theta, a3_half_phi;

@@ -21,6 +21,12 @@ package bm_pkg;
   localparam int unsigned DomainVector            = 0;
   localparam int unsigned DomainAngle             = 1;
 
+  // The texel sampler (angular_unit.sampler): nearest reads one angular texel,
+  // bilinear and trilinear blend vector texels (DATAPATH.md section 5a).
+  localparam int unsigned SamplerNearest          = 0;
+  localparam int unsigned SamplerBilinear         = 1;
+  localparam int unsigned SamplerTrilinear        = 2;
+
   // host
   localparam int unsigned DefaultFrameBits        = 16;  // host.frame_bits (F)
   localparam int unsigned DefaultVectorBits       = 16;  // host.vector_bits (Vb)
@@ -29,6 +35,9 @@ package bm_pkg;
   localparam int unsigned DefaultTexelThetaBits   = 10;  // host.texel_theta_bits (T)
   localparam int unsigned DefaultTexelPhiBits     = 10;  // host.texel_phi_bits (P)
   localparam int unsigned DefaultTexelBytes       = 4;  // model::texel_bytes: T + P bits rounded up to 1, 2, 4 or 8 bytes
+  localparam int unsigned DefaultTexelVectorBits  = 8;  // host.texel_vector_bits (V)
+  localparam int unsigned DefaultUvFracBits       = 16;  // host.uv_frac_bits (U)
+  localparam int unsigned DefaultLodFracBits      = 4;  // host.lod_frac_bits (Lambda)
   // light_unit
   localparam int unsigned DefaultVertexBits       = 16;  // light_unit.vertex_bits (V)
   localparam int unsigned DefaultVertexRounding   = RoundConvergent;  // light_unit.vertex_rounding
@@ -52,6 +61,7 @@ package bm_pkg;
   localparam int unsigned DefaultSpecEntryBits    = 12;  // angular_unit.spec_entry_bits (Es)
   localparam int unsigned DefaultOutputBits       = 8;  // angular_unit.output_bits (B)
   localparam int unsigned DefaultOutputRounding   = RoundHalfUp;  // angular_unit.output_rounding
+  localparam int unsigned DefaultSampler          = SamplerNearest;  // angular_unit.sampler
 
   // Unit latencies (cycles from acceptance to valid output without stalls).
   localparam int unsigned L1Latency               = 2;  // L1: the exact dot products, their narrowing

@@ -3,7 +3,8 @@
 // (TIMING.md section 1: fragment k of a frame goes to pipe k mod Pipes, and
 // each pipe has its own memory port). Each pipe has its own configuration
 // port (cfg_*, bm_state) for its programmable state (material, power table);
-// the frame constant (texture width) is shared.
+// the frame constants (the texture's size and, for a filtering sampler, its
+// mip levels, edge mode and level addresses) are shared.
 //
 // Every per-pipe port is the pipes' ports side by side: pipe p's field of a
 // port that is W bits wide in bm_pipe is [p W +: W]. The parameters are
@@ -20,6 +21,10 @@ module bm_top #(
   parameter int unsigned TexelBytes       = bm_pkg::DefaultTexelBytes,
   parameter int unsigned CoordBits        = 16,
   parameter int unsigned AddrBits         = 32,
+  parameter int unsigned TexelVectorBits  = bm_pkg::DefaultTexelVectorBits,
+  parameter int unsigned UvFracBits       = bm_pkg::DefaultUvFracBits,
+  parameter int unsigned LodFracBits      = bm_pkg::DefaultLodFracBits,
+  parameter int unsigned MaxLevels        = 16,
   // light_unit
   parameter int unsigned VertexBits       = bm_pkg::DefaultVertexBits,
   parameter int unsigned VertexRounding   = bm_pkg::DefaultVertexRounding,
@@ -44,6 +49,7 @@ module bm_top #(
   parameter int unsigned SpecEntryBits    = bm_pkg::DefaultSpecEntryBits,
   parameter int unsigned OutputBits       = bm_pkg::DefaultOutputBits,
   parameter int unsigned OutputRounding   = bm_pkg::DefaultOutputRounding,
+  parameter int unsigned Sampler          = bm_pkg::DefaultSampler,
   // microarchitecture
   parameter int unsigned L1Latency        = bm_pkg::DefaultL1Latency,
   parameter int unsigned L1Ii             = bm_pkg::DefaultL1Ii,
@@ -85,6 +91,9 @@ module bm_top #(
   input  logic [Pipes*(BaryFracBits+1)-1:0] w2_i,
   input  logic [Pipes*CoordBits-1:0] texel_i_i,
   input  logic [Pipes*CoordBits-1:0] texel_j_i,
+  input  logic [Pipes*(UvFracBits+1)-1:0] u_i,
+  input  logic [Pipes*(UvFracBits+1)-1:0] v_i,
+  input  logic [Pipes*(LodFracBits+4)-1:0] lod_i,
   input  logic [Pipes*CoordBits-1:0] x_i,
   input  logic [Pipes*CoordBits-1:0] y_i,
   input  logic [Pipes-1:0] last_i,
@@ -94,6 +103,10 @@ module bm_top #(
   input  logic [Pipes*CfgDataBits-1:0] cfg_data_i,
   output logic [Pipes*4-1:0] cfg_error_o,
   input  logic [CoordBits-1:0] tex_width_i,
+  input  logic [CoordBits-1:0] tex_height_i,
+  input  logic [4:0] tex_levels_i,
+  input  logic tex_wrap_i,
+  input  logic [MaxLevels*AddrBits-1:0] tex_base_i,
   output logic [Pipes-1:0] req_valid_o,
   input  logic [Pipes-1:0] req_ready_i,
   output logic [Pipes*AddrBits-1:0] req_addr_o,
@@ -119,6 +132,10 @@ module bm_top #(
       .TexelBytes      (TexelBytes),
       .CoordBits       (CoordBits),
       .AddrBits        (AddrBits),
+      .TexelVectorBits (TexelVectorBits),
+      .UvFracBits      (UvFracBits),
+      .LodFracBits     (LodFracBits),
+      .MaxLevels       (MaxLevels),
       .VertexBits      (VertexBits),
       .VertexRounding  (VertexRounding),
       .InterpBits      (InterpBits),
@@ -141,6 +158,7 @@ module bm_top #(
       .SpecEntryBits   (SpecEntryBits),
       .OutputBits      (OutputBits),
       .OutputRounding  (OutputRounding),
+      .Sampler         (Sampler),
       .L1Latency       (L1Latency),
       .L1Ii            (L1Ii),
       .L1Depth         (L1Depth),
@@ -177,6 +195,9 @@ module bm_top #(
       .w2_i        (w2_i[p*(BaryFracBits+1) +: (BaryFracBits+1)]),
       .texel_i_i   (texel_i_i[p*CoordBits +: CoordBits]),
       .texel_j_i   (texel_j_i[p*CoordBits +: CoordBits]),
+      .u_i         (u_i[p*(UvFracBits+1) +: (UvFracBits+1)]),
+      .v_i         (v_i[p*(UvFracBits+1) +: (UvFracBits+1)]),
+      .lod_i       (lod_i[p*(LodFracBits+4) +: (LodFracBits+4)]),
       .x_i         (x_i[p*CoordBits +: CoordBits]),
       .y_i         (y_i[p*CoordBits +: CoordBits]),
       .last_i      (last_i[p]),
@@ -186,6 +207,10 @@ module bm_top #(
       .cfg_data_i  (cfg_data_i[p*CfgDataBits +: CfgDataBits]),
       .cfg_error_o (cfg_error_o[p*4 +: 4]),
       .tex_width_i (tex_width_i),
+      .tex_height_i(tex_height_i),
+      .tex_levels_i(tex_levels_i),
+      .tex_wrap_i  (tex_wrap_i),
+      .tex_base_i  (tex_base_i),
       .req_valid_o (req_valid_o[p]),
       .req_ready_i (req_ready_i[p]),
       .req_addr_o  (req_addr_o[p*AddrBits +: AddrBits]),

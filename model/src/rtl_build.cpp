@@ -28,6 +28,9 @@ const std::vector<Conversion>& conversions() {
       {"TexelThetaBits", [](const Params& p) { return p.host.texel_theta_bits; }},
       {"TexelPhiBits", [](const Params& p) { return p.host.texel_phi_bits; }},
       {"TexelBytes", [](const Params& p) { return texel_bytes(p); }},
+      {"TexelVectorBits", [](const Params& p) { return p.host.texel_vector_bits; }},
+      {"UvFracBits", [](const Params& p) { return p.host.uv_frac_bits; }},
+      {"LodFracBits", [](const Params& p) { return p.host.lod_frac_bits; }},
       // light_unit
       {"VertexBits", [](const Params& p) { return p.light_unit.vertex_bits; }},
       {"VertexRounding", [](const Params& p) { return rtl_code(p.light_unit.vertex_rounding); }},
@@ -52,6 +55,17 @@ const std::vector<Conversion>& conversions() {
       {"SpecEntryBits", [](const Params& p) { return p.angular_unit.spec_entry_bits; }},
       {"OutputBits", [](const Params& p) { return p.angular_unit.output_bits; }},
       {"OutputRounding", [](const Params& p) { return rtl_code(p.angular_unit.output_rounding); }},
+      {"Sampler", [](const Params& p) { return rtl_code(p.angular_unit.sampler); }},
+      // The filtering A2's blend (DATAPATH.md 5a): V + 2U + Lambda + 3 bits
+      // with V - 1 + 2U + Lambda fraction bits.
+      {"BlendBits",
+       [](const Params& p) {
+         return p.host.texel_vector_bits + 2 * p.host.uv_frac_bits + p.host.lod_frac_bits + 3;
+       }},
+      {"BlendFracBits",
+       [](const Params& p) {
+         return p.host.texel_vector_bits - 1 + 2 * p.host.uv_frac_bits + p.host.lod_frac_bits;
+       }},
       // A1's input: the interpolated vectors.
       {"InBits", [](const Params& p) { return p.light_unit.interp_bits; }},
       // The standalone CORDIC in A1's theta configuration (the wider
@@ -120,7 +134,8 @@ const std::vector<ModuleSpec>& module_specs() {
         "ShadeRounding",   "SpecAddrBits",   "SpecEntryBits", "OutputBits",       "OutputRounding",
         "L1Latency",       "L1Ii",           "L1Depth",       "L2Latency",        "L2Ii",
         "L2Depth",         "A1Latency",      "A1Ii",          "A1Depth",          "A2Depth",
-        "A3Latency",       "A3Ii",           "A3Depth",       "StateBuffers",     "TableWriteRate"},
+        "A3Latency",       "A3Ii",           "A3Depth",       "StateBuffers",     "TableWriteRate",
+        "TexelVectorBits", "UvFracBits",     "LodFracBits",   "Sampler"},
        {{"AtanFile", "bm_atan.memh"},
         {"GainFile", "bm_gain.memh"},
         {"CosFile", "bm_cos.memh"},
@@ -173,6 +188,18 @@ const std::vector<ModuleSpec>& module_specs() {
        {"AngleBits", "CosAddrBits", "CosEntryBits"},
        {{"CosFile", "bm_cos.memh"}},
        {}},
+      {RtlModule::kA2Taps, "bm_a2_taps", {"UvFracBits", "LodFracBits"}, {}, {}},
+      {RtlModule::kA2TapsTrilinear,
+       "bm_a2_taps_trilinear",
+       {"UvFracBits", "LodFracBits"},
+       {},
+       {{"Trilinear", "1'b1"}}},
+      {RtlModule::kVectorToAngles,
+       "bm_vector_to_angles",
+       {"BlendBits", "BlendFracBits", "AngleBits", "CordicIterations", "CordicFracBits",
+        "CordicGuardBits", "CordicRounding"},
+       {{"AtanFile", "bm_atan.memh"}, {"GainFile", "bm_gain.memh"}},
+       {}},
       {RtlModule::kA3Shade,
        "bm_a3_shade",
        {"AngleBits", "CosAddrBits", "CosEntryBits", "ShadeFracBits", "ShadeRounding",
@@ -222,6 +249,18 @@ int rtl_code(Domain d) {
       return 0;
     case Domain::kAngle:
       return 1;
+  }
+  return -1;
+}
+
+int rtl_code(golden::SamplerMode m) {
+  switch (m) {
+    case golden::SamplerMode::kNearest:
+      return 0;
+    case golden::SamplerMode::kBilinear:
+      return 1;
+    case golden::SamplerMode::kTrilinear:
+      return 2;
   }
   return -1;
 }
@@ -374,6 +413,11 @@ std::string rtl_package() {
   s += "\n  // What L2 interpolates (light_unit.domain).\n";
   s += line("DomainVector", std::to_string(rtl_code(Domain::kVector)), "");
   s += line("DomainAngle", std::to_string(rtl_code(Domain::kAngle)), "");
+  s += "\n  // The texel sampler (angular_unit.sampler): nearest reads one angular texel,\n"
+       "  // bilinear and trilinear blend vector texels (DATAPATH.md section 5a).\n";
+  s += line("SamplerNearest", std::to_string(rtl_code(golden::SamplerMode::kNearest)), "");
+  s += line("SamplerBilinear", std::to_string(rtl_code(golden::SamplerMode::kBilinear)), "");
+  s += line("SamplerTrilinear", std::to_string(rtl_code(golden::SamplerMode::kTrilinear)), "");
   s += "\n  // host\n";
   s += line("DefaultFrameBits", v("FrameBits"), "host.frame_bits (F)");
   s += line("DefaultVectorBits", v("VectorBits"), "host.vector_bits (Vb)");
@@ -383,6 +427,9 @@ std::string rtl_package() {
   s += line("DefaultTexelPhiBits", v("TexelPhiBits"), "host.texel_phi_bits (P)");
   s += line("DefaultTexelBytes", v("TexelBytes"),
             "model::texel_bytes: T + P bits rounded up to 1, 2, 4 or 8 bytes");
+  s += line("DefaultTexelVectorBits", v("TexelVectorBits"), "host.texel_vector_bits (V)");
+  s += line("DefaultUvFracBits", v("UvFracBits"), "host.uv_frac_bits (U)");
+  s += line("DefaultLodFracBits", v("LodFracBits"), "host.lod_frac_bits (Lambda)");
   s += "  // light_unit\n";
   s += line("DefaultVertexBits", v("VertexBits"), "light_unit.vertex_bits (V)");
   s +=
@@ -413,6 +460,11 @@ std::string rtl_package() {
   s += line("DefaultOutputBits", v("OutputBits"), "angular_unit.output_bits (B)");
   s += rounding("DefaultOutputRounding", d.angular_unit.output_rounding,
                 "angular_unit.output_rounding");
+  s += line("DefaultSampler",
+            d.angular_unit.sampler == golden::SamplerMode::kNearest    ? "SamplerNearest"
+            : d.angular_unit.sampler == golden::SamplerMode::kBilinear ? "SamplerBilinear"
+                                                                       : "SamplerTrilinear",
+            "angular_unit.sampler");
   s += "\n  // Unit latencies (cycles from acceptance to valid output without stalls).\n";
   s += line("L1Latency", std::to_string(kL1RotateLatency),
             "L1: the exact dot products, their narrowing");

@@ -70,5 +70,10 @@ function(bm_rtl_models target)
   # Renormalization in both modes that use the table (table, newton).
   _unit(bm_renormalize Vbm_renormalize bm_renormalize ${stream_args})
   _unit(bm_renormalize Vbm_renormalize_newton bm_renormalize_newton ${stream_args})
+  # The filtering A2's combinational pieces: the footprint (bilinear and
+  # trilinear) and the conversion of the blend.
+  _unit(bm_a2_taps Vbm_a2_taps bm_a2_taps ${common_args})
+  _unit(bm_a2_taps Vbm_a2_taps_trilinear bm_a2_taps_trilinear ${common_args})
+  _unit(bm_vector_to_angles Vbm_vector_to_angles bm_vector_to_angles ${common_args})
   set(${target}_TABLE_DIR ${tables} PARENT_SCOPE)
 endfunction()

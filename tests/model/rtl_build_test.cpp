@@ -184,12 +184,13 @@ TEST(RtlBuild, BuildFilesAreTheTablesAndOneParameterFilePerModule) {
   std::vector<std::string> names;
   for (const GeneratedFile& f : files) names.push_back(f.name);
   const std::vector<std::string> want{
-      "bm_cos.memh",       "bm_spec.memh",          "bm_atan.memh",
-      "bm_gain.memh",      "bm_rsqrt.memh",         "bm_top.f",
-      "bm_l1_rotate.f",    "bm_l1_rotate_shared.f", "bm_l2_interpolate.f",
-      "bm_l2_angles.f",    "bm_renormalize.f",      "bm_renormalize_newton.f",
-      "bm_a1_to_angles.f", "bm_cordic_vectoring.f", "bm_cos_lookup.f",
-      "bm_a3_shade.f"};
+      "bm_cos.memh",          "bm_spec.memh",          "bm_atan.memh",
+      "bm_gain.memh",         "bm_rsqrt.memh",         "bm_top.f",
+      "bm_l1_rotate.f",       "bm_l1_rotate_shared.f", "bm_l2_interpolate.f",
+      "bm_l2_angles.f",       "bm_renormalize.f",      "bm_renormalize_newton.f",
+      "bm_a1_to_angles.f",    "bm_cordic_vectoring.f", "bm_cos_lookup.f",
+      "bm_a3_shade.f",        "bm_a2_taps.f",          "bm_a2_taps_trilinear.f",
+      "bm_vector_to_angles.f"};
   EXPECT_EQ(names, want);
   // The power table for shininess 32 at 2^8 + 1 knots: the last entry is 1.0
   // in u1.11, the first 0.

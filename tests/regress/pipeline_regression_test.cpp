@@ -332,7 +332,11 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                       {"A3Ii", "1"},
                       {"A3Depth", "7"},
                       {"StateBuffers", "2"},
-                      {"TableWriteRate", "2"}};
+                      {"TableWriteRate", "2"},
+                      {"TexelVectorBits", "8"},
+                      {"UvFracBits", "16"},
+                      {"LodFracBits", "4"},
+                      {"Sampler", "0"}};
   const Values wide{{"Pipes", "1"},
                     {"FrameBits", "24"},
                     {"VectorBits", "24"},
@@ -377,7 +381,11 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                     {"A3Ii", "1"},
                     {"A3Depth", "6"},
                     {"StateBuffers", "1"},
-                    {"TableWriteRate", "4"}};
+                    {"TableWriteRate", "4"},
+                    {"TexelVectorBits", "8"},
+                    {"UvFracBits", "16"},
+                    {"LodFracBits", "4"},
+                    {"Sampler", "0"}};
   // tb/configs/angle.json: the defaults but the angle domain, an L1 of 31
   // cycles (its unit: the shared rotator's 3 and A1's 2 * 12 + 3) with 16
   // set-ups, and A1 a 2-cycle delay with 3 credits.
@@ -425,7 +433,11 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                      {"A3Ii", "1"},
                      {"A3Depth", "6"},
                      {"StateBuffers", "1"},
-                     {"TableWriteRate", "1"}};
+                     {"TableWriteRate", "1"},
+                     {"TexelVectorBits", "8"},
+                     {"UvFracBits", "16"},
+                     {"LodFracBits", "4"},
+                     {"Sampler", "0"}};
   // The default build passes only the tables: the RTL's defaults are bm_pkg's.
   const std::map<std::string, Values> expected{
       {"default", {}}, {"narrow", narrow}, {"wide", wide}, {"angle", angle}};

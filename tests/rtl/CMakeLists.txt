@@ -7,7 +7,8 @@
 #            other width changed; the other rounding modes; alignment rounds
 #            (interp 16 -> 14 fraction bits); odd light-unit widths (frame 14,
 #            vector 13, vertex 15, barycentrics u1.12), L1 round_half_up, L2
-#            truncate, renormalization round_half_up with a 48-entry table
+#            truncate, renormalization round_half_up with a 48-entry table;
+#            the filter's widths V 10, U 12, Lambda 2
 #   wide     the exact-shift paths: no angle guard bits, inputs shifted left
 #            into the CORDIC, S > 2E + 1, a power table without interpolation
 #            (spec_addr_bits = shade_frac_bits), a cosine table addressed by
@@ -18,6 +19,7 @@
 # Tests are named <set>.<suite>.<test> and labelled rtl.
 set(BM_RTL_TEST_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/a1_to_angles_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/a2_filter_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/a3_shade_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cos_lookup_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cordic_vectoring_test.cpp
@@ -78,7 +80,7 @@ set(BM_SYNTH_UNITS bm_cordic_vectoring bm_a1_to_angles bm_cos_lookup bm_a3_shade
     bm_l2_interpolate
     bm_l2_angles
     bm_pipe_reg bm_padded_stage bm_state
-    bm_renormalize bm_renormalize_newton bm_a2_fetch)
+    bm_renormalize bm_renormalize_newton bm_a2_fetch bm_a2_taps bm_vector_to_angles bm_a2_filter)
 set(synth_tests)
 foreach(unit IN LISTS BM_SYNTH_UNITS)
   add_test(NAME synth.units.${unit}

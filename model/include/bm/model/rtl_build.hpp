@@ -23,6 +23,7 @@ struct GeneratedFile {
 int rtl_code(Rounding r);
 int rtl_code(Renormalize r);
 int rtl_code(Domain d);
+int rtl_code(golden::SamplerMode m);
 
 // The latencies of the RTL units, in cycles from acceptance to a valid output
 // without stalls. A stage's configured latency (PipeParams) may exceed its
@@ -60,23 +61,35 @@ std::string rtl_pipe_latency_error(const Params& p);
 // parameters. `table_dir` is where the table images are (absolute; the
 // values name files in it).
 enum class RtlModule {
-  kTop,             // bm_top: the whole pipe, Pipes of them
-  kL1Rotate,        // bm_l1_rotate
-  kL1RotateShared,  // bm_l1_rotate_shared: three rotators, ii 2
-  kL2Interpolate,   // bm_l2_interpolate
-  kL2Angles,        // bm_l2_angles: L2 in the angle domain
-  kRenormalize,     // bm_renormalize, table mode
-  kRenormNewton,    // bm_renormalize with Newton = 1
-  kA1ToAngles,      // bm_a1_to_angles
-  kCordic,          // bm_cordic_vectoring with A1's theta configuration
-  kCosLookup,       // bm_cos_lookup
-  kA3Shade,         // bm_a3_shade
+  kTop,              // bm_top: the whole pipe, Pipes of them
+  kL1Rotate,         // bm_l1_rotate
+  kL1RotateShared,   // bm_l1_rotate_shared: three rotators, ii 2
+  kL2Interpolate,    // bm_l2_interpolate
+  kL2Angles,         // bm_l2_angles: L2 in the angle domain
+  kRenormalize,      // bm_renormalize, table mode
+  kRenormNewton,     // bm_renormalize with Newton = 1
+  kA1ToAngles,       // bm_a1_to_angles
+  kCordic,           // bm_cordic_vectoring with A1's theta configuration
+  kCosLookup,        // bm_cos_lookup
+  kA3Shade,          // bm_a3_shade
+  kA2Taps,           // bm_a2_taps: the filtering A2's footprint, bilinear
+  kA2TapsTrilinear,  // bm_a2_taps with Trilinear = 1
+  kVectorToAngles,   // bm_vector_to_angles: the filtering A2's conversion of its blend
 };
-inline constexpr RtlModule kRtlModules[] = {
-    RtlModule::kTop,           RtlModule::kL1Rotate,   RtlModule::kL1RotateShared,
-    RtlModule::kL2Interpolate, RtlModule::kL2Angles,   RtlModule::kRenormalize,
-    RtlModule::kRenormNewton,  RtlModule::kA1ToAngles, RtlModule::kCordic,
-    RtlModule::kCosLookup,     RtlModule::kA3Shade};
+inline constexpr RtlModule kRtlModules[] = {RtlModule::kTop,
+                                            RtlModule::kL1Rotate,
+                                            RtlModule::kL1RotateShared,
+                                            RtlModule::kL2Interpolate,
+                                            RtlModule::kL2Angles,
+                                            RtlModule::kRenormalize,
+                                            RtlModule::kRenormNewton,
+                                            RtlModule::kA1ToAngles,
+                                            RtlModule::kCordic,
+                                            RtlModule::kCosLookup,
+                                            RtlModule::kA3Shade,
+                                            RtlModule::kA2Taps,
+                                            RtlModule::kA2TapsTrilinear,
+                                            RtlModule::kVectorToAngles};
 
 // The parameter file's name: <module file stem>.f, e.g. "bm_l1_rotate.f".
 std::string rtl_parameter_file_name(RtlModule m);
