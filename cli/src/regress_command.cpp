@@ -14,6 +14,7 @@
 #include "bm/cli/render_command.hpp"
 #include "bm/model/params_json.hpp"
 #include "bm/model/precision.hpp"
+#include "bm/model/texel_filter.hpp"
 #include "bm/tb/regression.hpp"
 #include "bm/tb/synthetic_frames.hpp"
 
@@ -28,6 +29,8 @@ struct Frame {
   std::string name;
   // Scenes' (shared by the frames of a camera path); synthetic frames own theirs.
   std::shared_ptr<const model::AngularTexture> texture;
+  // A filtering sampler's vector mip chain of the same bump map.
+  std::shared_ptr<const model::VectorMipChain> mips;
   model::HostStream host;
   std::unique_ptr<tb::SyntheticFrame> synthetic;
   const model::HostStream& stream() const { return synthetic ? synthetic->host : host; }
@@ -156,6 +159,10 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
                               const golden::RenderSettings& settings) {
     const auto texture =
         std::make_shared<const model::AngularTexture>(model::quantize_texture(bump.gradients, p));
+    std::shared_ptr<const model::VectorMipChain> mips;
+    if (p.angular_unit.sampler != golden::SamplerMode::kNearest) {
+      mips = std::make_shared<const model::VectorMipChain>(model::texel_mip_chain(bump, p));
+    }
     const std::vector<golden::Camera> cameras = frame_cameras(scene, o.view);
     const int count = static_cast<int>(cameras.size());
     for (int k = 0; k < count; ++k) {
@@ -163,7 +170,8 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
       auto f = std::make_unique<Frame>();
       f->name = name + (count > 1 ? "@" + std::to_string(k) : "");
       f->texture = texture;
-      f->host = model::build_host_stream(scene, *texture, bump.edge, settings, p);
+      f->mips = mips;
+      f->host = model::build_host_stream(scene, *texture, bump.edge, settings, p, mips.get());
       frames.push_back(std::move(f));
     }
   };

@@ -4,6 +4,8 @@
 #include <random>
 #include <vector>
 
+#include "bm/model/texel_filter.hpp"
+
 namespace bm::tb {
 
 namespace {
@@ -19,6 +21,28 @@ void finish_frame(SyntheticFrame& f, const model::Params& p, double shininess, i
   f.host.height = height;
   f.host.texture = &f.texture;
   f.host.tables = model::make_tables(p, shininess);
+  if (p.angular_unit.sampler != golden::SamplerMode::kNearest) f.host.mips = &f.mips;
+}
+
+bool filtering(const model::Params& p) {
+  return p.angular_unit.sampler != golden::SamplerMode::kNearest;
+}
+
+// OpenGL's level sizes down to 1 x 1, each texel from `texel`.
+template <class Texel>
+model::VectorMipChain vector_chain(int width, int height, Texel texel) {
+  model::VectorMipChain chain;
+  for (int level = 0;; ++level) {
+    model::VectorTexture t(width, height);
+    for (int j = 0; j < height; ++j) {
+      for (int i = 0; i < width; ++i) t.at(i, j) = texel(level, i, j);
+    }
+    chain.levels.push_back(std::move(t));
+    if (width == 1 && height == 1) break;
+    width = std::max(1, width / 2);
+    height = std::max(1, height / 2);
+  }
+  return chain;
 }
 
 }  // namespace
@@ -66,6 +90,25 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
                                   {theta_full / 2, phi_max},
                                   {theta_full, 1}};
   for (int k = 0; k < 8; ++k) f->texture.at(k % 4, k / 4) = texels[k];
+  const int vmax_texel = (1 << (p.host.texel_vector_bits - 1)) - 1;
+  const int U = p.host.uv_frac_bits;
+  const int L = p.host.lod_frac_bits;
+  const std::int64_t uv_one = std::int64_t{1} << U;
+  if (filtering(p)) {
+    f->host.edge = golden::Edge::kClamp;
+    const int m = vmax_texel;
+    const model::VectorTexel vector_texels[8] = {{m, m, m}, {-m, -m, -m}, {0, 0, m}, {0, 0, -m},
+                                                 {m, 0, 0}, {-m, 0, 0},   {0, 0, 0}, {1, -1, 1}};
+    f->mips = vector_chain(
+        4, 2, [&](int level, int i, int j) { return vector_texels[(i + 4 * j + 3 * level) % 8]; });
+  }
+  // u, v at 0, at a texel's centre and edge on level 0, just below and at 1
+  // (clamped); lambda at 0, a tie between levels, the last level.
+  const std::int64_t uvs[6] = {0, uv_one / 8, uv_one / 4, uv_one / 2, uv_one - 1, uv_one};
+  const std::int64_t last_lod = std::int64_t{2} << L;
+  const std::int64_t lods[5] = {0, L > 0 ? std::int64_t{1} << (L - 1) : 0,
+                                (std::int64_t{1} << L) + (L > 0 ? std::int64_t{1} << (L - 1) : 0),
+                                (std::int64_t{1} << L) + 1, last_lod};
   const std::int64_t w1 = std::int64_t{1} << w;
   const std::int64_t weights[6][2] = {{0, 0},   {w1, 0},          {0, w1},
                                       {w1, w1}, {w1 / 3, w1 / 3}, {w1 / 2, w1 / 2}};
@@ -92,6 +135,11 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
           frag.word.w2 = weights[c][1];
           frag.word.texel_i = (pixel + c) % 4;
           frag.word.texel_j = ((pixel + c) / 4) % 2;
+          if (filtering(p)) {
+            frag.word.filter.u = uvs[(pixel + c) % 6];
+            frag.word.filter.v = uvs[(pixel / 6 + 2 * c) % 6];
+            frag.word.filter.lod = lods[(pixel + 3 * c) % 5];
+          }
           frag.x = pixel % 256;
           frag.y = pixel / 256;
           ++pixel;
@@ -125,6 +173,17 @@ std::unique_ptr<SyntheticFrame> random_frame(const model::Params& p, double shin
     t.theta = uniform(0, (std::int64_t{1} << p.host.texel_theta_bits) - 1);
     t.phi = uniform(min_signed(p.host.texel_phi_bits), max_signed(p.host.texel_phi_bits));
   }
+  const std::int64_t vmax_texel = max_signed(p.host.texel_vector_bits);
+  const std::int64_t uv_one = std::int64_t{1} << p.host.uv_frac_bits;
+  std::int64_t last_lod = 0;
+  if (filtering(p)) {
+    f->host.edge = golden::Edge::kWrap;
+    f->mips = vector_chain(kTexWidth, kTexHeight, [&](int, int, int) {
+      const auto c = [&] { return static_cast<std::int32_t>(uniform(-vmax_texel, vmax_texel)); };
+      return model::VectorTexel{c(), c(), c()};
+    });
+    last_lod = static_cast<std::int64_t>(f->mips.levels.size() - 1) << p.host.lod_frac_bits;
+  }
   model::HostStream& h = f->host;
   const std::int64_t w1 = std::int64_t{1} << p.host.bary_frac_bits;
   int pixel = 0;
@@ -148,6 +207,9 @@ std::unique_ptr<SyntheticFrame> random_frame(const model::Params& p, double shin
       frag.word.w2 = uniform(0, w1);
       frag.word.texel_i = static_cast<int>(uniform(0, kTexWidth - 1));
       frag.word.texel_j = static_cast<int>(uniform(0, kTexHeight - 1));
+      if (filtering(p)) {
+        frag.word.filter = {uniform(0, uv_one - 1), uniform(0, uv_one - 1), uniform(0, last_lod)};
+      }
       frag.x = pixel % 1024;
       frag.y = pixel / 1024;
       ++pixel;

@@ -3,8 +3,8 @@
 // pipes), no --timing: it owns the clock and, cycle by cycle,
 //   - offers each pipe its triangles and fragments from the shared host
 //     stream at the shared source pattern's cycles (pipe_stimulus.hpp),
-//   - serves each pipe's texture port with the shared latency model
-//     (texture_port.hpp),
+//   - serves the pipes' texture ports with the TLM's memory-system model,
+//     all pipes' requests of a cycle presented together (texture_port.hpp),
 //   - drives each sink's ready from the shared seeded pattern (TIMING.md
 //     section 7),
 //   - writes each draw's state through the pipe's configuration port
@@ -24,6 +24,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -66,13 +67,20 @@ struct PortLayout {
   static constexpr int kAddrBits = 32;
   static constexpr int kCfgAddrBits = model::kConfigAddrBits;
   static constexpr int kCfgDataBits = 64;
+  static constexpr int kLevelBits = 5;
+  static constexpr int kMaxLevels = 16;
+  // The filtering fields: u and v (u0.U, one more bit for a clamped 1) and
+  // lambda (u4.Lambda).
+  int uv_bits, lod_bits;
   explicit PortLayout(const model::Params& p)
       : frame_bits(p.host.frame_bits),
         vector_bits(p.host.vector_bits),
         weight_bits(p.host.bary_frac_bits + 1),
         coef_bits(p.host.coef_frac_bits + 1),
         output_bits(p.angular_unit.output_bits),
-        word_bits(8 * model::texel_bytes(p)) {}
+        word_bits(8 * model::texel_bytes(p)),
+        uv_bits(p.host.uv_frac_bits + 1),
+        lod_bits(p.host.lod_frac_bits + 4) {}
 };
 
 template <class Model>
@@ -100,6 +108,7 @@ class PipelineHarness {
     }
     Model& io = model_.io();
     put_bits(io.tex_width_i, 0, PortLayout::kCoordBits, host.texture->width);
+    if (host.mips != nullptr) load_mip_chain();
     idle_inputs();
     model_.reset();
     load_initial_state();
@@ -135,9 +144,7 @@ class PipelineHarness {
       }
       model_.tick();
     }
-    for (const TexturePort& port : ports_) {
-      if (!port.idle()) error("a texture response was still owed at the end");
-    }
+    if (memory_ && !memory_->idle()) error("a texture response was still owed at the end");
     for (int i = 0; i < pipes_; ++i) {
       const std::int64_t flags = unsigned_bits(io.cfg_error_o, 4 * i, 4);
       if (flags != 0) {
@@ -184,6 +191,30 @@ class PipelineHarness {
 
   void error(const std::string& e) {
     if (result_.errors.size() < 16) result_.errors.push_back(e);
+  }
+
+  // The mip chain's frame constants: level 0's size, the level count, the
+  // edge mode and each level's byte address (TIMING.md section 4: the
+  // levels one after the other, level 0 first).
+  void load_mip_chain() {
+    Model& io = model_.io();
+    const model::VectorMipChain& mips = *host_.mips;
+    if (mips.levels.size() > static_cast<std::size_t>(PortLayout::kMaxLevels) ||
+        mips.levels.front().width >= (1 << 16) || mips.levels.front().height >= (1 << 16)) {
+      throw std::invalid_argument("the RTL takes mip chains of at most 16 levels below 65536");
+    }
+    constexpr int kA = PortLayout::kAddrBits;
+    const std::vector<std::uint64_t> bases = mip_level_addresses(host_, params_);
+    for (std::size_t l = 0; l < bases.size(); ++l) {
+      if (bases[l] >= (std::uint64_t{1} << kA)) {
+        throw std::invalid_argument("the mip chain does not fit the RTL's 32-bit addresses");
+      }
+      put_bits(io.tex_base_i, static_cast<int>(l) * kA, kA, static_cast<std::int64_t>(bases[l]));
+    }
+    put_bits(io.tex_width_i, 0, PortLayout::kCoordBits, mips.levels.front().width);
+    put_bits(io.tex_height_i, 0, PortLayout::kCoordBits, mips.levels.front().height);
+    put_bits(io.tex_levels_i, 0, PortLayout::kLevelBits, static_cast<int>(mips.levels.size()));
+    put_bits(io.tex_wrap_i, 0, 1, host_.edge == golden::Edge::kWrap ? 1 : 0);
   }
 
   void idle_inputs() {
@@ -254,6 +285,9 @@ class PipelineHarness {
     put_bits(io.w2_i, pipe * layout_.weight_bits, layout_.weight_bits, f.word.w2);
     put_bits(io.texel_i_i, pipe * kC, kC, f.word.texel_i);
     put_bits(io.texel_j_i, pipe * kC, kC, f.word.texel_j);
+    put_bits(io.u_i, pipe * layout_.uv_bits, layout_.uv_bits, f.word.filter.u);
+    put_bits(io.v_i, pipe * layout_.uv_bits, layout_.uv_bits, f.word.filter.v);
+    put_bits(io.lod_i, pipe * layout_.lod_bits, layout_.lod_bits, f.word.filter.lod);
     put_bits(io.x_i, pipe * kC, kC, f.x);
     put_bits(io.y_i, pipe * kC, kC, f.y);
     put_bits(io.last_i, pipe, 1, s.last[position] ? 1 : 0);
@@ -266,8 +300,8 @@ class PipelineHarness {
     Model& io = model_.io();
     const model::MicroArchParams& m = params_.microarchitecture;
     std::vector<PipeState> state(static_cast<std::size_t>(pipes_));
-    ports_.clear();
-    for (int i = 0; i < pipes_; ++i) ports_.emplace_back(host_, params_);
+    memory_.emplace(host_, params_);
+    TextureMemory& memory = *memory_;
     std::int64_t expected = 0;
     for (const PipeStimulus& s : stimulus())
       expected += static_cast<std::int64_t>(s.fragments.size());
@@ -318,8 +352,9 @@ class PipelineHarness {
         }
         put_bits(io.frag_valid_i, i, 1, frag_valid ? 1 : 0);
         std::uint64_t word = 0;
-        const bool respond = ports_[static_cast<std::size_t>(i)].response(c, word);
+        const bool respond = memory.response(c, i, word);
         put_bits(io.resp_valid_i, i, 1, respond ? 1 : 0);
+        put_bits(io.req_ready_i, i, 1, memory.ready(c, i) ? 1 : 0);
         if (respond) {
           put_bits(io.resp_data_i, i * layout_.word_bits, layout_.word_bits,
                    static_cast<std::int64_t>(word));
@@ -330,22 +365,30 @@ class PipelineHarness {
         put_bits(io.out_ready_i, i, 1, ready ? 1 : 0);
       }
       model_.settle();
-      // Requests of cycle c; a memory of latency 1 answers in the same cycle.
-      bool again = false;
+      // Requests of cycle c, all pipes' together; a request the memory takes
+      // later waits with its ready low, and a memory of latency 1 answers in
+      // the same cycle.
       for (int i = 0; i < pipes_; ++i) {
         if (unsigned_bits(io.req_valid_o, i, 1) == 0) continue;
-        TexturePort& port = ports_[static_cast<std::size_t>(i)];
         const auto address = static_cast<std::uint64_t>(
             unsigned_bits(io.req_addr_o, i * PortLayout::kAddrBits, PortLayout::kAddrBits));
         try {
-          port.request(c, address);
+          memory.offer(c, i, address);
         } catch (const std::out_of_range& e) {
-          error("pipe " + std::to_string(i) + " cycle " + std::to_string(c) + ": " + e.what());
+          error("pipe " + std::to_string(i) + ": " + e.what());
           return;
         }
-        ++result_.memory_requests;
+      }
+      memory.present(c);
+      bool again = false;
+      for (int i = 0; i < pipes_; ++i) {
+        const int ready = memory.ready(c, i) ? 1 : 0;
+        if (static_cast<int>(unsigned_bits(io.req_ready_i, i, 1)) != ready) {
+          put_bits(io.req_ready_i, i, 1, ready);
+          again = true;
+        }
         std::uint64_t word = 0;
-        if (unsigned_bits(io.resp_valid_i, i, 1) == 0 && port.response(c, word)) {
+        if (unsigned_bits(io.resp_valid_i, i, 1) == 0 && memory.response(c, i, word)) {
           put_bits(io.resp_valid_i, i, 1, 1);
           put_bits(io.resp_data_i, i * layout_.word_bits, layout_.word_bits,
                    static_cast<std::int64_t>(word));
@@ -391,9 +434,10 @@ class PipelineHarness {
         }
       }
       model_.tick();
-      for (TexturePort& port : ports_) port.retire(c);
+      memory.retire(c);
     }
     result_.fragments = delivered;
+    result_.memory_requests = memory.requests();
   }
 
   const model::HostStream& host_;
@@ -405,7 +449,7 @@ class PipelineHarness {
   int pipes_;
   std::vector<model::StateWrite> initial_writes_;
   ClockedModel<Model> model_;
-  std::vector<TexturePort> ports_;
+  std::optional<TextureMemory> memory_;
   HarnessResult result_;
 };
 

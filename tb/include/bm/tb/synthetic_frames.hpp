@@ -10,9 +10,11 @@
 
 namespace bm::tb {
 
-// The stream refers to the texture, so both live together (not movable).
+// The stream refers to the texture (and, for a filtering sampler, the mip
+// chain), so they live together (not movable).
 struct SyntheticFrame {
   model::AngularTexture texture;
+  model::VectorMipChain mips;
   model::HostStream host;
   SyntheticFrame() = default;
   SyntheticFrame(const SyntheticFrame&) = delete;
@@ -25,13 +27,19 @@ struct SyntheticFrame {
 // saturate), corner barycentrics (each vertex, w1 + w2 = 2, which clamps
 // w0), the extreme texels (theta 0 and full, phi most negative and most
 // positive), and the full range of the material weights; every light and
-// frame with every fragment corner.
+// frame with every fragment corner. With a filtering sampler the texels are
+// a 4 x 2 vector mip chain (3 levels, clamped edges) of extreme components
+// (full scale either way, zero, opposite texels that cancel), read at the
+// corners of u, v (0, 1/2 a texel, the edges, exactly 1) and lambda (0, the
+// ties, the last level).
 std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shininess);
 
 // `triangles` triangles of 1 to 16 fragments; every field uniform over its
 // whole range from the seed (frames and vectors of any length, weights in
 // [0, 2], any texel of a random 61 x 47 texture), and state changes at random
-// triangle boundaries (random materials, shininess in [1, 1024]).
+// triangle boundaries (random materials, shininess in [1, 1024]). With a
+// filtering sampler: a random 61 x 47 vector mip chain (6 levels, wrapped
+// edges, any components) and u, v, lambda uniform over their ranges.
 std::unique_ptr<SyntheticFrame> random_frame(const model::Params& p, double shininess,
                                              std::uint64_t seed, int triangles);
 
