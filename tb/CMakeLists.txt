@@ -20,6 +20,8 @@ set(BM_RTL_PIPELINE_CONFIGS
     narrow=${CMAKE_CURRENT_SOURCE_DIR}/configs/narrow.json
     wide=${CMAKE_CURRENT_SOURCE_DIR}/configs/wide.json
     angle=${CMAKE_CURRENT_SOURCE_DIR}/configs/angle.json
+    bilinear=${CMAKE_CURRENT_SOURCE_DIR}/configs/bilinear.json
+    trilinear=${CMAKE_CURRENT_SOURCE_DIR}/configs/trilinear.json
     CACHE STRING "name=params.json for every verilated pipeline build")
 # Line and toggle coverage of the default build, for scripts/coverage (off:
 # another verilation of the whole pipe).

@@ -16,6 +16,7 @@
 #include "bm/model/pipe_state.hpp"
 #include "bm/model/precision.hpp"
 #include "bm/model/tables.hpp"
+#include "bm/model/texel_filter.hpp"
 #include "bm/tb/regression.hpp"
 #include "bm/tb/synthetic_frames.hpp"
 #include "bm_rtl_pipelines.hpp"
@@ -147,6 +148,75 @@ TEST_P(PipelineRegression, StateChangesBetweenDraws) {
 
 INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression,
                          ::testing::Values("default", "narrow", "wide", "angle"),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+// The filtering A2 (DATAPATH.md 5a, TIMING.md 4): the bilinear and the
+// trilinear build, two pipes each, with the memory answering in the
+// request's cycle and after 200 cycles, under backpressure 0.5; every
+// fragment equals the datapath's value and leaves on the TLM's cycle.
+class FilteringRegression : public ::testing::TestWithParam<std::string> {
+ protected:
+  const RtlBuild& build() const { return build_named(GetParam()); }
+  model::Params params(int latency) const {
+    model::Params p = build().params;
+    p.microarchitecture.memory_latency = latency;
+    p.microarchitecture.sink_ready_probability = 0.5;
+    return p;
+  }
+  void expect_exact(const model::HostStream& host, const model::Params& p) const {
+    ASSERT_NE(host.mips, nullptr);
+    RegressionOptions o;
+    o.x_seeds = {1, 2};
+    const RegressionResult r = run_regression(build(), host, p, o);
+    EXPECT_TRUE(r.clean()) << summary(r);
+    ASSERT_EQ(r.seeds.size(), 2u);
+    for (const SeedResult& s : r.seeds) {
+      EXPECT_EQ(s.board.compared, static_cast<std::int64_t>(host.fragments.size()));
+      EXPECT_EQ(s.board.value_mismatches, 0);
+      EXPECT_EQ(s.board.cycle_mismatches, 0);
+      // Every fragment reads its whole footprint: 4 texels, or 8 across two levels.
+      EXPECT_GE(s.harness.memory_requests, 4 * static_cast<std::int64_t>(host.fragments.size()));
+    }
+  }
+};
+
+TEST_P(FilteringRegression, DirectedCornersLatency1And200) {
+  for (int latency : {1, 200}) {
+    SCOPED_TRACE("memory latency " + std::to_string(latency));
+    const model::Params p = params(latency);
+    const auto f = corner_frame(p, build().shininess);
+    ASSERT_EQ(f->mips.levels.size(), 3u);
+    expect_exact(f->host, p);
+  }
+}
+
+TEST_P(FilteringRegression, RandomWordsLatency1And200) {
+  for (int latency : {1, 200}) {
+    SCOPED_TRACE("memory latency " + std::to_string(latency));
+    model::Params p = params(latency);
+    p.microarchitecture.source_bubble_probability = 0.2;
+    p.microarchitecture.seed = 3;
+    const auto f = random_frame(p, build().shininess, 13, 120);
+    ASSERT_EQ(f->mips.levels.size(), 6u);
+    expect_exact(f->host, p);
+  }
+}
+
+TEST_P(FilteringRegression, SceneLatency1And200) {
+  const model::SceneSetup s = model::standard_scene_setups(40, 40)[2];  // sphere/bricks
+  for (int latency : {1, 200}) {
+    SCOPED_TRACE("memory latency " + std::to_string(latency));
+    const model::Params p = params(latency);
+    const model::AngularTexture texture = model::quantize_texture(s.bump.gradients, p);
+    const model::VectorMipChain mips = model::texel_mip_chain(s.bump, p);
+    const model::HostStream host =
+        model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, p, &mips);
+    ASSERT_GT(host.fragments.size(), 500u);
+    expect_exact(host, p);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Builds, FilteringRegression, ::testing::Values("bilinear", "trilinear"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 // The power table is the host's: one build shades any shininess in [1, 1024].
@@ -438,9 +508,28 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                      {"UvFracBits", "16"},
                      {"LodFracBits", "4"},
                      {"Sampler", "0"}};
+  // tb/configs/bilinear.json: the defaults but two pipes, 12 credits in A2
+  // and the bilinear sampler; trilinear.json: 16 credits, the trilinear
+  // sampler and its own filter widths (V 9, U 12, Lambda 3).
+  Values bilinear = angle;
+  bilinear["Domain"] = "0";
+  bilinear["L1Latency"] = "4";
+  bilinear["L1Depth"] = "32";
+  bilinear["A1Latency"] = "27";
+  bilinear["A1Depth"] = "28";
+  bilinear["Pipes"] = "2";
+  Values trilinear = bilinear;
+  bilinear["A2Depth"] = "12";
+  bilinear["Sampler"] = "1";
+  trilinear["A2Depth"] = "16";
+  trilinear["Sampler"] = "2";
+  trilinear["TexelVectorBits"] = "9";
+  trilinear["UvFracBits"] = "12";
+  trilinear["LodFracBits"] = "3";
   // The default build passes only the tables: the RTL's defaults are bm_pkg's.
-  const std::map<std::string, Values> expected{
-      {"default", {}}, {"narrow", narrow}, {"wide", wide}, {"angle", angle}};
+  const std::map<std::string, Values> expected{{"default", {}},        {"narrow", narrow},
+                                               {"wide", wide},         {"angle", angle},
+                                               {"bilinear", bilinear}, {"trilinear", trilinear}};
   int checked = 0;
   for (const RtlBuild& b : rtl_builds()) {
     if (b.coverage) continue;
@@ -464,7 +553,7 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
     EXPECT_EQ(entries_in(b.table_dir + "/bm_rsqrt.memh"), t.rsqrt);
     ++checked;
   }
-  EXPECT_EQ(checked, 4);
+  EXPECT_EQ(checked, 6);
 }
 
 // A run's harness-side settings may differ from the build's; its hardware
