@@ -22,6 +22,8 @@ set(BM_RTL_PIPELINE_CONFIGS
     angle=${CMAKE_CURRENT_SOURCE_DIR}/configs/angle.json
     bilinear=${CMAKE_CURRENT_SOURCE_DIR}/configs/bilinear.json
     trilinear=${CMAKE_CURRENT_SOURCE_DIR}/configs/trilinear.json
+    bilinear1=${CMAKE_CURRENT_SOURCE_DIR}/configs/bilinear1.json
+    trilinear1=${CMAKE_CURRENT_SOURCE_DIR}/configs/trilinear1.json
     CACHE STRING "name=params.json for every verilated pipeline build")
 # Line and toggle coverage of the default build, for scripts/coverage (off:
 # another verilation of the whole pipe).

@@ -151,7 +151,7 @@ INSTANTIATE_TEST_SUITE_P(Builds, PipelineRegression,
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 // The filtering A2 (DATAPATH.md 5a, TIMING.md 4): the bilinear and the
-// trilinear build, two pipes each, with the memory answering in the
+// trilinear builds, with two pipes and with one, the memory answering in the
 // request's cycle and after 200 cycles, under backpressure 0.5; every
 // fragment equals the datapath's value and leaves on the TLM's cycle.
 class FilteringRegression : public ::testing::TestWithParam<std::string> {
@@ -216,7 +216,8 @@ TEST_P(FilteringRegression, SceneLatency1And200) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Builds, FilteringRegression, ::testing::Values("bilinear", "trilinear"),
+INSTANTIATE_TEST_SUITE_P(Builds, FilteringRegression,
+                         ::testing::Values("bilinear", "trilinear", "bilinear1", "trilinear1"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 // The power table is the host's: one build shades any shininess in [1, 1024].
@@ -510,7 +511,8 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                      {"Sampler", "0"}};
   // tb/configs/bilinear.json: the defaults but two pipes, 12 credits in A2
   // and the bilinear sampler; trilinear.json: 16 credits, the trilinear
-  // sampler and its own filter widths (V 9, U 12, Lambda 3).
+  // sampler and its own filter widths (V 9, U 12, Lambda 3); bilinear1 and
+  // trilinear1 the same with one pipe.
   Values bilinear = angle;
   bilinear["Domain"] = "0";
   bilinear["L1Latency"] = "4";
@@ -526,10 +528,15 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
   trilinear["TexelVectorBits"] = "9";
   trilinear["UvFracBits"] = "12";
   trilinear["LodFracBits"] = "3";
+  Values bilinear1 = bilinear;
+  bilinear1["Pipes"] = "1";
+  Values trilinear1 = trilinear;
+  trilinear1["Pipes"] = "1";
   // The default build passes only the tables: the RTL's defaults are bm_pkg's.
-  const std::map<std::string, Values> expected{{"default", {}},        {"narrow", narrow},
-                                               {"wide", wide},         {"angle", angle},
-                                               {"bilinear", bilinear}, {"trilinear", trilinear}};
+  const std::map<std::string, Values> expected{
+      {"default", {}},          {"narrow", narrow},        {"wide", wide},
+      {"angle", angle},         {"bilinear", bilinear},    {"trilinear", trilinear},
+      {"bilinear1", bilinear1}, {"trilinear1", trilinear1}};
   int checked = 0;
   for (const RtlBuild& b : rtl_builds()) {
     if (b.coverage) continue;
@@ -553,7 +560,7 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
     EXPECT_EQ(entries_in(b.table_dir + "/bm_rsqrt.memh"), t.rsqrt);
     ++checked;
   }
-  EXPECT_EQ(checked, 6);
+  EXPECT_EQ(checked, 8);
 }
 
 // A run's harness-side settings may differ from the build's; its hardware
