@@ -12,18 +12,22 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
+#include "bm/cli/memory_report.hpp"
 #include "bm/cli/number_text.hpp"
 #include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
 #include "bm/cli/params_file.hpp"
+#include "bm/cli/svg_plot.hpp"
 #include "bm/model/host_interface.hpp"
 #include "bm/model/host_stream.hpp"
 #include "bm/model/params_json.hpp"
+#include "bm/tlm/interval_series.hpp"
 
 namespace bm::cli {
 
@@ -126,19 +130,6 @@ SimulationResult run_mode(const model::HostStream& host, const model::Params& p,
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() > suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// Of all memory ports, the share of cycles that moved data. Every request
-// of a run has the same size (a texel word, or a cache line with a cache),
-// and holds the port for ceil(size / memory_bytes_per_cycle) cycles.
-double memory_port_busy(const SimulationReport& r) {
-  const SimulationResult& s = r.result;
-  if (s.memory_requests == 0 || s.cycles == 0) return 0.0;
-  const std::int64_t width = r.params.microarchitecture.memory_bytes_per_cycle;
-  const std::int64_t request_bytes = s.memory_bytes / s.memory_requests;
-  const std::int64_t busy = s.memory_requests * ((request_bytes + width - 1) / width);
-  return static_cast<double>(busy) /
-         (static_cast<double>(s.cycles) * r.params.microarchitecture.pipes);
 }
 
 double ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
@@ -252,6 +243,32 @@ bm::tlm::TraceWindow parse_trace_window(const std::string& text) {
   return w;
 }
 
+// Throughput, memory busy and how full A2's and A3's FIFOs were, per pipe,
+// over the frame: every series a share in [0, 1].
+PlotSpec interval_plot(const bm::tlm::IntervalSeries& s, const model::Params& p,
+                       const std::string& scene) {
+  const model::MicroArchParams& m = p.microarchitecture;
+  PlotSpec spec;
+  spec.title = "bumpsim simulate: " + scene + ", " + std::to_string(m.pipes) + " pipe(s), " +
+               std::to_string(s.interval) + "-cycle intervals";
+  spec.x_label = "cycle";
+  spec.y_label = "share (per pipe)";
+  PlotSeries done{"fragments per cycle per pipe", {}};
+  PlotSeries busy{"memory bus busy", {}};
+  PlotSeries a2{"A2 FIFO fill (fetching or waiting for A3)", {}};
+  PlotSeries a3{"A3 FIFO fill waiting for the sink", {}};
+  for (const bm::tlm::IntervalRow& r : s.rows) {
+    const double x = 0.5 * static_cast<double>(r.start + r.end);
+    const double cycles = static_cast<double>(r.end - r.start);
+    done.points.push_back({x, static_cast<double>(r.fragments_done) / cycles / m.pipes});
+    busy.points.push_back({x, r.memory_busy});
+    a2.points.push_back({x, (r.fetch + r.a3_input) / m.pipes / m.a2_fifo_depth});
+    a3.points.push_back({x, r.sink / m.pipes / m.a3.fifo_depth});
+  }
+  spec.series = {done, busy, a2, a3};
+  return spec;
+}
+
 ordered_json report_json(const SimulationReport& r) {
   const SimulationResult& s = r.result;
   const model::MicroArchParams& m = r.params.microarchitecture;
@@ -271,7 +288,7 @@ ordered_json report_json(const SimulationReport& r) {
   j["memory"] = {{"bytes", s.memory_bytes},
                  {"requests", s.memory_requests},
                  {"bytes_per_fragment", ratio(static_cast<double>(s.memory_bytes), s.fragments)},
-                 {"port_busy_percent", 100.0 * memory_port_busy(r)}};
+                 {"port_busy_percent", 100.0 * memory_busy_share(s, r.params)}};
   if (m.cache_bytes > 0) {
     j["cache"] = {
         {"hits", s.cache_hits},
@@ -281,6 +298,8 @@ ordered_json report_json(const SimulationReport& r) {
   } else {
     j["cache"] = nullptr;
   }
+  j["memory_system"] = memory_system_json(s);
+  j["bound"] = verdict_json(bound_verdict(s, r.params));
   j["datapath_counters"] = counters_json(s.counters);
   // The state changes between draws (TIMING.md section 10), summed over pipes.
   j["state_changes"] = {{"changes", s.state_port.changes},
@@ -345,13 +364,15 @@ void print_report(std::ostream& out, const SimulationReport& r) {
 
   out << "  memory: " << s.memory_bytes << " bytes in " << s.memory_requests << " requests, "
       << fixed(ratio(static_cast<double>(s.memory_bytes), s.fragments), 2)
-      << " bytes/fragment, port busy " << fixed(100.0 * memory_port_busy(r), 1) << "%\n";
+      << " bytes/fragment, port busy " << fixed(100.0 * memory_busy_share(s, r.params), 1) << "%\n";
   if (m.cache_bytes > 0) {
     const std::int64_t lookups = s.cache_hits + s.cache_misses;
     out << "  cache: " << m.cache_bytes << " bytes, hit rate "
         << fixed(100.0 * ratio(static_cast<double>(s.cache_hits), static_cast<double>(lookups)), 2)
         << "% (" << s.cache_hits << " hits, " << s.cache_misses << " misses)\n";
   }
+  print_memory_system(out, s);
+  print_verdict(out, bound_verdict(s, r.params));
   if (s.state_port.changes > 0) {
     out << "  state changes: " << s.state_port.changes << " over the pipes, " << s.state_port.writes
         << " writes; the configuration port waited " << s.state_port.wait_cycles << " cycles for "
@@ -370,8 +391,11 @@ void print_report(std::ostream& out, const SimulationReport& r) {
       << fixed(100.0 * ratio(r.import_seconds + r.stream_seconds, s.wall_seconds), 1)
       << "% of the simulation\n";
   if (loose) {
-    out << "  note: loosely timed (FIFOs taken as infinite): the figures are approximate and "
-           "the cycles can only be undercounted\n";
+    out << "  note: loosely timed (the FIFOs of L1, L2 and A1 taken as infinite): the figures "
+           "are approximate and "
+        << (r.result.memory_system ? "the cycles may be off either way (shared memory system)"
+                                   : "the cycles can only be undercounted")
+        << "\n";
   }
   if (r.comparison) {
     const ModeComparison& cmp = *r.comparison;
@@ -437,6 +461,17 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
                                  "Cycles A:B to trace, from A to before B, at most 1000000");
   trace->needs(window);
   window->needs(trace);
+  cmd->add_option("--intervals", o.intervals,
+                  "Write the interval series as CSV (.csv): per --interval cycles, the fragments "
+                  "done, the mean fragments waiting at each stage and in A2's fetch, and memory "
+                  "busy");
+  cmd->add_option("--intervals-svg", o.intervals_svg,
+                  "Plot the interval series (.svg): throughput, memory busy and FIFO fill over "
+                  "the frame");
+  cmd->add_option("--interval", o.interval,
+                  "Cycles per interval of --intervals, a multiple of 16 (default: about 200 "
+                  "intervals)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--allow-long-run", o.allow_long_run,
                 "Run even when the expected sink cycles (fragments / sink_ready_probability) "
                 "exceed 1e10, about a minute of simulation; without it such a run is refused");
@@ -460,7 +495,22 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                      "-bit output codes; write .pfm");
   }
   const std::vector<std::pair<std::string, std::string>> outputs = {
-      {"--report", o.report}, {"--image", o.image}, {"--trace", o.trace}};
+      {"--report", o.report},
+      {"--image", o.image},
+      {"--trace", o.trace},
+      {"--intervals", o.intervals},
+      {"--intervals-svg", o.intervals_svg}};
+  for (const auto& [option, path, extension] :
+       {std::tuple{"--intervals", o.intervals, ".csv"},
+        std::tuple{"--intervals-svg", o.intervals_svg, ".svg"}}) {
+    if (!path.empty() && lower_extension(path) != extension) {
+      throw UsageError(std::string(option) + ": '" + path + "' must end in " + extension);
+    }
+  }
+  if (o.interval % bm::tlm::kBusyGrain != 0) {
+    throw UsageError("--interval: " + std::to_string(o.interval) + " cycles is not a multiple of " +
+                     std::to_string(bm::tlm::kBusyGrain));
+  }
   for (std::size_t a = 0; a < outputs.size(); ++a) {
     for (std::size_t b = a + 1; b < outputs.size(); ++b) {
       if (!outputs[a].second.empty() && outputs[a].second == outputs[b].second) {
@@ -480,8 +530,19 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
     throw UsageError("--trace: traces one frame; it cannot be combined with --frames " +
                      std::to_string(frames));
   }
+  for (const auto& [option, path] :
+       {std::pair{"--intervals", o.intervals}, std::pair{"--intervals-svg", o.intervals_svg}}) {
+    if (frames > 1 && !path.empty()) {
+      throw UsageError(std::string(option) +
+                       ": a series of one frame; it cannot be combined with --frames " +
+                       std::to_string(frames));
+    }
+  }
   for (const auto& [option, path] : outputs) require_writable_directory(option, path);
-  std::vector<NamedPath> files_written = {{"--report", o.report}, {"--trace", o.trace}};
+  std::vector<NamedPath> files_written = {{"--report", o.report},
+                                          {"--trace", o.trace},
+                                          {"--intervals", o.intervals},
+                                          {"--intervals-svg", o.intervals_svg}};
   if (!o.image.empty()) {
     for (int k = 0; k < frames; ++k)
       files_written.push_back({"--image", frame_path(o.image, k, frames)});
@@ -507,9 +568,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       job.scene.camera = cameras[static_cast<std::size_t>(k)];
       const std::string label = frame_label(k, frames);
       const auto stream_start = std::chrono::steady_clock::now();
-      const model::HostStream host =
-          model::build_host_stream(job.scene, texture, job.texture.edge, job.settings, p,
-                                   mips ? &*mips : nullptr);
+      const model::HostStream host = model::build_host_stream(
+          job.scene, texture, job.texture.edge, job.settings, p, mips ? &*mips : nullptr);
       const bool long_run = check_run_length(host, p, o, err, label);
       SimulationReport report;
       report.import_seconds = k == 0 ? import_seconds : 0.0;
@@ -559,6 +619,14 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                          bits);
       }
       if (!o.trace.empty()) write_trace(files, o.trace, report.result, p, window);
+      if (!o.intervals.empty() || !o.intervals_svg.empty()) {
+        const bm::tlm::IntervalSeries series =
+            bm::tlm::interval_series(report.result, p, static_cast<bm::tlm::Cycle>(o.interval));
+        if (!o.intervals.empty()) write_text(files, o.intervals, bm::tlm::interval_csv(series));
+        if (!o.intervals_svg.empty()) {
+          write_svg(files, o.intervals_svg, interval_plot(series, p, o.render.scene));
+        }
+      }
       if (k == 0) print_import_summary(out, "bumpsim simulate", job);
       if (frames == 1) {
         print_report(out, report);
@@ -584,12 +652,13 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
         j = frame_reports[0];
       } else {
         j["frames"] = frame_reports;
-        j["total"] = {{"frames", frames},
-                      {"fragments", total_fragments},
-                      {"cycles", total_cycles},
-                      {"fragments_per_cycle",
-                       total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0},
-                      {"wall_seconds", total_wall}};
+        j["total"] = {
+            {"frames", frames},
+            {"fragments", total_fragments},
+            {"cycles", total_cycles},
+            {"fragments_per_cycle",
+             total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0},
+            {"wall_seconds", total_wall}};
       }
       write_text(files, o.report, j.dump(2) + "\n");
     }
@@ -598,8 +667,8 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   files.commit();
 
   if (frames > 1) {
-    out << "bumpsim simulate: total " << frames << " frames, " << total_fragments
-        << " fragments, " << total_cycles << " cycles, "
+    out << "bumpsim simulate: total " << frames << " frames, " << total_fragments << " fragments, "
+        << total_cycles << " cycles, "
         << fixed(total_cycles > 0 ? static_cast<double>(total_fragments) / total_cycles : 0.0, 3)
         << " fragments/cycle, " << fixed(total_wall, 2) << " s\n";
   }
