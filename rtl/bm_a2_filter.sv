@@ -6,18 +6,19 @@
 // cycle its last texel is in the response register.
 //
 // Timing. The stage takes fragment k on cycle a when it has a credit (fewer
-// than Depth fragments accepted and not yet popped), no earlier fragment
-// still has requests to issue, and the memory takes the first request:
-//   a[k] = max(in[k], a[k-1] + n[k-1], p[k-D] + 1)     (req_ready_i high)
-// Tap m of the fragment is requested on a + m, m = 0 .. n - 1, in the
+// than Depth fragments accepted and not yet popped) and every request of
+// the fragments before has been handed over:
+//   a[k] = max(in[k], a[k-1] + n[k-1], acc[last request of k-1] + 1, p[k-D] + 1)
+// Tap m of the fragment is on the port from max(a + m, acc[m-1] + 1) until
+// the memory takes it (acc[m], req_ready_i high), m = 0 .. n - 1, in the
 // footprint's order (finer level first, rows j0, j0 + 1, columns i0,
-// i0 + 1 in each row), tap 0 combinationally from the fragment's fields,
-// the others from the footprint registered on the accept. The memory hands
-// each response over one cycle before the response register holds it
-// (TIMING.md sections 4 and 11.5); the fragment is at the output from the
-// cycle r[k] its last texel is in the register, where it waits in the
-// output FIFO until A3 takes it, p[k] = a[A3][k]. A request the memory does
-// not take (req_ready_i low) stays on the port unchanged.
+// i0 + 1 in each row): tap 0 combinationally from the fragment's fields on
+// the accept, every later cycle from the footprint registered then. With a
+// memory that takes every request at once (the private port) tap m goes out
+// on a + m. The memory hands each response over one cycle before the
+// response register holds it (TIMING.md sections 4 and 11.5); the fragment
+// is at the output from the cycle r[k] its last texel is in the register,
+// where it waits in the output FIFO until A3 takes it, p[k] = a[A3][k].
 //
 // Datapath. Texel word: x | y << V | z << 2V, three s1.(V-1) components.
 // Per response, the tap's weight (row weight x column weight x level weight,
@@ -144,9 +145,12 @@ module bm_a2_filter #(
   // ---------------------------------------------------------------- credits
   logic accept, pop, credit_free;
   logic [CountWidth-1:0] in_flight;
-  logic busy_q;  // the taps 1 .. n - 1 of the last fragment are being issued
+  logic busy_q;  // requests of the last fragment are still to be handed over
 
-  assign ready_o = credit_free & ~busy_q & req_ready_i;
+  // The fragment is taken whether or not the memory takes its first request
+  // in the same cycle (TIMING.md section 4), so ready_o does not depend on
+  // req_ready_i.
+  assign ready_o = credit_free & ~busy_q;
   assign accept  = valid_i & ready_o;
 
   bm_credits #(
@@ -162,12 +166,12 @@ module bm_a2_filter #(
 
   // ---------------------------------------------------------------- requests
   logic                   busy_d;
-  logic [2:0]             tap_d, tap_q;    // the tap on the port while busy
+  logic [2:0]             tap_d, tap_q;    // the tap on the port while busy (0: not yet taken)
   logic [2:0]             last_d, last_q;  // n - 1
   logic [2*GeomWidth-1:0] geometry_d, geometry_q;
   logic                   issue;
 
-  assign req_valid_o = busy_q | (valid_i & credit_free);
+  assign req_valid_o = busy_q | accept;
   assign issue       = req_valid_o & req_ready_i;
 
   // The tap on the port: tap 0 of the arriving fragment, or the next tap of
@@ -199,7 +203,7 @@ module bm_a2_filter #(
     geometry_d = geometry_q;
     if (accept) begin
       busy_d     = 1'b1;
-      tap_d      = 3'd1;
+      tap_d      = issue ? 3'd1 : 3'd0;
       last_d     = taps_two ? 3'd7 : 3'd3;
       geometry_d = taps_geometry;
     end else if (busy_q && issue) begin
