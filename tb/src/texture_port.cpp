@@ -17,7 +17,7 @@ std::vector<unsigned char> memory_image(const model::HostStream& host, const mod
 }  // namespace
 
 tlm::MemorySystemConfig texture_memory_config(const model::Params& p) {
-  return tlm::private_port_config(p.microarchitecture);
+  return tlm::memory_system_config(p);
 }
 
 std::vector<std::uint64_t> mip_level_addresses(const model::HostStream& host,
@@ -29,6 +29,7 @@ std::vector<std::uint64_t> mip_level_addresses(const model::HostStream& host,
 TextureMemory::TextureMemory(const model::HostStream& host, const model::Params& p)
     : texel_bytes_(model::texel_bytes(p)),
       bytes_(memory_image(host, p)),
+      map_(tlm::texel_address_map(host, p)),
       system_(texture_memory_config(p)),
       pipes_(static_cast<std::size_t>(p.microarchitecture.pipes)) {}
 
@@ -57,7 +58,7 @@ void TextureMemory::present(tlm::Cycle cycle) {
   std::vector<std::size_t> from;
   for (std::size_t i = 0; i < pipes_.size(); ++i) {
     if (!pipes_[i].offered) continue;
-    requests.push_back({static_cast<int>(i), pipes_[i].address, texel_bytes_});
+    requests.push_back({static_cast<int>(i), map_.map(pipes_[i].address), texel_bytes_});
     from.push_back(i);
   }
   if (requests.empty()) return;

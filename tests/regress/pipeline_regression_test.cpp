@@ -216,6 +216,30 @@ TEST_P(FilteringRegression, SceneLatency1And200) {
   }
 }
 
+// Two pipes (or one) on the shared memory system (TIMING.md section 11):
+// per-pipe L1s with few MSHRs, an L2, the arbiter and a small DRAM queue, so
+// requests wait for their accept cycle; linear and blocked layouts.
+TEST_P(FilteringRegression, SharedMemorySystem) {
+  const model::SceneSetup s = model::standard_scene_setups(40, 40)[3];  // torus/noise
+  for (const model::LayoutKind layout : {model::LayoutKind::kLinear, model::LayoutKind::kBlocked}) {
+    SCOPED_TRACE(layout == model::LayoutKind::kLinear ? "linear" : "blocked");
+    model::Params p = params(1);
+    model::MemorySystemParams& ms = p.microarchitecture.memory_system;
+    ms.kind = model::MemorySystemKind::kShared;
+    ms.layout = layout;
+    ms.l1 = {1024, 32, 2, model::Replacement::kLru, 2, 2};
+    ms.l2 = {8192, 64, 4, model::Replacement::kLru, 6, 4};
+    ms.queue_depth = 2;
+    const model::AngularTexture texture = model::quantize_texture(s.bump.gradients, p);
+    const model::VectorMipChain mips = model::texel_mip_chain(s.bump, p);
+    const model::HostStream host =
+        model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, p, &mips);
+    expect_exact(host, p);
+    const auto f = random_frame(p, build().shininess, 17, 80);
+    expect_exact(f->host, p);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Builds, FilteringRegression,
                          ::testing::Values("bilinear", "trilinear", "bilinear1", "trilinear1"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });

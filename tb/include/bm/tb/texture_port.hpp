@@ -1,8 +1,11 @@
 #pragma once
 // The texture memory behind every pipe's request/response port, for the RTL
 // harness: the TLM's memory-system model (bm::tlm::MemorySystem, TIMING.md
-// section 11) and the TLM's bytes (bm::tlm::texture_bytes: the angular
+// section 11, configured by the parameters' memory_system section as the
+// simulator's) and the TLM's bytes (bm::tlm::texture_bytes: the angular
 // texels, or with a filtering sampler the vector mip chain, level 0 first).
+// The RTL issues linear texel addresses; the memory system sees them through
+// the layout's address map (bm::tlm::texel_address_map), as the TLM's do.
 //
 // Port convention (rtl/bm_a2_fetch.sv, rtl/bm_a2_filter.sv; TIMING.md
 // sections 4 and 11.5). All pipes' requests that appear on one cycle c are
@@ -20,11 +23,13 @@
 #include "bm/model/host_stream.hpp"
 #include "bm/model/params.hpp"
 #include "bm/tlm/memory_system.hpp"
+#include "bm/tlm/texel_address_map.hpp"
 
 namespace bm::tb {
 
 // The memory-system configuration the harness and the TLM share for a
-// parameter set.
+// parameter set (bm::tlm::memory_system_config: the private port, or the
+// shared system of memory_system.kind shared).
 tlm::MemorySystemConfig texture_memory_config(const model::Params& p);
 // The byte address of each level of the host's mip chain in that memory
 // (bm::tlm::mip_level_bases).
@@ -68,7 +73,8 @@ class TextureMemory {
   std::uint64_t word_at(std::uint64_t address) const;
 
   int texel_bytes_;
-  std::vector<unsigned char> bytes_;
+  std::vector<unsigned char> bytes_;  // the linear image
+  tlm::TexelAddressMap map_;
   tlm::MemorySystem system_;
   std::vector<Pipe> pipes_;
   std::int64_t requests_ = 0;
