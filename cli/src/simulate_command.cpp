@@ -28,6 +28,7 @@
 #include "bm/model/host_interface.hpp"
 #include "bm/model/host_stream.hpp"
 #include "bm/model/params_json.hpp"
+#include "bm/tlm/cycle_accounting.hpp"
 #include "bm/tlm/interval_series.hpp"
 
 namespace bm::cli {
@@ -150,7 +151,9 @@ ordered_json stage_json(const StageReport& s) {
   j["name"] = s.name;
   j["items"] = s.items;
   j["utilization_percent"] = 100.0 * s.utilization;
-  j["stall_cycles"] = {{"ii", s.ii_stall},
+  // Summed over items (fragment-cycles): a queue of n items waiting one cycle
+  // counts n. The cycle accounting partitions the frame's cycles instead.
+  j["item_summed_stall_cycles"] = {{"ii", s.ii_stall},
                        {"credit", s.credit_stall},
                        {"setup", s.setup_stall},
                        {"memory", s.memory_stall},
@@ -270,6 +273,43 @@ PlotSpec interval_plot(const bm::tlm::IntervalSeries& s, const model::Params& p,
   return spec;
 }
 
+ordered_json cycle_accounting_json(const bm::tlm::CycleAccounting& a) {
+  ordered_json stages = ordered_json::array();
+  for (const bm::tlm::StageAccounting& s : a.stages) {
+    ordered_json j;
+    j["name"] = s.stage;
+    for (int u = 0; u < bm::tlm::kCycleUses; ++u) {
+      const auto use = static_cast<bm::tlm::CycleUse>(u);
+      j[bm::tlm::to_string(use) + "_percent"] = 100.0 * s.share(use);
+    }
+    stages.push_back(j);
+  }
+  return {{"stages", stages},
+          {"bottleneck",
+           {{"stage", a.bottleneck.stage},
+            {"cause", bm::tlm::to_string(a.bottleneck.use)},
+            {"percent", 100.0 * a.bottleneck.share},
+            {"explanation", a.bottleneck.explanation}}}};
+}
+
+void print_cycle_accounting(std::ostream& out, const bm::tlm::CycleAccounting& a) {
+  out << "  cycle accounting, % of the frame's cycles (all pipes); each row adds up to 100:
+";
+  out << "  " << std::left << std::setw(6) << "stage" << std::right;
+  for (int u = 0; u < bm::tlm::kCycleUses; ++u) {
+    out << std::setw(9) << bm::tlm::to_string(static_cast<bm::tlm::CycleUse>(u));
+  }
+  out << "\n";
+  for (const bm::tlm::StageAccounting& s : a.stages) {
+    out << "  " << std::left << std::setw(6) << s.stage << std::right;
+    for (int u = 0; u < bm::tlm::kCycleUses; ++u) {
+      out << std::setw(9) << fixed(100.0 * s.share(static_cast<bm::tlm::CycleUse>(u)), 1);
+    }
+    out << "\n";
+  }
+  out << "  bottleneck: " << a.bottleneck.explanation << "\n";
+}
+
 ordered_json report_json(const SimulationReport& r) {
   const SimulationResult& s = r.result;
   const model::MicroArchParams& m = r.params.microarchitecture;
@@ -299,6 +339,7 @@ ordered_json report_json(const SimulationReport& r) {
   } else {
     j["cache"] = nullptr;
   }
+  j["cycle_accounting"] = cycle_accounting_json(bm::tlm::cycle_accounting(s, r.params));
   j["memory_system"] = memory_system_json(s);
   j["bound"] = verdict_json(bound_verdict(s, r.params));
   j["datapath_counters"] = counters_json(s.counters);
@@ -362,6 +403,9 @@ void print_report(std::ostream& out, const SimulationReport& r) {
                     : std::to_string(st.peak_occupancy) + "/" + std::to_string(st.fifo_depth))
         << "\n";
   }
+
+  out << "  (the stall columns are summed over items, in fragment-cycles)\n";
+  print_cycle_accounting(out, bm::tlm::cycle_accounting(s, r.params));
 
   out << "  memory: " << s.memory_bytes << " bytes in " << s.memory_requests << " requests, "
       << fixed(ratio(static_cast<double>(s.memory_bytes), s.fragments), 2)

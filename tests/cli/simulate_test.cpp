@@ -293,14 +293,24 @@ TEST(SimulationReportJson, HoldsTheFiguresUnderStableKeys) {
   for (const auto& s : j["stages"]) {
     names.push_back(s["name"]);
     for (const char* cause : {"ii", "credit", "setup", "memory", "backpressure"}) {
-      EXPECT_TRUE(s["stall_cycles"].contains(cause)) << cause;
+      EXPECT_TRUE(s["item_summed_stall_cycles"].contains(cause)) << cause;
     }
   }
   EXPECT_EQ(names, (std::vector<std::string>{"l1", "l2", "a1", "a2", "a3", "sink"}));
   EXPECT_EQ(j["params"]["microarchitecture"]["pipes"], 2);
   // The squeezed configuration stalls for credits and for the sink.
-  EXPECT_GT(j["stages"][4]["stall_cycles"]["credit"].get<std::int64_t>(), 0);
-  EXPECT_GT(j["stages"][5]["stall_cycles"]["backpressure"].get<std::int64_t>(), 0);
+  EXPECT_GT(j["stages"][4]["item_summed_stall_cycles"]["credit"].get<std::int64_t>(), 0);
+  EXPECT_GT(j["stages"][5]["item_summed_stall_cycles"]["backpressure"].get<std::int64_t>(), 0);
+  // The cycle accounting: per stage the shares of the frame add up to 100%.
+  ASSERT_EQ(j["cycle_accounting"]["stages"].size(), 6u);
+  for (const auto& st : j["cycle_accounting"]["stages"]) {
+    double sum = 0.0;
+    for (const char* use : {"busy", "ii", "blocked", "setup", "memory", "starved"}) {
+      sum += st[std::string(use) + "_percent"].get<double>();
+    }
+    EXPECT_NEAR(sum, 100.0, 1e-9) << st["name"];
+  }
+  EXPECT_FALSE(j["cycle_accounting"]["bottleneck"]["explanation"].get<std::string>().empty());
 }
 
 TEST(SimulationReportJson, ComparesTheModes) {
