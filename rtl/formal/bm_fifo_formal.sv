@@ -10,7 +10,10 @@
 // invariants on it make the proof inductive.
 module bm_fifo_formal #(
   parameter int unsigned Width = 4,
-  parameter int unsigned Depth = 3
+  parameter int unsigned Depth = 3,
+  // 0: the interface properties only, without the invariants on the entry
+  // registers; induction cannot close then (see a_tracked_entry)
+  parameter bit          Strengthen = 1'b1
 ) (
   input logic             clk_i,
   input logic             rst_ni,
@@ -132,10 +135,16 @@ module bm_fifo_formal #(
       // order, loss, duplication: the tracked item is inside, at its place,
       // and leaves with its data when every item ahead of it has left
       a_tracked_in:    assert (!tracking_q || ahead_q < items_q);
-      a_tracked_entry: assert (!tracking_q || entry_at_ahead == tracked_q);
       a_tracked_out:   assert (!tracked_pop || data_o == tracked_q);
-      // the head register is the output (no read multiplexer)
-      a_head:          assert (data_o == probe_entries[0 +: Width]);
+      // the entry registers: the tracked item sits at its place, and the
+      // head register is the output (no read multiplexer). Without these an
+      // unreachable state with a wrong entry behind the head satisfies every
+      // other property for as many cycles as pops are withheld, so no k
+      // closes the induction.
+      if (Strengthen) begin
+        a_tracked_entry: assert (!tracking_q || entry_at_ahead == tracked_q);
+        a_head:          assert (data_o == probe_entries[0 +: Width]);
+      end
       // the downstream sees a stalled item unchanged
       a_out_stable:    assert (!out_stalled_q || (valid_o && data_o == out_data_q));
     end
