@@ -33,6 +33,9 @@ bm_layer_tests(model_oracle model bm_model PkgConfig::SYSTEMC)
 bm_layer_tests(tlm tlm bm_tlm PCH <gtest/gtest.h>)
 bm_layer_tests(cli cli bm_cli_lib PCH <gtest/gtest.h> <nlohmann/json.hpp>)
 add_subdirectory(scene)
+# Formal proofs of the RTL's FIFO, credit and port units (label formal); they
+# read rtl/*.sv directly, so they do not depend on BM_BUILD_RTL.
+add_subdirectory(formal)
 # RTL against the datapath, one executable per parameter set (label rtl).
 if(BM_BUILD_RTL)
   add_subdirectory(rtl)
