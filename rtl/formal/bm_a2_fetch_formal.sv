@@ -276,5 +276,16 @@ module bm_a2_fetch_formal #(
       a_phase:          assert (phase_q != 2'd3);
     end
   end
+  // Reachability (scripts/formal runs these as covers): the assumptions
+  // leave the corners the properties are about reachable, so no proof above
+  // holds only because the harness never gets there.
+  always_comb begin
+    if (rst_ni) begin
+      c_all_out:    cover (outstanding_q == GhostWidth'(Depth) && valid_i && !ready_o);
+      c_same_cycle: cover (start && resp_valid_i && outstanding_q == '0);
+      c_via_fifo:   cover (tracked_pop && phase_q == 2'd2 && items_q == GhostWidth'(Depth));
+      c_req_stall:  cover (req_stalled_q && valid_i);
+    end
+  end
 
 endmodule

@@ -232,5 +232,16 @@ module bm_credit_stage_formal #(
     logic unused_probe_wait;
     assign unused_probe_wait = ^probe_wait;
   end
+  // Reachability (scripts/formal runs these as covers): the assumptions
+  // leave the corners the properties are about reachable, so no proof above
+  // holds only because the harness never gets there.
+  always_comb begin
+    if (rst_ni) begin
+      c_full:       cover (items_q == GhostWidth'(Depth) && valid_i && !ready_o);
+      c_fifo_full:  cover (probe_fifo_count == CountWidth'(Depth - 1) && park);
+      c_waited:     cover (tracked_pop && age_q > AgeWidth'(Latency));
+      c_direct:     cover (tracked_pop && age_q == AgeWidth'(Latency) && ahead_q == '0);
+    end
+  end
 
 endmodule

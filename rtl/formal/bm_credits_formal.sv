@@ -64,5 +64,15 @@ module bm_credits_formal #(
       a_pop_frees:   assert (!popped_q || free_o);
     end
   end
+  // Reachability (scripts/formal runs these as covers): the assumptions
+  // leave the corners the properties are about reachable, so no proof above
+  // holds only because the harness never gets there.
+  always_comb begin
+    if (rst_ni) begin
+      c_all_used:  cover (items_q == GhostWidth'(Depth) && pop_i);
+      c_reused:    cover (popped_q && accept_i && items_q == GhostWidth'(Depth - 1));
+      c_both:      cover (accept_i && pop_i && items_q != '0);
+    end
+  end
 
 endmodule

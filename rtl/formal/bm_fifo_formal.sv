@@ -149,5 +149,16 @@ module bm_fifo_formal #(
       a_out_stable:    assert (!out_stalled_q || (valid_o && data_o == out_data_q));
     end
   end
+  // Reachability (scripts/formal runs these as covers): the assumptions
+  // leave the corners the properties are about reachable, so no proof above
+  // holds only because the harness never gets there.
+  always_comb begin
+    if (rst_ni) begin
+      c_full_stall: cover (items_q == GhostWidth'(Depth) && valid_i && !ready_o);
+      c_tracked_full: cover (tracked_pop && items_q == GhostWidth'(Depth));
+      // (a push beside a pop needs a second entry)
+      if (Depth > 1) c_push_pop: cover (push && pop && tracking_q && ahead_q != '0);
+    end
+  end
 
 endmodule

@@ -117,5 +117,15 @@ module bm_stage_output_formal #(
       a_out_stable:    assert (!out_stalled_q || (valid_o && data_o == out_data_q));
     end
   end
+  // Reachability (scripts/formal runs these as covers): the assumptions
+  // leave the corners the properties are about reachable, so no proof above
+  // holds only because the harness never gets there.
+  always_comb begin
+    if (rst_ni) begin
+      c_fill:       cover (items_q == GhostWidth'(Depth - 1) && tail_valid_i && !ready_i);
+      c_direct:     cover (start && tracked_pop);
+      c_parked:     cover (tracking_q && tracked_pop && items_q == GhostWidth'(Depth));
+    end
+  end
 
 endmodule

@@ -268,5 +268,16 @@ module bm_state_formal #(
       end
     end
   end
+  // Reachability (scripts/formal runs these as covers): the assumptions
+  // leave the corners the properties are about reachable, so no proof above
+  // holds only because the harness never gets there.
+  always_comb begin
+    if (rst_ni) begin
+      c_table_busy: cover (table_we_o && (StateBuffers == 1 || (target ? count0 : count1) != '0));
+      c_full:       cover (frags_q == GhostWidth'(Fragments) && cfg_valid_i && !cfg_ready_o);
+      c_commit:     cover (commit_q && frags_q != '0);
+      c_pending:    cover (write && tri_q != '0);
+    end
+  end
 
 endmodule
