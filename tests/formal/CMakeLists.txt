@@ -21,3 +21,9 @@ foreach(module IN LISTS BM_FORMAL_MODULES)
   # COST: started among the first, as the synthesis tests (seconds each).
   set_tests_properties(formal.${module} PROPERTIES LABELS formal COST 60 TIMEOUT 300)
 endforeach()
+# The pipe's default depth (bm_fifo and bm_a2_fetch at 24 entries): about a
+# minute and a half, so labelled long as well (scripts/regress runs it).
+add_test(NAME formal.default_depth
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/formal --long --only fifo_d24 --only a2_d24
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/default_depth)
+set_tests_properties(formal.default_depth PROPERTIES LABELS "formal;long" COST 100 TIMEOUT 900)
