@@ -36,6 +36,8 @@ std::string& failed_phase() {
 }  // namespace
 
 MemoryContext::MemoryContext(std::string what) : uncaught_(std::uncaught_exceptions()) {
+  // A new command's phases: what an earlier one left is forgotten.
+  if (phases().empty()) failed_phase().clear();
   if (what.size() > kMaxPhase) what.resize(kMaxPhase);
   phases().push_back(std::move(what));
 }

@@ -154,10 +154,10 @@ ordered_json stage_json(const StageReport& s) {
   // Summed over items (fragment-cycles): a queue of n items waiting one cycle
   // counts n. The cycle accounting partitions the frame's cycles instead.
   j["item_summed_stall_cycles"] = {{"ii", s.ii_stall},
-                       {"credit", s.credit_stall},
-                       {"setup", s.setup_stall},
-                       {"memory", s.memory_stall},
-                       {"backpressure", s.backpressure_stall}};
+                                   {"credit", s.credit_stall},
+                                   {"setup", s.setup_stall},
+                                   {"memory", s.memory_stall},
+                                   {"backpressure", s.backpressure_stall}};
   j["peak_occupancy"] = s.peak_occupancy;
   j["fifo_depth"] = s.fifo_depth;
   return j;
@@ -293,8 +293,7 @@ ordered_json cycle_accounting_json(const bm::tlm::CycleAccounting& a) {
 }
 
 void print_cycle_accounting(std::ostream& out, const bm::tlm::CycleAccounting& a) {
-  out << "  cycle accounting, % of the frame's cycles (all pipes); each row adds up to 100:
-";
+  out << "  cycle accounting, % of the frame's cycles (all pipes); each row adds up to 100:\n";
   out << "  " << std::left << std::setw(6) << "stage" << std::right;
   for (int u = 0; u < bm::tlm::kCycleUses; ++u) {
     out << std::setw(9) << bm::tlm::to_string(static_cast<bm::tlm::CycleUse>(u));

@@ -10,6 +10,7 @@ namespace bm::cli {
 namespace {
 
 TEST(MemoryContext, NamesTheInnermostPhaseAnAllocationFailureLeft) {
+  { const MemoryContext earlier("a phase that ended well"); }  // forgets earlier commands' phases
   EXPECT_EQ(out_of_memory_message().rfind("out of memory (peak resident memory ", 0), 0u);
   try {
     MemoryContext outer("importing the scene");

@@ -7,6 +7,8 @@ namespace bm::tlm {
 
 namespace {
 
+constexpr double kNegligibleShare = 0.01;
+
 // One stage's items in one pipe, in order.
 struct Item {
   Cycle offer;  // L2: the fragment's offer (before it, the source has not sent it)
@@ -108,8 +110,7 @@ CycleAccounting cycle_accounting(const SimulationResult& r, const model::Params&
   // The limit: the largest share of a cause that is not a symptom.
   Bottleneck& b = out.bottleneck;
   for (const StageAccounting& s : out.stages) {
-    for (CycleUse u : {CycleUse::kBusy, CycleUse::kIi, CycleUse::kSetup, CycleUse::kMemory,
-                       CycleUse::kBlocked}) {
+    for (CycleUse u : {CycleUse::kIi, CycleUse::kSetup, CycleUse::kMemory, CycleUse::kBlocked}) {
       if (u == CycleUse::kBlocked && s.stage != "sink") continue;
       if (s.share(u) > b.share) {
         b.stage = s.stage;
@@ -122,10 +123,16 @@ CycleAccounting cycle_accounting(const SimulationResult& r, const model::Params&
   e.setf(std::ios::fixed);
   e.precision(1);
   const double pct = 100.0 * b.share;
-  if (b.stage == "sink" && b.use == CycleUse::kBlocked) {
+  if (b.share < kNegligibleShare) {
+    // Nothing loses cycles: the frame goes at the source's rate.
+    b.stage = "sink";
+    b.use = CycleUse::kBusy;
+    b.share = out.stages.back().share(CycleUse::kBusy);
+    e << "no stage loses more than " << 100.0 * kNegligibleShare
+      << "% of the cycles; the sink takes a fragment on " << 100.0 * b.share
+      << "% of them (the source's rate)";
+  } else if (b.stage == "sink" && b.use == CycleUse::kBlocked) {
     e << "the sink held fragments on " << pct << "% of the cycles (its ready pattern)";
-  } else if (b.stage == "sink") {
-    e << "the sink took a fragment on " << pct << "% of the cycles: the pipe keeps up";
   } else {
     switch (b.use) {
       case CycleUse::kMemory:
@@ -140,7 +147,7 @@ CycleAccounting cycle_accounting(const SimulationResult& r, const model::Params&
           << (b.stage == "a2" ? " (issuing each footprint's requests, one a cycle)" : "");
         break;
       default:
-        e << b.stage << " was busy on " << pct << "% of the cycles";
+        e << b.stage << " was held on " << pct << "% of the cycles";
     }
   }
   b.explanation = e.str();

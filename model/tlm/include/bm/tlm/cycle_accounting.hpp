@@ -12,8 +12,9 @@
 //             memory taking its last request to its response)
 //   starved   nothing to take
 // computed from the fragments' stamps after the run. The bottleneck is the
-// stage and cause, of busy, ii, setup, memory and blocked-at-the-sink, with
-// the largest share: starved and blocked are symptoms of a limit elsewhere.
+// stage and cause of lost cycles, of ii, setup, memory and blocked-at-the-
+// sink, with the largest share (starved and blocked elsewhere are symptoms of
+// a limit up- or downstream); below 1% nothing limits but the source.
 #include <array>
 #include <string>
 #include <vector>
