@@ -183,23 +183,18 @@ void StudyDb::store(const std::vector<StudyPoint>& points,
   }
 }
 
-std::set<std::size_t> StudyDb::done() const {
+std::set<std::size_t> StudyDb::with_status(const std::string& status) const {
   std::set<std::size_t> out;
-  Statement q(db_, "SELECT idx FROM points WHERE status = 'ok'", path_);
+  Statement q(db_, "SELECT idx FROM points WHERE status = ?", path_);
+  q.bind(1, status);
   while (sqlite3_step(q.get()) == SQLITE_ROW) {
     out.insert(static_cast<std::size_t>(sqlite3_column_int64(q.get(), 0)));
   }
   return out;
 }
 
-std::set<std::size_t> StudyDb::failed() const {
-  std::set<std::size_t> out;
-  Statement q(db_, "SELECT idx FROM points WHERE status = 'failed'", path_);
-  while (sqlite3_step(q.get()) == SQLITE_ROW) {
-    out.insert(static_cast<std::size_t>(sqlite3_column_int64(q.get(), 0)));
-  }
-  return out;
-}
+std::set<std::size_t> StudyDb::done() const { return with_status("ok"); }
+std::set<std::size_t> StudyDb::failed() const { return with_status("failed"); }
 
 std::vector<ordered_json> StudyDb::rows() const {
   std::vector<ordered_json> out;

@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "../tlm/bricks_workload.hpp"
 #include "bm/golden/procedural.hpp"
 #include "bm/golden/render.hpp"
 #include "bm/model/host_stream.hpp"
@@ -14,16 +15,8 @@ namespace bm::cli {
 namespace {
 
 tlm::SimulationResult run(const model::Params& p) {
-  const golden::Scene scene = golden::make_scene(golden::SceneKind::kSphere, 48, 48);
-  golden::RenderSettings s;
-  s.light = golden::directional_light(scene.default_light);
-  s.width = s.height = 48;
-  const golden::BumpTexture bump = golden::make_bump_texture(
-      golden::gradients(golden::bricks(64, 64), golden::Filter::kCentral, golden::Edge::kWrap, 4.0),
-      golden::Edge::kWrap);
-  const model::AngularTexture texture = model::quantize_texture(bump.gradients, p);
-  const model::HostStream host = model::build_host_stream(scene, texture, bump.edge, s, p);
-  return tlm::simulate(host, p, {});
+  const auto w = testing::bricks_workload(p, golden::SceneKind::kSphere, 48);
+  return tlm::simulate(w->host, p, {});
 }
 
 // 4096-byte lines at 1 byte a cycle hold the bus 4096 cycles for data that

@@ -9,6 +9,7 @@
 #include "bm/golden/render.hpp"
 #include "bm/model/host_stream.hpp"
 #include "bm/model/texel_filter.hpp"
+#include "bricks_workload.hpp"
 
 namespace bm::tlm {
 namespace {
@@ -19,21 +20,8 @@ struct Accounted {
 };
 
 Accounted run(const model::Params& p, golden::SceneKind kind = golden::SceneKind::kSphere) {
-  const golden::Scene scene = golden::make_scene(kind, 64, 64);
-  golden::RenderSettings s;
-  s.light = golden::directional_light(scene.default_light);
-  s.width = s.height = 64;
-  const golden::BumpTexture bump = golden::make_bump_texture(
-      golden::gradients(golden::bricks(64, 64), golden::Filter::kCentral, golden::Edge::kWrap, 4.0),
-      golden::Edge::kWrap);
-  const model::AngularTexture texture = model::quantize_texture(bump.gradients, p);
-  std::optional<model::VectorMipChain> mips;
-  if (p.angular_unit.sampler != golden::SamplerMode::kNearest) {
-    mips = model::texel_mip_chain(bump, p);
-  }
-  const model::HostStream host =
-      model::build_host_stream(scene, texture, bump.edge, s, p, mips ? &*mips : nullptr);
-  Accounted r{simulate(host, p, {}), {}};
+  const auto w = testing::bricks_workload(p, kind, 64);
+  Accounted r{simulate(w->host, p, {}), {}};
   r.accounting = cycle_accounting(r.result, p);
   return r;
 }

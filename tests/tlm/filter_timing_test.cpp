@@ -12,33 +12,13 @@
 #include "bm/model/host_stream.hpp"
 #include "bm/model/texel_filter.hpp"
 #include "bm/tlm/simulator.hpp"
+#include "bricks_workload.hpp"
 
 namespace bm::tlm {
 namespace {
 
-struct Workload {
-  golden::Scene scene;
-  golden::RenderSettings settings;
-  golden::BumpTexture bump;
-  std::unique_ptr<model::AngularTexture> texture;  // the stream points here
-  std::unique_ptr<model::VectorMipChain> mips;
-  model::HostStream host;
-};
-
-std::unique_ptr<Workload> sphere(const model::Params& p, int size) {
-  auto w = std::make_unique<Workload>();
-  w->scene = golden::make_scene(golden::SceneKind::kSphere, size, size);
-  w->settings.light = golden::directional_light(w->scene.default_light);
-  w->settings.material = {0.05, 0.3, 32.0};
-  w->settings.width = w->settings.height = size;
-  w->bump = golden::make_bump_texture(
-      golden::gradients(golden::bricks(64, 64), golden::Filter::kCentral, golden::Edge::kWrap, 4.0),
-      golden::Edge::kWrap);
-  w->texture = std::make_unique<model::AngularTexture>(model::quantize_texture(w->bump.gradients, p));
-  w->mips = std::make_unique<model::VectorMipChain>(model::texel_mip_chain(w->bump, p));
-  w->host = model::build_host_stream(w->scene, *w->texture, w->bump.edge, w->settings, p,
-                                     w->mips.get());
-  return w;
+std::unique_ptr<testing::BricksWorkload> sphere(const model::Params& p, int size) {
+  return testing::bricks_workload(p, golden::SceneKind::kSphere, size);
 }
 
 int taps_of(const model::HostStream& h, const model::HostFragment& f, const model::Params& p) {
@@ -48,7 +28,8 @@ int taps_of(const model::HostStream& h, const model::HostFragment& f, const mode
 }
 
 TEST(FilterTiming, ImagesAreTheDatapathsAndEveryTapIsARequest) {
-  for (golden::SamplerMode mode : {golden::SamplerMode::kBilinear, golden::SamplerMode::kTrilinear}) {
+  for (golden::SamplerMode mode :
+       {golden::SamplerMode::kBilinear, golden::SamplerMode::kTrilinear}) {
     for (int cache : {0, 4096}) {
       model::Params p;
       p.angular_unit.sampler = mode;

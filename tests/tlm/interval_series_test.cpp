@@ -10,6 +10,7 @@
 #include "bm/golden/render.hpp"
 #include "bm/model/host_stream.hpp"
 #include "bm/tlm/busy_timeline.hpp"
+#include "bricks_workload.hpp"
 
 namespace bm::tlm {
 namespace {
@@ -37,16 +38,8 @@ TEST(IntervalSeries, AddsUpToTheFrame) {
   p.microarchitecture.cache_bytes = 1024;
   p.microarchitecture.memory_latency = 40;
   p.microarchitecture.sink_ready_probability = 0.8;
-  const golden::Scene scene = golden::make_scene(golden::SceneKind::kSphere, 64, 64);
-  golden::RenderSettings s;
-  s.light = golden::directional_light(scene.default_light);
-  s.width = s.height = 64;
-  const golden::BumpTexture bump = golden::make_bump_texture(
-      golden::gradients(golden::bricks(64, 64), golden::Filter::kCentral, golden::Edge::kWrap, 4.0),
-      golden::Edge::kWrap);
-  const model::AngularTexture texture = model::quantize_texture(bump.gradients, p);
-  const model::HostStream host = model::build_host_stream(scene, texture, bump.edge, s, p);
-  const SimulationResult r = simulate(host, p, {});
+  const auto w = testing::bricks_workload(p, golden::SceneKind::kSphere, 64);
+  const SimulationResult r = simulate(w->host, p, {});
   const IntervalSeries series = interval_series(r, p, 64);
   ASSERT_EQ(series.interval, 64);
   ASSERT_EQ(static_cast<Cycle>(series.rows.size()), (r.cycles + 63) / 64);

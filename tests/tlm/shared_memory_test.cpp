@@ -18,36 +18,14 @@
 #include "bm/tlm/memory_system_config.hpp"
 #include "bm/tlm/simulator.hpp"
 #include "bm/tlm/texel_address_map.hpp"
+#include "bricks_workload.hpp"
 
 namespace bm::tlm {
 namespace {
 
-struct Workload {
-  golden::Scene scene;
-  golden::RenderSettings settings;
-  golden::BumpTexture bump;
-  std::unique_ptr<model::AngularTexture> texture;  // the stream points here
-  std::unique_ptr<model::VectorMipChain> mips;
-  model::HostStream host;
-};
-
-std::unique_ptr<Workload> workload(const model::Params& p, golden::SceneKind kind, int size) {
-  auto w = std::make_unique<Workload>();
-  w->scene = golden::make_scene(kind, size, size);
-  w->settings.light = golden::directional_light(w->scene.default_light);
-  w->settings.material = {0.05, 0.3, 32.0};
-  w->settings.width = w->settings.height = size;
-  w->bump = golden::make_bump_texture(
-      golden::gradients(golden::bricks(64, 64), golden::Filter::kCentral, golden::Edge::kWrap, 4.0),
-      golden::Edge::kWrap);
-  w->texture =
-      std::make_unique<model::AngularTexture>(model::quantize_texture(w->bump.gradients, p));
-  if (p.angular_unit.sampler != golden::SamplerMode::kNearest) {
-    w->mips = std::make_unique<model::VectorMipChain>(model::texel_mip_chain(w->bump, p));
-  }
-  w->host =
-      model::build_host_stream(w->scene, *w->texture, w->bump.edge, w->settings, p, w->mips.get());
-  return w;
+std::unique_ptr<testing::BricksWorkload> workload(const model::Params& p, golden::SceneKind kind,
+                                                  int size) {
+  return testing::bricks_workload(p, kind, size);
 }
 
 model::Params shared(int pipes) {
@@ -216,24 +194,12 @@ Locality locality(golden::SamplerMode mode, model::LayoutKind layout, int l1_byt
   ms.kind = model::MemorySystemKind::kShared;
   ms.l1.bytes = l1_bytes;
   ms.layout = layout;
-  auto w = std::make_unique<Workload>();
-  w->scene = golden::make_scene(golden::SceneKind::kPlane, 96, 96);
-  w->scene.camera.eye = {2.5, -4.33, 4.0};
-  w->scene.camera.target = {0.0, 0.0, 0.0};
-  w->scene.camera.up = {0.0, 0.0, 1.0};
-  w->settings.light = golden::directional_light(w->scene.default_light);
-  w->settings.width = w->settings.height = 96;
-  w->bump = golden::make_bump_texture(
-      golden::gradients(golden::bricks(128, 128), golden::Filter::kCentral, golden::Edge::kWrap,
-                        4.0),
-      golden::Edge::kWrap);
-  w->texture =
-      std::make_unique<model::AngularTexture>(model::quantize_texture(w->bump.gradients, p));
-  if (mode != golden::SamplerMode::kNearest) {
-    w->mips = std::make_unique<model::VectorMipChain>(model::texel_mip_chain(w->bump, p));
-  }
-  w->host =
-      model::build_host_stream(w->scene, *w->texture, w->bump.edge, w->settings, p, w->mips.get());
+  const auto w =
+      testing::bricks_workload(p, golden::SceneKind::kPlane, 96, 128, [](golden::Scene& scene) {
+        scene.camera.eye = {2.5, -4.33, 4.0};
+        scene.camera.target = {0.0, 0.0, 0.0};
+        scene.camera.up = {0.0, 0.0, 1.0};
+      });
   const SimulationResult r = simulate(w->host, p, {});
   const double fragments = static_cast<double>(r.fragments);
   const CacheStats l1 = r.memory_system->l1_total();

@@ -35,6 +35,7 @@ class StudyDb {
 
  private:
   void exec(const std::string& sql) const;
+  std::set<std::size_t> with_status(const std::string& status) const;
 
   std::string path_;
   sqlite3* db_ = nullptr;
