@@ -244,6 +244,37 @@ INSTANTIATE_TEST_SUITE_P(Builds, FilteringRegression,
                          ::testing::Values("bilinear", "trilinear", "bilinear1", "trilinear1"),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
+// Nearest sampling on a shared memory system with two pipes: small L1s, an
+// L2 and a short queue hold requests past the cycle they are presented, and
+// bm_a2_fetch then takes its fragment on the cycle the memory takes the
+// request (TIMING.md section 4), as the TLM stamps it.
+TEST(PipelineBuilds, NearestOnASharedMemorySystem) {
+  const RtlBuild& b = build_named("narrow");
+  ASSERT_EQ(b.params.microarchitecture.pipes, 2);
+  model::Params p = b.params;
+  p.microarchitecture.sink_ready_probability = 0.5;
+  model::MemorySystemParams& ms = p.microarchitecture.memory_system;
+  ms.kind = model::MemorySystemKind::kShared;
+  ms.layout = model::LayoutKind::kBlocked;
+  ms.l1 = {1024, 32, 2, model::Replacement::kLru, 2, 2};
+  ms.l2 = {8192, 64, 4, model::Replacement::kLru, 6, 4};
+  ms.queue_depth = 2;
+  RegressionOptions o;
+  o.x_seeds = {1};
+  const auto f = random_frame(p, b.shininess, 13, 120);
+  const RegressionResult r = run_regression(b, f->host, p, o);
+  EXPECT_TRUE(r.clean()) << summary(r);
+  ASSERT_EQ(r.seeds.size(), 1u);
+  EXPECT_EQ(r.seeds[0].board.compared, static_cast<std::int64_t>(f->host.fragments.size()));
+  EXPECT_EQ(r.seeds[0].board.cycle_mismatches, 0);
+  const model::SceneSetup s = model::standard_scene_setups(40, 40)[3];  // torus/noise
+  const model::AngularTexture texture = model::quantize_texture(s.bump.gradients, p);
+  const model::HostStream host =
+      model::build_host_stream(s.scene, texture, s.bump.edge, s.settings, p);
+  const RegressionResult t = run_regression(b, host, p, o);
+  EXPECT_TRUE(t.clean()) << summary(t);
+}
+
 // The power table is the host's: one build shades any shininess in [1, 1024].
 TEST(PipelineBuilds, AnyShininessThroughTheConfigurationPort) {
   const RtlBuild& b = build_named("default");

@@ -105,6 +105,9 @@ void TexelFetchModule::process(FragmentToken& t) {
     t.texel = decode_texel_word(data, bytes, p);
     last_issue = last_accepted_;
     timer_.next_not_before(last_accepted_ + 1);
+    // TIMING.md section 4: the nearest A2 takes its fragment on the cycle the
+    // memory takes its request (the same cycle with a private port).
+    t.stamps.a2 = last_accepted_;
   } else {
     // TIMING.md section 4: the footprint's requests on consecutive cycles,
     // in its order; the fragment's data are there when the last arrives.
