@@ -82,10 +82,10 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cmd->add_option("--backpressure", o.backpressure,
-                  "Probability in [0, 1] that the sink is not ready on a cycle (default: the "
-                  "parameter set's)");
+                  "Probability in [0, 1) that the sink is not ready on a cycle (default: the "
+                  "parameter set's; at 1 it would never be)");
   cmd->add_option("--bubbles", o.bubbles,
-                  "Probability in [0, 1] of a one-cycle source bubble before a fragment");
+                  "Probability in [0, 1) of a one-cycle source bubble before a fragment");
   cmd->add_option("--pattern-seed", o.pattern_seed,
                   "Seed of the source and sink patterns (microarchitecture.seed)")
       ->check(CLI::Range(0, 1 << 24));
@@ -107,12 +107,21 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
 
 bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) {
   model::Params p = load_params(o.params);
+  // Both patterns need a chance of a ready cycle: a probability of 1 would
+  // hold the sink (or the source) for ever.
+  const auto below_one = [](const char* option, const std::string& text) {
+    const double q = probability(option, text);
+    if (q >= 1.0) {
+      throw UsageError(std::string(option) + ": " + text +
+                       " is outside [0, 1): at 1 nothing would ever pass");
+    }
+    return q;
+  };
   if (!o.backpressure.empty()) {
-    p.microarchitecture.sink_ready_probability =
-        1.0 - probability("--backpressure", o.backpressure);
+    p.microarchitecture.sink_ready_probability = 1.0 - below_one("--backpressure", o.backpressure);
   }
   if (!o.bubbles.empty()) {
-    p.microarchitecture.source_bubble_probability = probability("--bubbles", o.bubbles);
+    p.microarchitecture.source_bubble_probability = below_one("--bubbles", o.bubbles);
   }
   if (o.pattern_seed >= 0) p.microarchitecture.seed = o.pattern_seed;
   const double shininess =

@@ -486,6 +486,10 @@ if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
     regress --scene corners --params "$in/regress_angle.json"
   expect_error "regress backpressure" 2 "--backpressure: '1.5' is not a probability" -- \
     regress --scene corners --backpressure 1.5
+  expect_error "regress backpressure 1" 2 "--backpressure: 1 is outside [0, 1)" -- \
+    regress --scene corners --backpressure 1
+  expect_error "regress bubbles 1" 2 "--bubbles: 1 is outside [0, 1)" -- \
+    regress --scene corners --bubbles 1
   expect_error "regress unknown scene" 2 "--scene" -- regress --scene cube
   expect_error "regress report directory" 1 "cannot write (--report)" -- \
     regress --scene corners --report "$work/missing/r.json"
