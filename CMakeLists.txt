@@ -15,6 +15,11 @@ option(BM_BUILD_TESTS "Build the unit tests" ON)
 option(BM_BUILD_BENCHMARKS "Build the Google Benchmarks" ON)
 option(BM_BUILD_TOOLCHAIN_SMOKE "Build the Verilator+SystemC smoke test" ON)
 option(BM_BUILD_RTL "Build the RTL harness and its Verilator regression" ON)
+option(BM_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; the fuzz preset)" OFF)
+if(BM_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "BM_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                      "use the fuzz preset or -DCMAKE_CXX_COMPILER=clang++-14")
+endif()
 
 # Our own code: strict warnings. Applied per target so that verilated and
 # third-party code keeps its own flags.
@@ -47,4 +52,12 @@ endif()
 if(BM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(BM_BUILD_FUZZERS)
+  # clang checks what GCC does not: a private field that is set and never
+  # read (the statement's db_ in study_db.cpp).
+  set_source_files_properties(cli/src/study_db.cpp DIRECTORY cli
+                              PROPERTIES COMPILE_OPTIONS -Wno-unused-private-field)
+  add_subdirectory(tests/fuzz)
 endif()
