@@ -141,6 +141,13 @@ json parse_json(const std::string& text, const std::string& file) {
     const auto colon = reason.find(": ", reason.find("column"));
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw ImportError(file, position_of(text, e.byte), "malformed JSON: " + one_line(reason));
+  } catch (const json::out_of_range& e) {
+    // A number beyond a double (1e400) is nlohmann's out_of_range.406, which
+    // carries no position.
+    std::string reason = e.what();
+    const auto bracket = reason.find("] ");
+    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    throw ImportError(file, "", "malformed JSON: " + one_line(reason));
   }
 }
 

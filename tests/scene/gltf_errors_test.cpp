@@ -41,6 +41,17 @@ TEST_F(GltfErrors, MalformedJson) {
                "unexpected ','; expected string literal"));
 }
 
+// nlohmann reports a number beyond a double as out_of_range, not as a parse
+// error; it is malformed JSON all the same, in a .gltf and in a .glb.
+TEST_F(GltfErrors, NumberBeyondDouble) {
+  dir_.write("scene.gltf", "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[{\"scale\":[1e400,1,1]}]}");
+  EXPECT_EQ(testing::error_of([&] { import_scene(path_); }),
+            at("malformed JSON: number overflow parsing '1e400'"));
+  const std::string glb = dir_.write("scene.glb", testing::glb_bytes("[-9e999]", {}));
+  EXPECT_EQ(testing::error_of([&] { import_scene(glb); }),
+            glb + ": malformed JSON: number overflow parsing '-9e999'");
+}
+
 TEST_F(GltfErrors, MissingFiles) {
   EXPECT_EQ(testing::error_of([&] { import_scene((dir_.path() / "none.gltf").string()); }),
             (dir_.path() / "none.gltf").string() + ": file not found or not a regular file");
