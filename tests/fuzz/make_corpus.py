@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes the seed corpora of the fuzz harnesses into corpus/<harness>/.
+"""Writes the seed corpora of the fuzz harnesses into corpus/<harness>/ and
+their dictionaries into dict/<harness>.dict.
 
 Every seed is a small valid input (or one a reader should refuse in a
 particular way), so the fuzzer starts from the formats' interesting paths.
@@ -77,10 +78,14 @@ def pfms():
     }
 
 
-def params():
+def default_params():
     defaults = os.path.join(HERE, "..", "..", "build", "fuzz", "defaults.json")
     with open(os.environ.get("BM_DEFAULT_PARAMS", defaults), "rb") as f:
-        full = f.read()
+        return f.read()
+
+
+def params():
+    full = default_params()
     return {
         "defaults.json": full,
         "empty.json": b"{}\n",
@@ -204,6 +209,82 @@ def options():
     }
 
 
+def dict_entry(token):
+    out = ""
+    for byte in token.encode("latin-1"):
+        c = chr(byte)
+        if c in '"\\':
+            out += "\\" + c
+        elif 0x20 <= byte < 0x7F:
+            out += c
+        else:
+            out += "\\x%02X" % byte
+    return '"' + out + '"\n'
+
+
+def write_dict(harness, tokens):
+    with open(os.path.join(HERE, "dict", harness + ".dict"), "w") as f:
+        f.write("# Tokens libFuzzer splices into the inputs of %s.\n" % harness)
+        for token in dict.fromkeys(tokens):
+            f.write(dict_entry(token))
+
+
+NUMBERS = ["0", "-1", "1e400", "-9e999", "1e-400", "4294967295", "4294967296", "2147483648",
+           "9223372036854775807", "9223372036854775808", "18446744073709551616", "0.5", "1.0"]
+
+GLTF_KEYS = [
+    "asset", "version", "2.0", "scene", "scenes", "nodes", "children", "mesh", "meshes",
+    "primitives", "attributes", "POSITION", "NORMAL", "TEXCOORD_0", "TEXCOORD_1", "TANGENT",
+    "indices", "material", "materials", "mode", "normalTexture", "occlusionTexture", "index",
+    "texCoord", "scale", "strength", "pbrMetallicRoughness", "textures", "source", "sampler",
+    "samplers", "wrapS", "wrapT", "33071", "33648", "10497", "images", "uri", "mimeType",
+    "image/png", "image/jpeg", "bufferView", "bufferViews", "buffer", "buffers", "byteOffset",
+    "byteLength", "byteStride", "target", "accessors", "componentType", "5120", "5121", "5122",
+    "5123", "5125", "5126", "normalized", "count", "type", "SCALAR", "VEC2", "VEC3", "VEC4",
+    "MAT4", "min", "max", "sparse", "values", "cameras", "camera", "perspective", "orthographic",
+    "yfov", "aspectRatio", "znear", "zfar", "xmag", "ymag", "matrix", "translation", "rotation",
+    "extensions", "extensionsUsed", "extensionsRequired", "KHR_texture_transform",
+    "KHR_lights_punctual", "lights", "light", "directional", "point", "spot", "intensity",
+    "color", "offset", "data:application/octet-stream;base64,", "data:image/png;base64,",
+    "scene.bin", "../x", "/etc/passwd", "%2e%2e/", "\n--bin--\n", "null", "true", "false",
+]
+
+
+def dictionaries(defaults):
+    param_tokens = []
+    for section, body in json.loads(defaults).items():
+        param_tokens.append(section)
+        for key, value in body.items():
+            param_tokens.append(key)
+            if isinstance(value, str):
+                param_tokens.append(value)
+    param_tokens += ["round_half_up", "convergent", "truncate", "nearest", "bilinear", "off",
+                     "table", "vector", "angle", "shared", "private", "lru", "linear"]
+    return {
+        "gltf_fuzz": GLTF_KEYS + NUMBERS,
+        "glb_fuzz": GLTF_KEYS + NUMBERS + ["glTF", "JSON", "BIN\0"],
+        "params_json_fuzz": param_tokens + NUMBERS,
+        "params_file_fuzz": param_tokens + NUMBERS,
+        "obj_fuzz": ["v ", "vt ", "vn ", "f ", "l ", "p ", "o ", "g ", "s ", "usemtl ", "mtllib ",
+                     "newmtl ", "Ka ", "Kd ", "Ks ", "Ns ", "d ", "illum ", "map_Bump ", "bump ",
+                     "norm ", "map_Kd ", "-bm ", "-clamp on ", "-o ", "-s ", "-imfchan ",
+                     "scene.mtl", "t.png", "#--mtl--\n", "#--tex--\n", "/", "//", "\\\n",
+                     "-2147483648", "nan", "inf"] + NUMBERS,
+        "options_fuzz": ["size\n", "vec3\n", "list\n", "number\n", "sweep\n", "trace\n", "x", ",",
+                         ":", "=", "e", "E", "+", "-", ".", " ", "\t", "\n", "\v", "0x1p3", "inf",
+                         "nan", "angular_unit.angle_bits", "light_unit.renormalize",
+                         "microarchitecture.clock_mhz", "host.", "true", "false", "1000000",
+                         "999999999999999"] + NUMBERS,
+        "png_fuzz": ["\x89PNG\r\n\x1a\n", "IHDR", "IDAT", "IEND", "PLTE", "tRNS", "gAMA", "sRGB",
+                     "iCCP", "tEXt", "zTXt", "iTXt", "sBIT", "pHYs", "\0\0\x20\0",
+                     "\xff\xff\xff\xff"],
+        "pgm_fuzz": ["P2", "P5", "P2\n", "P5\n", "#", "\n", " ", "255", "256", "65535", "65536",
+                     "8192", "8193"] + NUMBERS,
+        "pfm_fuzz": ["Pf\n", "PF\n", "-1.0", "1.0", "-0", "+1", "8192", "8193", "\0\0\x80\x7f",
+                     "\0\0\xc0\x7f"] + NUMBERS,
+    }
+
+
 def main():
     sets = {
         "png_fuzz": pngs(), "pgm_fuzz": pgms(), "pfm_fuzz": pfms(),
@@ -217,6 +298,9 @@ def main():
         for name, data in files.items():
             with open(os.path.join(folder, name), "wb") as f:
                 f.write(data)
+    os.makedirs(os.path.join(HERE, "dict"), exist_ok=True)
+    for harness, tokens in dictionaries(default_params()).items():
+        write_dict(harness, tokens)
 
 
 if __name__ == "__main__":
