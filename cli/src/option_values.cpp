@@ -34,8 +34,9 @@ double parse_number(const std::string& option, const std::string& text) {
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
+  // strtod skips leading white space of every kind, line breaks included.
   if (text.empty() || end != text.c_str() + text.size() ||
-      text.find_first_of(" \t") != std::string::npos) {
+      text.find_first_of(" \t\n\v\f\r") != std::string::npos) {
     throw UsageError(option + ": " + quoted(text) + " is not a number");
   }
   if (!std::isfinite(v) || errno == ERANGE) {
