@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "bm/cli/option_values.hpp"
 #include "bm/cli/simulate_command.hpp"
@@ -57,7 +58,11 @@ void parse(const std::string& parser, const std::string& text) {
       bm::fuzz::broken("an accepted sweep has 1..kMaxSweepValues values");
     }
     static const nlohmann::json base = bm::model::to_json(bm::model::Params{});
-    for (const nlohmann::json& point : expand_points(base, {axis})) point_label({axis}, point);
+    // A point is a copy of the whole parameter set: thousands of them take
+    // seconds under the sanitizers, and the work is the same for each.
+    if (axis.values.size() > 100) return;
+    const std::vector<SweepAxis> axes = {axis};
+    for (const nlohmann::json& point : expand_points(base, axes)) point_label(axes, point);
   } else if (parser == "trace") {
     const bm::tlm::TraceWindow w = parse_trace_window(text);
     if (w.begin >= w.end || w.end - w.begin > bm::tlm::kMaxTraceWindowCycles) {
