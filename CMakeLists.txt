@@ -55,9 +55,5 @@ if(BM_BUILD_BENCHMARKS)
 endif()
 
 if(BM_BUILD_FUZZERS)
-  # clang checks what GCC does not: a private field that is set and never
-  # read (the statement's db_ in study_db.cpp).
-  set_source_files_properties(cli/src/study_db.cpp DIRECTORY cli
-                              PROPERTIES COMPILE_OPTIONS -Wno-unused-private-field)
   add_subdirectory(tests/fuzz)
 endif()

@@ -38,7 +38,7 @@ const json& at_key(const json& j, const std::string& key) {
 
 class Statement {
  public:
-  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db) {
+  Statement(sqlite3* db, const std::string& sql, const std::string& path) {
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
       throw FileError("'" + path + "': " + sqlite3_errmsg(db));
     }
@@ -64,7 +64,6 @@ class Statement {
   }
 
  private:
-  sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
 };
 
