@@ -176,20 +176,12 @@ json figures_of(const tlm::SimulationResult& s, const model::Params& p, const mo
   f["fragments_per_cycle"] = s.fragments_per_cycle;
   f["pixels_per_second"] = s.pixels_per_second;
   f["gpixels_per_second"] = s.pixels_per_second / 1e9;
-  const std::int64_t requests =
-      s.memory_system ? s.memory_system->requests
-                      : (p.microarchitecture.cache_bytes > 0 ? s.cache_hits + s.cache_misses
-                                                             : s.memory_requests);
-  f["texel_requests_per_fragment"] = static_cast<double>(requests) / fragments;
+  f["texel_requests_per_fragment"] = static_cast<double>(texel_requests(s, p)) / fragments;
   f["memory_bytes_per_fragment"] = static_cast<double>(s.memory_bytes) / fragments;
   const double lookups = static_cast<double>(s.cache_hits + s.cache_misses);
   f["l1_hit_rate_percent"] =
       lookups > 0 ? 100.0 * static_cast<double>(s.cache_hits) / lookups : 0.0;
-  const tlm::Cycle span = std::max(s.cycles, s.memory_busy.end());
-  f["memory_busy_percent"] = span > 0 && s.memory_channels > 0
-                                 ? 100.0 * static_cast<double>(s.memory_busy.total()) /
-                                       (static_cast<double>(span) * s.memory_channels)
-                                 : 0.0;
+  f["memory_busy_percent"] = 100.0 * memory_busy_share(s, p);
   tlm::Cycle ii = 0, credit = 0, memory = 0, backpressure = 0;
   for (const tlm::StageReport& st : s.stages) {
     ii += st.ii_stall;
