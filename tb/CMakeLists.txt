@@ -15,16 +15,29 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/bm_rtl_models.cmake)
 # and tests/regress use it). The power tables are for shininess 32, the
 # standard scenes' material.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/bm_rtl_pipelines.cmake)
-set(BM_RTL_PIPELINE_CONFIGS
-    default=${CMAKE_CURRENT_SOURCE_DIR}/configs/default.json
-    narrow=${CMAKE_CURRENT_SOURCE_DIR}/configs/narrow.json
-    wide=${CMAKE_CURRENT_SOURCE_DIR}/configs/wide.json
-    angle=${CMAKE_CURRENT_SOURCE_DIR}/configs/angle.json
-    bilinear=${CMAKE_CURRENT_SOURCE_DIR}/configs/bilinear.json
-    trilinear=${CMAKE_CURRENT_SOURCE_DIR}/configs/trilinear.json
-    bilinear1=${CMAKE_CURRENT_SOURCE_DIR}/configs/bilinear1.json
-    trilinear1=${CMAKE_CURRENT_SOURCE_DIR}/configs/trilinear1.json
-    CACHE STRING "name=params.json for every verilated pipeline build")
+# BM_RTL_PIPELINES picks the builds: `all` (every tb/configs/*.json, which
+# scripts/regress and `bumpsim regress` users want), or a ;-list of names
+# (scripts/test builds the six that its tests need: each build is about two
+# minutes of compiling on two cores).
+set(BM_RTL_PIPELINES all CACHE STRING "the tb/configs builds to verilate: all, or a ;-list of names")
+# (An older cache entry of the name=file list is dropped.)
+unset(BM_RTL_PIPELINE_CONFIGS CACHE)
+set(pipeline_configs "")
+if(BM_RTL_PIPELINES STREQUAL "all")
+  file(GLOB configs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/configs/*.json)
+  list(SORT configs)
+  foreach(config ${configs})
+    get_filename_component(name ${config} NAME_WE)
+    list(APPEND pipeline_configs ${name}=${config})
+  endforeach()
+else()
+  foreach(name ${BM_RTL_PIPELINES})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/configs/${name}.json)
+      message(FATAL_ERROR "BM_RTL_PIPELINES: no tb/configs/${name}.json")
+    endif()
+    list(APPEND pipeline_configs ${name}=${CMAKE_CURRENT_SOURCE_DIR}/configs/${name}.json)
+  endforeach()
+endif()
 # Line and toggle coverage of the default build, for scripts/coverage (off:
 # another verilation of the whole pipe).
 option(BM_RTL_COVERAGE "Also verilate the default pipeline with coverage" OFF)
@@ -32,7 +45,7 @@ set(coverage)
 if(BM_RTL_COVERAGE)
   set(coverage COVERAGE default)
 endif()
-bm_rtl_pipelines(bm_rtl_pipelines SHININESS 32 CONFIGS ${BM_RTL_PIPELINE_CONFIGS} ${coverage})
+bm_rtl_pipelines(bm_rtl_pipelines SHININESS 32 CONFIGS ${pipeline_configs} ${coverage})
 
 add_library(bm_regress STATIC
     src/pipe_stimulus.cpp

@@ -240,8 +240,17 @@ TEST_P(FilteringRegression, SharedMemorySystem) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Builds, FilteringRegression,
-                         ::testing::Values("bilinear", "trilinear", "bilinear1", "trilinear1"),
+// Every configured build with a filtering sampler (scripts/test builds the
+// two-pipe ones; scripts/regress every tb/configs build).
+std::vector<std::string> filtering_builds() {
+  std::vector<std::string> names;
+  for (const RtlBuild& b : rtl_builds()) {
+    if (!b.coverage && b.params.angular_unit.sampler != golden::SamplerMode::kNearest) names.push_back(b.name);
+  }
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Builds, FilteringRegression, ::testing::ValuesIn(filtering_builds()),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 // Nearest sampling on a shared memory system with two pipes: small L1s, an
@@ -615,7 +624,10 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
     EXPECT_EQ(entries_in(b.table_dir + "/bm_rsqrt.memh"), t.rsqrt);
     ++checked;
   }
-  EXPECT_EQ(checked, 8);
+  std::size_t builds = 0;
+  for (const RtlBuild& b : rtl_builds()) builds += b.coverage ? 0 : 1;
+  EXPECT_GT(checked, 0);
+  EXPECT_EQ(static_cast<std::size_t>(checked), builds);
 }
 
 // A run's harness-side settings may differ from the build's; its hardware
