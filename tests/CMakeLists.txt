@@ -24,8 +24,10 @@ endfunction()
 
 bm_layer_tests(golden golden bm_golden PCH <gtest/gtest.h>)
 bm_layer_tests(model model bm_model PCH <gtest/gtest.h>)
-# rtl_build_test compares the committed rtl/bm_pkg.sv with its generator.
-target_compile_definitions(bm_model_tests PRIVATE BM_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl")
+# rtl_build_test compares the committed rtl/bm_pkg.sv with its generator;
+# param_docs_test the README's parameter table with its one source.
+target_compile_definitions(bm_model_tests PRIVATE BM_RTL_DIR="${PROJECT_SOURCE_DIR}/rtl"
+                                                 BM_README="${PROJECT_SOURCE_DIR}/README.md")
 # Checks of the datapath against SystemC's own types (sc_fixed as an oracle).
 # No PCH: one file, and it defines SC_INCLUDE_FX before including SystemC.
 bm_layer_tests(model_oracle model bm_model PkgConfig::SYSTEMC)

@@ -155,6 +155,12 @@ expect_ok "normal map on sphere" render --scene sphere --normal-map "$in/normal.
 expect_ok "params" params --out "$out/params.json"
 grep -q '"total_table_bytes"' "$work/stdout" || fail "params output lacks total_table_bytes"
 expect_ok "params round trip" params --params "$out/params.json"
+echo '{"angular_unit": {"angle_bits": 14}}' > "$in/angle14.json"
+expect_ok "params describe" params --describe --params "$in/angle14.json"
+grep -Eq '^angular_unit\.angle_bits +bits +14 +hardware +range \[6, 20\]' "$work/stdout" ||
+  fail "params --describe lacks angle_bits with the file's value 14"
+expect_error "params markdown alone" 2 "--markdown: only with --describe" -- params --markdown
+expect_error "params describe out" 2 "writes no --out file" -- params --describe --out "$out/p.json"
 expect_ok "tables" tables --out-dir "$out/tables"
 [[ $(grep -vc '^//' "$out/tables/bm_cos.memh") -eq 1024 ]] || fail "bm_cos.memh does not hold 1024 entries"
 expect_ok "angular map" angular-map --bump noise --map-size 16x8 --out "$out/tex.memh"

@@ -1,6 +1,7 @@
 #pragma once
 // `bumpsim params`: the effective parameter set as JSON, with its derived
-// figures (tables and their bytes), as a starting point for a study.
+// figures (tables and their bytes), as a starting point for a study; or,
+// with --describe, what every key means (param_docs.hpp).
 #include <iosfwd>
 #include <string>
 
@@ -13,6 +14,8 @@ namespace bm::cli {
 struct ParamsOptions {
   std::string params;  // file; empty: defaults
   std::string out;     // file; empty: standard output
+  bool describe = false;  // every key's unit, range, default and meaning
+  bool markdown = false;  // --describe as the README's table
 };
 
 CLI::App* add_params_command(CLI::App& app, ParamsOptions& options);
