@@ -5,6 +5,7 @@ add_library(bm_cli_lib STATIC
     src/app.cpp
     src/atomic_file.cpp
     src/bump_source.cpp
+    src/error_maps.cpp
     src/file_scene.cpp
     src/image_io.cpp
     src/input_output_paths.cpp

@@ -26,26 +26,41 @@ CodeImage reference_codes(const golden::Image& intensity, int output_bits) {
 CodeError compare_codes(const CodeImage& test, const CodeImage& reference,
                         const golden::Grid<std::uint8_t>& mask, int output_bits) {
   CodeError e;
-  double sum = 0.0, sum_sq = 0.0;
+  double sum = 0.0, sum_sq = 0.0, sum_signed = 0.0;
   std::int64_t exact = 0, within = 0;
+  // Codes have at most 16 bits: errors lie in [-(2^16 - 1), 2^16 - 1].
+  int lo = 0, hi = -1;
+  std::vector<std::int64_t> all(2 * 65536, 0);
   for (std::size_t k = 0; k < test.data.size(); ++k) {
     if (!mask.data[k]) continue;
-    const double d = std::fabs(static_cast<double>(test.data[k]) - reference.data[k]);
+    const int signed_error = static_cast<int>(test.data[k]) - static_cast<int>(reference.data[k]);
+    const double d = std::fabs(static_cast<double>(signed_error));
     ++e.pixels;
     e.max_abs = std::max(e.max_abs, d);
     sum += d;
     sum_sq += d * d;
+    sum_signed += signed_error;
     exact += d == 0.0;
     within += d <= 1.0;
+    ++all[static_cast<std::size_t>(signed_error + 65536)];
+    if (hi < lo) {
+      lo = hi = signed_error;
+    } else {
+      lo = std::min(lo, signed_error);
+      hi = std::max(hi, signed_error);
+    }
   }
   if (e.pixels == 0) return e;
   const double n = static_cast<double>(e.pixels);
   e.mean_abs = sum / n;
+  e.mean_signed = sum_signed / n;
   e.exact_percent = 100.0 * static_cast<double>(exact) / n;
   e.within_one_percent = 100.0 * static_cast<double>(within) / n;
   const double peak = std::ldexp(1.0, output_bits) - 1.0;
   e.psnr_db = sum_sq == 0.0 ? std::numeric_limits<double>::infinity()
                             : 10.0 * std::log10(peak * peak / (sum_sq / n));
+  e.histogram_min = lo;
+  e.histogram.assign(all.begin() + (lo + 65536), all.begin() + (hi + 65536) + 1);
   return e;
 }
 

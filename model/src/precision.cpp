@@ -46,8 +46,12 @@ std::vector<SceneSetup> standard_scene_setups(int width, int height) {
 }
 
 std::vector<StudyScene> standard_scenes(int width, int height) {
+  return study_scenes(standard_scene_setups(width, height));
+}
+
+std::vector<StudyScene> study_scenes(std::vector<SceneSetup> setups) {
   std::vector<StudyScene> out;
-  for (SceneSetup& setup : standard_scene_setups(width, height)) {
+  for (SceneSetup& setup : setups) {
     StudyScene s;
     static_cast<SceneSetup&>(s) = std::move(setup);
     s.angular = golden::render(s.scene, s.bump, s.settings);
@@ -59,26 +63,52 @@ std::vector<StudyScene> standard_scenes(int width, int height) {
   return out;
 }
 
-CodeError combine(const std::vector<CodeError>& parts, int output_bits) {
-  CodeError c;
-  double sum_sq = 0.0, sum = 0.0, exact = 0.0, within = 0.0;
-  for (const CodeError& e : parts) {
-    const double n = static_cast<double>(e.pixels);
-    c.pixels += e.pixels;
-    c.max_abs = std::max(c.max_abs, e.max_abs);
-    sum += e.mean_abs * n;
-    exact += e.exact_percent * n;
-    within += e.within_one_percent * n;
-    sum_sq += mean_squared(e, output_bits) * n;
+CodeError combine(const std::vector<CodeError>& parts, int output_bits,
+                  const std::vector<double>& weights) {
+  if (!weights.empty() && weights.size() != parts.size()) {
+    throw ParamError("weights: " + std::to_string(weights.size()) + " for " +
+                     std::to_string(parts.size()) + " scenes");
   }
-  if (c.pixels == 0) return c;
-  const double n = static_cast<double>(c.pixels);
-  c.mean_abs = sum / n;
-  c.exact_percent = exact / n;
-  c.within_one_percent = within / n;
+  CodeError c;
+  double sum_sq = 0.0, sum = 0.0, sum_signed = 0.0, exact = 0.0, within = 0.0, all = 0.0;
+  int lo = 0, hi = -1;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const CodeError& e = parts[k];
+    c.pixels += e.pixels;
+    if (e.pixels == 0) continue;
+    const double w = weights.empty() ? static_cast<double>(e.pixels) : weights[k];
+    all += w;
+    c.max_abs = std::max(c.max_abs, e.max_abs);
+    sum += e.mean_abs * w;
+    sum_signed += e.mean_signed * w;
+    exact += e.exact_percent * w;
+    within += e.within_one_percent * w;
+    sum_sq += mean_squared(e, output_bits) * w;
+    if (e.histogram.empty()) continue;
+    const int top = e.histogram_min + static_cast<int>(e.histogram.size()) - 1;
+    if (hi < lo) {
+      lo = e.histogram_min;
+      hi = top;
+    } else {
+      lo = std::min(lo, e.histogram_min);
+      hi = std::max(hi, top);
+    }
+  }
+  if (c.pixels == 0 || all == 0.0) return c;
+  c.histogram_min = lo;
+  c.histogram.assign(static_cast<std::size_t>(hi - lo + 1), 0);
+  for (const CodeError& e : parts) {
+    for (std::size_t i = 0; i < e.histogram.size(); ++i) {
+      c.histogram[static_cast<std::size_t>(e.histogram_min - lo) + i] += e.histogram[i];
+    }
+  }
+  c.mean_abs = sum / all;
+  c.mean_signed = sum_signed / all;
+  c.exact_percent = exact / all;
+  c.within_one_percent = within / all;
   const double peak = std::ldexp(1.0, output_bits) - 1.0;
   c.psnr_db = sum_sq == 0.0 ? std::numeric_limits<double>::infinity()
-                            : 10.0 * std::log10(peak * peak / (sum_sq / n));
+                            : 10.0 * std::log10(peak * peak / (sum_sq / all));
   return c;
 }
 
@@ -88,7 +118,7 @@ CodeError algorithmic_error(const StudyScene& s, int output_bits) {
 }
 
 PointResult evaluate_point(const Params& p, const std::vector<StudyScene>& scenes,
-                           const Targets& targets) {
+                           const Targets& targets, const Pooling& pooling) {
   validate(p);
   const int bits = p.angular_unit.output_bits;
   PointResult r;
@@ -102,6 +132,7 @@ PointResult evaluate_point(const Params& p, const std::vector<StudyScene>& scene
     sr.total = compare_codes(f.codes, reference_codes(s.blinn.image, bits), s.blinn.covered, bits);
     sr.min_light_length = f.min_light_length;
     sr.counters = f.counters;
+    if (pooling.keep_codes) sr.codes = f.codes;
     quantization.push_back(sr.quantization);
     total.push_back(sr.total);
     r.min_light_length = std::min(r.min_light_length, f.min_light_length);
@@ -110,8 +141,8 @@ PointResult evaluate_point(const Params& p, const std::vector<StudyScene>& scene
     r.normal.p99_degrees = std::max(r.normal.p99_degrees, n.p99_degrees);
     r.scenes.push_back(sr);
   }
-  r.quantization = combine(quantization, bits);
-  r.total = combine(total, bits);
+  r.quantization = combine(quantization, bits, pooling.weights);
+  r.total = combine(total, bits, pooling.weights);
   r.table_bytes = total_table_bytes(p);
   r.meets_targets = r.quantization.within_one_percent >= targets.within_one_percent &&
                     r.quantization.psnr_db >= targets.psnr_db &&

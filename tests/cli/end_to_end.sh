@@ -174,6 +174,28 @@ done
 [[ $(wc -l <"$out/study/precision.csv") -eq 3 ]] || fail "precision.csv should hold a header and 2 points"
 grep -q '"filter": "trilinear/angle"' "$out/study/precision.json" ||
   fail "precision.json lacks the texture-filtering comparison"
+# Error maps, scene choice, weights and targets; a proposal that is rendered.
+expect_ok "precision maps" precision --size 24x24 --scenes sphere,flat --weights 1,3 \
+  --target psnr=40 --target within1=95 --sweep angular_unit.cos_addr_bits=7,8 \
+  --maps "$out/maps" --out-dir "$out/study"
+for f in sphere-bricks-error.png sphere-bricks-error.pfm sphere-bricks-mask.png flat-bricks-error.png maps.svg; do
+  [[ -s $out/maps/cos_addr_bits=7/$f ]] || fail "precision --maps did not write cos_addr_bits=7/$f"
+done
+grep -q "pooled with weights 1,3" "$work/stdout" || fail "precision does not say how it pooled"
+grep -q "signed error histogram" "$work/stdout" || fail "precision prints no error histogram"
+grep -q '"mean_signed_lsb"' "$out/study/precision.json" || fail "precision.json lacks the bias"
+grep -q '"psnr_db": "inf"' "$out/study/precision.json" && fail "precision.json holds \"inf\" for a number"
+expect_ok "precision propose" precision --size 16x16 --scenes flat --target within1=95 --propose \
+  --out-dir "$out/study"
+grep -q "meets the targets" "$work/stdout" || fail "precision --propose does not report its rendered proposal"
+[[ -s $out/study/proposal.json ]] || fail "precision --propose wrote no proposal.json"
+expect_ok "propose round trip" params --params "$out/study/proposal.json"
+expect_error "precision scene" 2 "'cube' is not a standard scene" -- precision --scenes sphere,cube --out-dir "$out/p"
+expect_error "precision weights" 2 "2 weights for 1 scenes" -- precision --scenes sphere --weights 1,2 --out-dir "$out/p"
+expect_error "precision target" 2 "unknown target 'speed'" -- precision --target speed=3 --out-dir "$out/p"
+expect_error "precision target value" 2 "'x' is not a number" -- precision --target psnr=x --out-dir "$out/p"
+expect_error "propose sweep" 2 "takes no --sweep" -- precision --propose --sweep angular_unit.angle_bits=8:9 --out-dir "$out/p"
+expect_error "precision material" 2 "--shininess" -- precision --shininess -1 --out-dir "$out/p"
 expect_ok "help" render --help
 grep -q -- "--light-vector" "$work/stdout" || fail "render --help does not list --light-vector"
 

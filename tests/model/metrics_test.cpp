@@ -47,6 +47,33 @@ TEST(CompareCodes, TinyImageByHand) {
   EXPECT_DOUBLE_EQ(f.psnr_db, e.psnr_db);
 }
 
+// Signed errors test - reference: 0, +1, -5, 0 (and a masked +9): bias
+// -4/4 = -1, histogram from -5: one at -5, two at 0, one at +1.
+TEST(CompareCodes, BiasAndSignedHistogramByHand) {
+  const CodeImage test = image(5, 1, {10, 12, 20, 0, 9});
+  const CodeImage ref = image(5, 1, {10, 11, 25, 0, 0});
+  const CodeError e = compare_codes(test, ref, mask(5, 1, {1, 1, 1, 1, 0}), 8);
+  EXPECT_DOUBLE_EQ(e.mean_signed, -1.0);
+  EXPECT_EQ(e.histogram_min, -5);
+  EXPECT_EQ(e.histogram, (std::vector<std::int64_t>{1, 0, 0, 0, 0, 2, 1}));
+  EXPECT_EQ(e.pixels_with_error(-5), 1);
+  EXPECT_EQ(e.pixels_with_error(0), 2);
+  EXPECT_EQ(e.pixels_with_error(9), 0);  // masked
+  EXPECT_EQ(e.pixels_with_error(-6), 0);
+  // The other direction mirrors it.
+  const CodeError f = compare_codes(ref, test, mask(5, 1, {1, 1, 1, 1, 0}), 8);
+  EXPECT_DOUBLE_EQ(f.mean_signed, 1.0);
+  EXPECT_EQ(f.histogram_min, -1);
+  EXPECT_EQ(f.pixels_with_error(5), 1);
+  // Full-scale 16-bit errors both ways fit the histogram.
+  const CodeError g =
+      compare_codes(image(2, 1, {65535, 0}), image(2, 1, {0, 65535}), mask(2, 1, {1, 1}), 16);
+  EXPECT_EQ(g.histogram_min, -65535);
+  EXPECT_EQ(g.histogram.size(), 2u * 65535 + 1);
+  EXPECT_EQ(g.pixels_with_error(65535), 1);
+  EXPECT_EQ(g.pixels_with_error(-65535), 1);
+}
+
 TEST(CompareCodes, MaskExcludesPixels) {
   // Masking out the pixel that differs by 5 (and a wildly different
   // uncovered one): differences 0, 1, 0 over 3 pixels. MSE 1/3,

@@ -20,6 +20,14 @@ struct PrecisionOptions {
   std::string size = "128x128";     // image size of every standard scene
   std::string out_dir = "out/precision";
   int threads = 0;  // 0: one per hardware thread
+  std::string scenes = "flat,plane,sphere,torus";  // of the standard scenes
+  std::string weights;                // "1,1,2,1": per scene; empty: by pixels
+  std::vector<std::string> targets;   // "within1=99.5", "psnr=50", "bytes=4096"
+  double ambient = 0.05;              // the scenes' material
+  double specular = 0.3;
+  double shininess = 32.0;
+  std::string maps;   // folder for the error maps; empty: none
+  bool propose = false;  // the narrowest widths meeting the targets
 };
 
 CLI::App* add_precision_command(CLI::App& app, PrecisionOptions& options);

@@ -22,6 +22,16 @@ struct CodeError {
   double exact_percent = 0.0;
   double within_one_percent = 0.0;
   double psnr_db = 0.0;  // infinite when the images are identical
+  double mean_signed = 0.0;  // test - reference, LSBs: the bias
+  // Pixels by signed error test - reference in LSBs (codes are integers):
+  // histogram[e - histogram_min] pixels have error e.
+  int histogram_min = 0;
+  std::vector<std::int64_t> histogram;
+  std::int64_t pixels_with_error(int lsb) const {
+    const int k = lsb - histogram_min;
+    return k < 0 || k >= static_cast<int>(histogram.size()) ? 0
+                                                            : histogram[static_cast<std::size_t>(k)];
+  }
 };
 
 // Compares test against reference over the pixels where mask is non-zero.

@@ -39,6 +39,8 @@ SceneSetup make_scene_setup(golden::SceneKind kind, const std::string& map, int 
 std::vector<SceneSetup> standard_scene_setups(int width, int height);
 // The same scenes rendered in float (angular and Blinn).
 std::vector<StudyScene> standard_scenes(int width, int height);
+// Any scene setups rendered in float (angular and Blinn), as above.
+std::vector<StudyScene> study_scenes(std::vector<SceneSetup> setups);
 
 struct Targets {
   double within_one_percent = 99.0;
@@ -47,10 +49,11 @@ struct Targets {
 };
 
 struct SceneResult {
-  CodeError quantization;
+  CodeError quantization;  // fixed - float angular
   CodeError total;
   double min_light_length = 1.0;
   DatapathCounters counters;
+  CodeImage codes;  // the datapath's image, when evaluate_point is asked to keep it
 };
 
 struct PointResult {
@@ -63,13 +66,24 @@ struct PointResult {
   bool meets_targets = false;
 };
 
+// How the scenes' errors pool into the point's: empty weights weigh every
+// pixel alike (a large scene counts more); otherwise scene k counts
+// weights[k] / sum(weights) of every mean and percentage, whatever its
+// pixels. keep_codes keeps each scene's image (SceneResult::codes).
+struct Pooling {
+  std::vector<double> weights;
+  bool keep_codes = false;
+};
+
 PointResult evaluate_point(const Params& p, const std::vector<StudyScene>& scenes,
-                           const Targets& targets = {});
+                           const Targets& targets = {}, const Pooling& pooling = {});
 
 // Float angular against Blinn, at the given output bits.
 CodeError algorithmic_error(const StudyScene& s, int output_bits);
 
-// Pixel-weighted combination; PSNR from the pooled mean squared error.
-CodeError combine(const std::vector<CodeError>& parts, int output_bits);
+// Pixel-weighted combination (or weighted per part, see Pooling); PSNR from
+// the pooled mean squared error; the histograms add up.
+CodeError combine(const std::vector<CodeError>& parts, int output_bits,
+                  const std::vector<double>& weights = {});
 
 }  // namespace bm::model
