@@ -547,7 +547,7 @@ void run_precision(const PrecisionOptions& o, std::ostream& out, std::ostream& e
   out << "cheapest point meeting the targets: "
       << (cheapest
               ? cheapest->label + " (" +
-                    std::to_string(static_cast<long long>(cheapest->result.table_bytes)) + " bytes)"
+                    std::to_string(std::llround(cheapest->result.table_bytes)) + " bytes)"
               : std::string("none"))
       << "\n";
   if (proposal) print_proposal(out, *proposal);
