@@ -573,6 +573,19 @@ module bm_a3_shade #(
   end
 
 `ifndef SYNTHESIS
+  // Every power-table read and write stays inside its 2^a + 1 entries (an
+  // out-of-range read returns X in simulation and garbage in silicon, even
+  // where its weight is zero).
+  assert property (@(posedge clk_i) disable iff (!rst_ni) knot <= LastKnot && next_knot <= LastKnot)
+    else $error("bm_a3_shade: power-table read at %0d or %0d beyond entry %0d", knot, next_knot,
+                LastKnot);
+  if (TableWritePort) begin : g_write_bounds
+    for (genvar j = 0; j < TableWriteRate; j++) begin : g_lane_bound
+      assert property (@(posedge clk_i) disable iff (!rst_ni)
+          we_i && wcount_i > RateWidth'(j) |-> windex_i + IndexWidth'(j) <= LastKnot)
+        else $error("bm_a3_shade: power-table write beyond entry %0d", LastKnot);
+    end
+  end
   bm_stream_checker #(
     .InWidth ($bits({normal_theta_i, normal_phi_i, light_theta_i, light_phi_i, half_theta_i,
                      half_phi_i, ambient_i, specular_i, copy_i, user_i})),

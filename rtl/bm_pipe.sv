@@ -169,7 +169,12 @@ module bm_pipe #(
   output logic [OutputBits-1:0]       code_o,
   output logic [CoordBits-1:0]        x_o,
   output logic [CoordBits-1:0]        y_o,
-  output logic [3:0]                  flags_o   // {l2, renorm, a3, clipped}
+  output logic [3:0]                  flags_o,  // {l2, renorm, a3, clipped}
+  // Observation: the stages that accept an item on this cycle (TIMING.md's
+  // stamps), {sink, A3, A2, A1, L2, L1}; L1's item is a triangle, the
+  // others' a fragment. No function; the regression compares every stage's
+  // accept cycles with the TLM model's.
+  output logic [5:0]                  accept_o
 );
 
   // What each stage's unit is, and its own latency (model::rtl_unit_latencies
@@ -865,6 +870,8 @@ module bm_pipe #(
     .table_data_o   (table_data),
     .table_count_o  (table_count)
   );
+
+  assign accept_o = {out_valid_o & out_ready_i, a3_issue, a1_pop, a1_issue, l2_issue, l1_issue};
 
 `ifndef SYNTHESIS
   initial begin

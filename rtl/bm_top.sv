@@ -118,7 +118,10 @@ module bm_top #(
   output logic [Pipes*OutputBits-1:0] code_o,
   output logic [Pipes*CoordBits-1:0] x_o,
   output logic [Pipes*CoordBits-1:0] y_o,
-  output logic [Pipes*4-1:0] flags_o
+  output logic [Pipes*4-1:0] flags_o,
+  // Observation: pipe p's stage accepts of the cycle at [6p +: 6]
+  // (bm_pipe accept_o).
+  output logic [Pipes*6-1:0] accept_o
 );
 
   for (genvar p = 0; p < Pipes; p++) begin : g_pipe
@@ -222,7 +225,8 @@ module bm_top #(
       .code_o      (code_o[p*OutputBits +: OutputBits]),
       .x_o         (x_o[p*CoordBits +: CoordBits]),
       .y_o         (y_o[p*CoordBits +: CoordBits]),
-      .flags_o     (flags_o[p*4 +: 4])
+      .flags_o     (flags_o[p*4 +: 4]),
+      .accept_o    (accept_o[p*6 +: 6])
     );
   end
 

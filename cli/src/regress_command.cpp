@@ -261,13 +261,30 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
       out << "; " << s.harness.cycles << " cycles, " << fixed(s.wall_seconds, 2) << " s ("
           << si(fps, 1) << "fragments/s, " << si(cps, 1) << "cycles/s)\n";
       for (const tb::Mismatch& m : s.board.first) out << "    " << tb::describe(m) << "\n";
+      // Every stage's accepts against the TLM's stamps: the earliest
+      // mismatching stage is where a timing error starts.
+      nlohmann::json stage_json;
+      std::int64_t stage_total = 0;
+      for (int k = 0; k < tb::kComparedStages; ++k) {
+        stage_json[tb::stage_name(static_cast<tb::Stage>(k))] = s.board.stage_mismatches[static_cast<std::size_t>(k)];
+        stage_total += s.board.stage_mismatches[static_cast<std::size_t>(k)];
+      }
+      if (stage_total > 0) {
+        out << "    stage accepts: " << stage_total << " of " << s.board.stage_accepts_compared
+            << " differ from the TLM's stamps; first at\n";
+        for (const tb::StageMismatch& m : s.board.first_stage) {
+          out << "      " << tb::describe(m) << "\n";
+        }
+      }
       for (const std::string& e : s.harness.errors) out << "    error: " << e << "\n";
       values += s.board.value_mismatches;
-      cycles += s.board.cycle_mismatches;
+      cycles += s.board.cycle_mismatches + stage_total;
       jf["seeds"].push_back({{"x_seed", s.x_seed},
                              {"compared", s.board.compared},
                              {"value_mismatches", s.board.value_mismatches},
                              {"cycle_mismatches", s.board.cycle_mismatches},
+                             {"stage_accepts_compared", s.board.stage_accepts_compared},
+                             {"stage_mismatches", stage_json},
                              {"lost", s.board.lost},
                              {"extra", s.board.extra},
                              {"errors", s.harness.errors},

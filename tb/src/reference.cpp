@@ -29,12 +29,20 @@ std::vector<FragmentResult> datapath_results(const model::HostStream& host,
   return out;
 }
 
-std::vector<tlm::Cycle> tlm_sink_cycles(const model::HostStream& host, const model::Params& p) {
-  const tlm::SimulationResult r = tlm::simulate(host, p, {});
+std::vector<tlm::StageStamps> tlm_stage_stamps(const model::HostStream& host,
+                                               const model::Params& p) {
+  return tlm::simulate(host, p, {}).records.stamps;
+}
+
+std::vector<tlm::Cycle> sink_cycles(const std::vector<tlm::StageStamps>& stamps) {
   std::vector<tlm::Cycle> cycles;
-  cycles.reserve(r.records.stamps.size());
-  for (const tlm::StageStamps& s : r.records.stamps) cycles.push_back(s.sink);
+  cycles.reserve(stamps.size());
+  for (const tlm::StageStamps& s : stamps) cycles.push_back(s.sink);
   return cycles;
+}
+
+std::vector<tlm::Cycle> tlm_sink_cycles(const model::HostStream& host, const model::Params& p) {
+  return sink_cycles(tlm_stage_stamps(host, p));
 }
 
 }  // namespace bm::tb

@@ -15,10 +15,12 @@ namespace {
 // comparison between seeds.
 template <class Model>
 SeedResult run_seed(const model::HostStream& host, const model::Params& p,
-                    const std::vector<FragmentResult>& values, const std::vector<Cycle>& cycles,
-                    const HarnessOptions& h, std::vector<FragmentResult>* observed) {
+                    const std::vector<FragmentResult>& values,
+                    const std::vector<tlm::StageStamps>& stamps, const HarnessOptions& h,
+                    std::vector<FragmentResult>* observed) {
   const auto start = std::chrono::steady_clock::now();
-  Scoreboard board(values, cycles, host, p);
+  Scoreboard board(values, sink_cycles(stamps), host, p);
+  board.set_stage_stamps(stamps);
   SeedResult r;
   r.x_seed = h.x_seed;
   {
@@ -32,8 +34,9 @@ SeedResult run_seed(const model::HostStream& host, const model::Params& p,
 }
 
 using SeedRunner = SeedResult (*)(const model::HostStream&, const model::Params&,
-                                  const std::vector<FragmentResult>&, const std::vector<Cycle>&,
-                                  const HarnessOptions&, std::vector<FragmentResult>*);
+                                  const std::vector<FragmentResult>&,
+                                  const std::vector<tlm::StageStamps>&, const HarnessOptions&,
+                                  std::vector<FragmentResult>*);
 
 SeedRunner runner_of(const std::string& name) {
 #define BM_RTL_RUNNER(build, params_text, shininess, tables) \
@@ -95,7 +98,7 @@ RegressionResult run_regression(const RtlBuild& build, const model::HostStream& 
   }
   const SeedRunner run = runner_of(build.name);
   const std::vector<FragmentResult> values = datapath_results(host, p);
-  const std::vector<Cycle> cycles = tlm_sink_cycles(host, p);
+  const std::vector<tlm::StageStamps> stamps = tlm_stage_stamps(host, p);
   RegressionResult r;
   r.fragments = static_cast<std::int64_t>(host.fragments.size());
   std::vector<FragmentResult> first_seen;
@@ -107,7 +110,7 @@ RegressionResult run_regression(const RtlBuild& build, const model::HostStream& 
       h.coverage_path = o.coverage_prefix + "seed" + std::to_string(h.x_seed) + ".dat";
     }
     std::vector<FragmentResult> seen;
-    r.seeds.push_back(run(host, p, values, cycles, h, &seen));
+    r.seeds.push_back(run(host, p, values, stamps, h, &seen));
     if (i == 0) {
       first_seen = std::move(seen);
     } else if (seen != first_seen) {
@@ -122,13 +125,21 @@ RegressionResult run_regression(const RtlBuild& build, const model::HostStream& 
       const Mismatch& m = bad.board.first.front();
       at = m.fragment >= 0 ? std::min(m.expected.sink, m.actual.sink) : m.actual.sink;
     }
+    if (!bad.board.first_stage.empty()) {
+      // A stage's accept goes wrong before any sink cycle does.
+      const StageMismatch& m = bad.board.first_stage.front();
+      const Cycle stage_at = m.expected < 0   ? m.actual
+                             : m.actual < 0   ? m.expected
+                                              : std::min(m.expected, m.actual);
+      at = std::min(at, stage_at);
+    }
     HarnessOptions h;
     h.x_seed = bad.x_seed;
     h.reset_at = o.reset_at;
     h.trace.path = o.wave_path;
     h.trace.first = static_cast<std::uint64_t>(std::max<Cycle>(0, at - o.wave_margin));
     h.trace.last = static_cast<std::uint64_t>(at + o.wave_margin);
-    run(host, p, values, cycles, h, nullptr);
+    run(host, p, values, stamps, h, nullptr);
     r.waveform = o.wave_path;
   }
   return r;

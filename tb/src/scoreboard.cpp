@@ -40,6 +40,50 @@ void Scoreboard::observe(int pipe, const FragmentResult& actual) {
   }
 }
 
+const char* stage_name(Stage s) {
+  static const char* names[kComparedStages] = {"l1", "l2", "a1", "a2", "a3"};
+  return names[static_cast<int>(s)];
+}
+
+void Scoreboard::set_stage_stamps(const std::vector<tlm::StageStamps>& stamps) {
+  if (stamps.size() != values_.size()) {
+    throw std::invalid_argument("scoreboard: stage stamps of another frame");
+  }
+  report_.stages_compared = true;
+  stages_.assign(pipes_.size(), {});
+  for (std::size_t p = 0; p < pipes_.size(); ++p) {
+    for (const std::int64_t k : pipes_[p].fragments) {
+      const tlm::StageStamps& t = stamps[static_cast<std::size_t>(k)];
+      const tlm::Cycle at[kComparedStages] = {t.l1, t.l2, t.a1, t.a2, t.a3};
+      for (int s = 0; s < kComparedStages; ++s) {
+        if (s == 0 && t.l1 < 0) continue;  // not the first of its triangle in this pipe
+        stages_[p][static_cast<std::size_t>(s)].cycles.push_back(at[s]);
+        stages_[p][static_cast<std::size_t>(s)].fragments.push_back(k);
+      }
+    }
+  }
+}
+
+void Scoreboard::stage_mismatch(const StageMismatch& m) {
+  ++report_.stage_mismatches[static_cast<std::size_t>(m.stage)];
+  for (const StageMismatch& f : report_.first_stage) {
+    if (f.stage == m.stage) return;  // the earliest of each stage is kept
+  }
+  report_.first_stage.push_back(m);
+}
+
+void Scoreboard::observe_accept(int pipe, Stage stage, tlm::Cycle cycle) {
+  if (stages_.empty()) return;
+  Expected& e = stages_.at(static_cast<std::size_t>(pipe))[static_cast<std::size_t>(stage)];
+  ++report_.stage_accepts_compared;
+  const std::size_t n = e.next++;
+  if (n >= e.cycles.size()) {
+    stage_mismatch({stage, pipe, static_cast<std::int64_t>(n), -1, -1, cycle});
+  } else if (e.cycles[n] != cycle) {
+    stage_mismatch({stage, pipe, static_cast<std::int64_t>(n), e.fragments[n], e.cycles[n], cycle});
+  }
+}
+
 bool Scoreboard::pipe_done(int pipe) const {
   const auto p = static_cast<std::size_t>(pipe);
   return next_[p] >= pipes_[p].fragments.size();
@@ -53,10 +97,33 @@ bool Scoreboard::done() const {
 }
 
 ScoreboardReport Scoreboard::finish() {
+  // Accepts the model has and the RTL never made.
+  for (std::size_t p = 0; p < stages_.size(); ++p) {
+    for (int s = 0; s < kComparedStages; ++s) {
+      Expected& e = stages_[p][static_cast<std::size_t>(s)];
+      if (e.next < e.cycles.size()) {
+        stage_mismatch({static_cast<Stage>(s), static_cast<int>(p),
+                        static_cast<std::int64_t>(e.next), e.fragments[e.next], e.cycles[e.next],
+                        -1});
+        report_.stage_mismatches[static_cast<std::size_t>(s)] +=
+            static_cast<std::int64_t>(e.cycles.size() - e.next) - 1;
+        e.next = e.cycles.size();
+      }
+    }
+  }
   ScoreboardReport r = report_;
   for (std::size_t p = 0; p < pipes_.size(); ++p) {
     r.lost += static_cast<std::int64_t>(pipes_[p].fragments.size() - next_[p]);
   }
+  std::stable_sort(r.first_stage.begin(), r.first_stage.end(),
+                   [](const StageMismatch& a, const StageMismatch& b) {
+                     const auto at = [](const StageMismatch& m) {
+                       return m.expected < 0 ? m.actual
+                              : m.actual < 0 ? m.expected
+                                             : std::min(m.expected, m.actual);
+                     };
+                     return at(a) < at(b);
+                   });
   return r;
 }
 
@@ -72,6 +139,25 @@ std::string describe(const Mismatch& m) {
     << " at cycle " << m.expected.sink << "; RTL code " << m.actual.code << " flags "
     << m.actual.flags << " pixel " << m.actual.x << "," << m.actual.y << " at cycle "
     << m.actual.sink << (m.value ? " [value]" : "") << (m.cycle ? " [cycle]" : "");
+  return o.str();
+}
+
+std::string describe(const StageMismatch& m) {
+  std::ostringstream o;
+  o << "stage " << stage_name(m.stage) << ", pipe " << m.pipe << ", accept " << m.item;
+  if (m.fragment >= 0) o << " (fragment " << m.fragment << ")";
+  o << ": TLM ";
+  if (m.expected >= 0) {
+    o << "cycle " << m.expected;
+  } else {
+    o << "none";
+  }
+  o << ", RTL ";
+  if (m.actual >= 0) {
+    o << "cycle " << m.actual;
+  } else {
+    o << "none";
+  }
   return o.str();
 }
 

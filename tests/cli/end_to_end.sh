@@ -529,8 +529,9 @@ if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
     grep -q '"clean": true' "$out/regress.json" || fail "regress --report does not say clean"
   fi
   # The angle build's hardware (tb/configs/angle.json) regresses.
-  echo '{"light_unit": {"domain": "angle"}, "microarchitecture": {"l1_latency": 31,
-    "l1_fifo_depth": 16, "a1_latency": 2, "a1_fifo_depth": 3}}' >"$in/regress_angle_build.json"
+  echo '{"light_unit": {"domain": "angle"}, "angular_unit": {"cos_addr_bits": 8},
+    "microarchitecture": {"l1_latency": 31, "l1_fifo_depth": 16, "a1_latency": 2,
+    "a1_fifo_depth": 3}}' >"$in/regress_angle_build.json"
   if expect_ok "regress angle build" regress --scene corners --seeds 1 --backpressure 0.3 \
     --params "$in/regress_angle_build.json"; then
     grep -q '^PASS: 720 fragments compared under 1 X seed(s), 0 value mismatches, 0 cycle mismatches' \

@@ -40,6 +40,7 @@ std::string summary(const RegressionResult& r) {
          std::to_string(seed.board.lost) + " lost, " + std::to_string(seed.board.extra) +
          " extra\n";
     for (const Mismatch& m : seed.board.first) s += "  " + describe(m) + "\n";
+    for (const StageMismatch& m : seed.board.first_stage) s += "  " + describe(m) + "\n";
     for (const std::string& e : seed.harness.errors) s += "  error: " + e + "\n";
   }
   if (!r.seeds_agree) s += "the X seeds disagree\n";
@@ -371,6 +372,56 @@ TEST(PipelineScoreboard, CatchesOneWrongCycleAndOneWrongValue) {
   EXPECT_EQ(r.first[1].actual.code ^ 1, r.first[1].expected.code);
 }
 
+// Every stage's accepts are compared with the TLM's stamps, so a timing
+// error shows at the stage that makes it: with the model one credit short at
+// one stage (its output FIFO one entry shallower than the RTL's) under heavy
+// backpressure, the earliest mismatch names that stage; and the real stamps
+// give none.
+TEST(PipelineScoreboard, AOneCreditErrorIsNamedAtItsStage) {
+  const RtlBuild& b = build_named("default");
+  model::Params p = b.params;
+  p.microarchitecture.sink_ready_probability = 0.15;
+  const auto f = random_frame(p, b.shininess, 5, 120);
+  const std::vector<FragmentResult> values = datapath_results(f->host, p);
+  struct Case {
+    const char* stage;
+    int model::MicroArchParams::*depth;  // nullptr: a stage timing's fifo_depth
+    model::StageTiming model::PipeParams::*timing;
+  };
+  const Case cases[] = {{"none", nullptr, nullptr},
+                        {"l1", nullptr, &model::PipeParams::l1},
+                        {"l2", nullptr, &model::PipeParams::l2},
+                        {"a1", nullptr, &model::PipeParams::a1},
+                        {"a2", &model::MicroArchParams::a2_fifo_depth, nullptr},
+                        {"a3", nullptr, &model::PipeParams::a3}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.stage);
+    model::Params short_one = p;
+    if (c.depth != nullptr) short_one.microarchitecture.*(c.depth) -= 1;
+    if (c.timing != nullptr) (short_one.microarchitecture.*(c.timing)).fifo_depth -= 1;
+    const std::vector<tlm::StageStamps> stamps = tlm_stage_stamps(f->host, short_one);
+    Scoreboard board(values, sink_cycles(stamps), f->host, p);
+    board.set_stage_stamps(stamps);
+    {
+      PipelineHarness<Vbm_top_default> h(f->host, p, board, {});
+      h.run();
+      EXPECT_TRUE(h.finish().errors.empty());
+    }
+    const ScoreboardReport r = board.finish();
+    EXPECT_TRUE(r.stages_compared);
+    EXPECT_GT(r.stage_accepts_compared, 5 * static_cast<std::int64_t>(values.size()) / 2);
+    if (std::string(c.stage) == "none") {
+      EXPECT_TRUE(r.clean());
+      EXPECT_TRUE(r.first_stage.empty());
+      continue;
+    }
+    ASSERT_FALSE(r.first_stage.empty()) << "a credit short at " << c.stage << " went unseen";
+    EXPECT_STREQ(stage_name(r.first_stage.front().stage), c.stage)
+        << describe(r.first_stage.front());
+    EXPECT_FALSE(r.clean());
+  }
+}
+
 // A waveform window is written when asked, and bounded by it.
 TEST(PipelineHarnessTrace, WritesAnFstOfTheWindow) {
   const RtlBuild& b = build_named("default");
@@ -546,7 +597,7 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                      {"CordicFracBits", "16"},
                      {"CordicGuardBits", "4"},
                      {"CordicRounding", "1"},
-                     {"CosAddrBits", "10"},
+                     {"CosAddrBits", "8"},
                      {"CosEntryBits", "12"},
                      {"ShadeFracBits", "12"},
                      {"ShadeRounding", "1"},
@@ -573,12 +624,14 @@ TEST(PipelineBuilds, GeneratedFilesAreTheParameterSets) {
                      {"UvFracBits", "16"},
                      {"LodFracBits", "4"},
                      {"Sampler", "0"}};
-  // tb/configs/bilinear.json: the defaults but two pipes, 12 credits in A2
+  // tb/configs/bilinear.json: the defaults (cos_addr_bits 10, where angle
+  // has 8) but two pipes, 12 credits in A2
   // and the bilinear sampler; trilinear.json: 16 credits, the trilinear
   // sampler and its own filter widths (V 9, U 12, Lambda 3); bilinear1 and
   // trilinear1 the same with one pipe.
   Values bilinear = angle;
   bilinear["Domain"] = "0";
+  bilinear["CosAddrBits"] = "10";
   bilinear["L1Latency"] = "4";
   bilinear["L1Depth"] = "32";
   bilinear["A1Latency"] = "27";
@@ -643,8 +696,8 @@ TEST(PipelineBuilds, FindsTheBuildOfAParameterSetsHardware) {
   p.angular_unit.angle_bits = 11;
   EXPECT_EQ(find_rtl_build(p, why), nullptr);
   EXPECT_NE(why.find("no RTL build"), std::string::npos);
-  // The angle domain has its build (tb/configs/angle.json); the default
-  // hardware in the angle domain is other hardware.
+  // The angle domain has its build (tb/configs/angle.json, with a 2^8-entry
+  // cosine table); the default hardware in the angle domain is other hardware.
   p = model::Params{};
   p.light_unit.domain = model::Domain::kAngle;
   EXPECT_EQ(find_rtl_build(p, why), nullptr);
@@ -654,6 +707,7 @@ TEST(PipelineBuilds, FindsTheBuildOfAParameterSetsHardware) {
       << why;
   p.microarchitecture.l1 = {31, 2, 16};
   p.microarchitecture.a1 = {2, 1, 3};
+  p.angular_unit.cos_addr_bits = 8;
   b = find_rtl_build(p, why);
   ASSERT_NE(b, nullptr) << why;
   EXPECT_EQ(b->name, "angle");

@@ -11,7 +11,8 @@
 //     between draws (TIMING.md section 10: the first write on the cycle after
 //     the pipe's last fragment of the draw before, the next ones as they are
 //     taken, and the draw's fragments from the cycle after its COMMIT), and
-//   - hands every fragment out of a sink, with its cycle, to the scoreboard.
+//   - hands every fragment out of a sink, with its cycle, to the scoreboard,
+//     and every stage's accepts (bm_top accept_o) too.
 // Cycle 0 is the first cycle after reset and the first draw's state, which
 // the harness writes through the port before it (the TLM model's cycle 0:
 // that state is loaded before the frame).
@@ -415,6 +416,13 @@ class PipelineHarness {
             st.write = 0;
             st.free = c + 1;
             st.not_before = c + 1;
+          }
+        }
+        if (board != nullptr) {
+          // Every stage's accepts of the cycle, against the TLM's stamps.
+          const auto accepts = unsigned_bits(io.accept_o, i * 6, 6);
+          for (int stage = 0; stage < kComparedStages; ++stage) {
+            if ((accepts >> stage) & 1) board->observe_accept(i, static_cast<Stage>(stage), c);
           }
         }
         if (unsigned_bits(io.out_valid_o, i, 1) != 0 && unsigned_bits(io.out_ready_i, i, 1) != 0) {

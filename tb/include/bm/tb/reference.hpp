@@ -9,6 +9,7 @@
 #include "bm/model/host_stream.hpp"
 #include "bm/model/params.hpp"
 #include "bm/tlm/stage_timer.hpp"
+#include "bm/tlm/token.hpp"
 
 namespace bm::tb {
 
@@ -37,5 +38,10 @@ std::vector<FragmentResult> datapath_results(const model::HostStream& host, cons
 
 // The TLM model's sink cycle of every fragment, in frame order.
 std::vector<tlm::Cycle> tlm_sink_cycles(const model::HostStream& host, const model::Params& p);
+// Every stage's accept cycle of every fragment (TIMING.md's stamps), in frame
+// order, and their sink cycles.
+std::vector<tlm::StageStamps> tlm_stage_stamps(const model::HostStream& host,
+                                               const model::Params& p);
+std::vector<tlm::Cycle> sink_cycles(const std::vector<tlm::StageStamps>& stamps);
 
 }  // namespace bm::tb
