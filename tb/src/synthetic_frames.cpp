@@ -75,21 +75,35 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
       V{-v1, 1, 0},                       // across the phi wrap
       V{-v1, -1, 0},       V{-v1, 0, 0},  // phi = pi exactly
       V{1, 0, 0},                         // the smallest nonzero
+      // Zero (x, y) with the smallest z either side: phi must be 0, and in
+      // the angle domain it is interpolated with the other vertices' phi, so
+      // a wrong phi here reaches the output code at interior fragments.
+      V{0, 0, 1},          V{0, 0, -1},
+      // Just below +pi, where phi's rounding must wrap to -pi, not saturate.
+      V{-v1, 2, 0},
   };
-  // A 4 x 2 texture of the extreme texels.
+  // A 4 x 3 texture of the extreme texels; the third row's normals lie near
+  // the tangent plane at phi_n = +-pi/2, where cos(phi_n - phi) is steepest
+  // for a light at phi = +-pi, so a one-LSB error of phi at the wrap moves
+  // the output code.
   const std::int64_t theta_full = (std::int64_t{1} << tb) - 1;
   const std::int64_t phi_min = min_signed(pb);
   const std::int64_t phi_max = max_signed(pb);
-  f->texture = model::AngularTexture(4, 2, model::Texel{});
-  const model::Texel texels[8] = {{0, 0},
-                                  {theta_full, 0},
-                                  {0, phi_min},
-                                  {theta_full, phi_max},
-                                  {theta_full, phi_min},
-                                  {1, -1},
-                                  {theta_full / 2, phi_max},
-                                  {theta_full, 1}};
-  for (int k = 0; k < 8; ++k) f->texture.at(k % 4, k / 4) = texels[k];
+  const std::int64_t phi_quarter = std::int64_t{1} << (pb - 2);
+  f->texture = model::AngularTexture(4, 3, model::Texel{});
+  const model::Texel texels[12] = {{0, 0},
+                                   {theta_full, 0},
+                                   {0, phi_min},
+                                   {theta_full, phi_max},
+                                   {theta_full, phi_min},
+                                   {1, -1},
+                                   {theta_full / 2, phi_max},
+                                   {theta_full, 1},
+                                   {theta_full, phi_quarter},
+                                   {theta_full, -phi_quarter},
+                                   {theta_full - theta_full / 8, phi_quarter},
+                                   {theta_full - theta_full / 8, -phi_quarter}};
+  for (int k = 0; k < 12; ++k) f->texture.at(k % 4, k / 4) = texels[k];
   const int vmax_texel = (1 << (p.host.texel_vector_bits - 1)) - 1;
   const int U = p.host.uv_frac_bits;
   const int L = p.host.lod_frac_bits;
@@ -134,7 +148,7 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
           frag.word.w1 = weights[c][0];
           frag.word.w2 = weights[c][1];
           frag.word.texel_i = (pixel + c) % 4;
-          frag.word.texel_j = ((pixel + c) / 4) % 2;
+          frag.word.texel_j = ((pixel + c) / 4) % 3;
           if (filtering(p)) {
             frag.word.filter.u = uvs[(pixel + c) % 6];
             frag.word.filter.v = uvs[(pixel / 6 + 2 * c) % 6];

@@ -22,11 +22,14 @@ struct SyntheticFrame {
 };
 
 // Zero and full-scale vectors, lights grazing and behind the surface, l and
-// h on the poles (theta 0 and pi) and across the phi wrap (-x, with y just
-// either side of 0), frames whose rows add up past full scale (L1 and L2
+// h on the poles (theta 0 and pi, and zero x, y with the smallest z either
+// side) and across the phi wrap (-x, with y just either side of 0, and just
+// below +pi), frames whose rows add up past full scale (L1 and L2
 // saturate), corner barycentrics (each vertex, w1 + w2 = 2, which clamps
 // w0), the extreme texels (theta 0 and full, phi most negative and most
-// positive), and the full range of the material weights; every light and
+// positive, and normals near the tangent plane at phi = +-pi/2, where a
+// one-LSB error of a light's phi near +-pi moves the code), and the full
+// range of the material weights; every light and
 // frame with every fragment corner. With a filtering sampler the texels are
 // a 4 x 2 vector mip chain (3 levels, clamped edges) of extreme components
 // (full scale either way, zero, opposite texels that cancel), read at the
