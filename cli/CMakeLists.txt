@@ -24,6 +24,7 @@ add_library(bm_cli_lib STATIC
     src/render_command.cpp
     src/render_fixed.cpp
     src/simulate_command.cpp
+    src/slurm_array.cpp
     src/svg_plot.cpp
     src/study.cpp
     src/study_db.cpp

@@ -23,6 +23,7 @@
 #include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
 #include "bm/cli/params_file.hpp"
+#include "bm/cli/slurm_array.hpp"
 #include "bm/cli/study.hpp"
 #include "bm/cli/study_db.hpp"
 #include "bm/cli/svg_plot.hpp"
@@ -129,30 +130,6 @@ pid_t spawn(const std::vector<std::string>& args) {
   return pid;
 }
 
-// Runs a command, returns its exit status and output (stdout and stderr).
-int run_command(const std::string& command, std::string& output) {
-  output.clear();
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) output.append(buf.data(), n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string first_line(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-  const std::size_t nl = s.find('\n');
-  return nl == std::string::npos ? s : s.substr(0, nl) + " ...";
-}
-
 void run_local(const std::string& study, std::size_t todo, int jobs, std::ostream& err) {
   const std::string self = self_path();
   std::vector<pid_t> workers;
@@ -190,77 +167,31 @@ void run_local(const std::string& study, std::size_t todo, int jobs, std::ostrea
   }
 }
 
-struct SlurmJob {
-  std::string id;
-  std::size_t tasks = 0;
-};
-
 SlurmJob submit_slurm(const std::string& study, const SweepOptions& o, std::size_t todo) {
-  const std::size_t tasks =
+  SlurmArraySpec spec;
+  spec.what = "sweep";
+  spec.job_name = "bumpsim-sweep";
+  spec.folder = fs::absolute(study).string();
+  spec.script_name = "sweep.sbatch";
+  spec.tasks =
       o.tasks > 0 ? static_cast<std::size_t>(o.tasks) : std::max<std::size_t>(1, (todo + 7) / 8);
-  const fs::path abs = fs::absolute(study);
-  fs::create_directories(abs / "logs");
-  std::ostringstream script;
-  script << "#!/bin/bash\n"
-         << "#SBATCH --job-name=bumpsim-sweep\n"
-         << "#SBATCH --array=0-" << tasks - 1 << "\n"
-         << "#SBATCH --output=" << (abs / "logs" / "task-%a.out").string() << "\n"
-         << "#SBATCH --time=" << o.time << "\n"
-         << "#SBATCH --mem=" << o.mem << "\n";
-  if (!o.partition.empty()) script << "#SBATCH --partition=" << o.partition << "\n";
-  script << "# Each task runs the study's points k with k mod " << tasks
-         << " = its array index; the results go to results/task-<index>.jsonl.\n"
-         << "exec " << shell_quote(self_path()) << " sweep task --study "
-         << shell_quote(abs.string()) << " --task \"$SLURM_ARRAY_TASK_ID\" --tasks " << tasks
-         << "\n";
-  const fs::path path = abs / "sweep.sbatch";
-  write_text_atomically(path.string(), script.str());
-  std::string output;
-  const std::string command = "sbatch --parsable " + shell_quote(path.string());
-  const int status = run_command(command, output);
-  if (status != 0) {
-    throw std::runtime_error("sweep: `" + command + "` failed (exit " + std::to_string(status) +
-                             "): " + first_line(output));
-  }
-  SlurmJob job;
-  job.id = first_line(output);
-  job.id = job.id.substr(0, job.id.find(';'));
-  job.tasks = tasks;
-  return job;
+  spec.time = o.time;
+  spec.mem = o.mem;
+  spec.partition = o.partition;
+  spec.comment = "Each task runs the study's points k with k mod " + std::to_string(spec.tasks) +
+                 " = its array index; the results go to results/task-<index>.jsonl.";
+  spec.command = shell_quote(self_path()) + " sweep task --study " + shell_quote(spec.folder) +
+                 " --task \"$SLURM_ARRAY_TASK_ID\" --tasks " + std::to_string(spec.tasks);
+  return submit_slurm_array(spec);
 }
 
 // Waits for the array to leave the queue, with progress; then reports the
 // tasks sacct says failed.
 void wait_slurm(const std::string& study, const SlurmJob& job, std::size_t todo,
                 std::ostream& err) {
-  Progress progress(err, "sweep (slurm job " + job.id + ")", todo, stderr_is_interactive(),
-                    "points");
-  std::size_t shown = 0;
   const std::size_t baseline = count_result_lines(study);
-  for (;;) {
-    std::string output;
-    const int status = run_command("squeue -h -j " + job.id + " -o %i", output);
-    if (status != 0) {
-      throw std::runtime_error("sweep: `squeue -h -j " + job.id +
-                               "` failed: " + first_line(output));
-    }
-    const std::size_t now = count_result_lines(study) - baseline;
-    while (shown < std::min(now, todo)) {
-      progress.advance();
-      ++shown;
-    }
-    if (output.find_first_not_of(" \n") == std::string::npos) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  }
-  progress.finish();
-  std::string output;
-  if (run_command("sacct -n -P -X -j " + job.id + " -o JobID,State,ExitCode", output) == 0) {
-    for (const std::string& line : split(output, '\n')) {
-      if (line.find("COMPLETED") == std::string::npos && line.find('|') != std::string::npos) {
-        err << "sweep: slurm task " << line << "\n";
-      }
-    }
-  }
+  wait_slurm_array(
+      job, "sweep", todo, "points", [&] { return count_result_lines(study) - baseline; }, err);
 }
 
 // A figure or swept column of a row as a number, if it has one.
