@@ -42,6 +42,15 @@ if(BM_BUILD_RTL)
   add_subdirectory(tb)
 endif()
 
+# The libraries a build of one more hardware configuration links
+# (tb/hardware/, configured by `bumpsim regress --verilate`), and the RTL
+# generator it runs (bm_rtl_build, beside this file).
+if(BM_BUILD_RTL)
+  export(TARGETS bm_warnings bm_golden bm_scene bm_model bm_tlm bm_cli_lib bm_verilated_runtime
+                 bm_tb bm_regress_support bm_regress_command
+         FILE ${CMAKE_BINARY_DIR}/bumpsim-libraries.cmake)
+endif()
+
 if(BM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

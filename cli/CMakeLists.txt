@@ -21,6 +21,7 @@ add_library(bm_cli_lib STATIC
     src/params_file.cpp
     src/precision_command.cpp
     src/quoted_text.cpp
+    src/random_hardware.cpp
     src/render_command.cpp
     src/render_fixed.cpp
     src/simulate_command.cpp
@@ -50,8 +51,23 @@ target_link_libraries(bm_cli_lib PUBLIC Threads::Threads)
 add_executable(bumpsim main.cpp)
 target_link_libraries(bumpsim PRIVATE bm_cli_lib bm_warnings)
 
+#
+# The command lives in bm_regress_command, without the builds (bm_regress),
+# so that a build of one more hardware configuration (tb/hardware/, which
+# hardware_build.cpp configures) links it with its own bm_regress; a
+# bumpsim-regress links the command, then the builds.
 if(BM_BUILD_RTL)
-  add_executable(bumpsim-regress regress_main.cpp src/regress_command.cpp)
-  target_link_libraries(bumpsim-regress PRIVATE bm_cli_lib bm_regress bm_warnings)
+  add_library(bm_regress_command STATIC
+      src/regress_command.cpp
+      src/hardware_build.cpp
+      src/random_hardware_regress.cpp)
+  target_link_libraries(bm_regress_command PUBLIC bm_cli_lib bm_regress_support
+                        PRIVATE bm_warnings)
+  set_target_properties(bm_regress_command PROPERTIES PRECOMPILE_HEADERS_REUSE_FROM bm_cli_lib)
+  # Where tb/hardware/ is and how this build was configured.
+  set_source_files_properties(src/hardware_build.cpp PROPERTIES COMPILE_DEFINITIONS
+      "BM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";BM_BINARY_DIR=\"${CMAKE_BINARY_DIR}\";BM_CMAKE_COMMAND=\"${CMAKE_COMMAND}\";BM_CMAKE_GENERATOR=\"${CMAKE_GENERATOR}\";BM_CXX_COMPILER=\"${CMAKE_CXX_COMPILER}\";BM_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+  add_executable(bumpsim-regress regress_main.cpp)
+  target_link_libraries(bumpsim-regress PRIVATE bm_regress_command bm_regress bm_warnings)
   set_target_properties(bumpsim-regress PROPERTIES PRECOMPILE_HEADERS_REUSE_FROM bm_cli_lib)
 endif()

@@ -8,6 +8,7 @@
 
 int main(int argc, char** argv) {
   bm::cli::RegressOptions options;
+  options.command_line.assign(argv, argv + argc);
   return bm::cli::run(argc, argv, std::cout, std::cerr,
                       [&](CLI::App& app, CLI::App*& subcommand) -> bm::cli::CommandRunner {
                         subcommand = bm::cli::add_regress_command(app, options);

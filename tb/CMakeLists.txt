@@ -47,11 +47,16 @@ if(BM_RTL_COVERAGE)
 endif()
 bm_rtl_pipelines(bm_rtl_pipelines SHININESS 32 CONFIGS ${pipeline_configs} ${coverage})
 
-add_library(bm_regress STATIC
+# bm_regress_support is the part that does not depend on the builds, so that a
+# build of one more hardware configuration (tb/hardware/) compiles only
+# regression.cpp and its pipeline.
+add_library(bm_regress_support STATIC
     src/pipe_stimulus.cpp
     src/texture_port.cpp
     src/reference.cpp
     src/scoreboard.cpp
-    src/synthetic_frames.cpp
-    src/regression.cpp)
-target_link_libraries(bm_regress PUBLIC bm_tb bm_tlm bm_rtl_pipelines PRIVATE bm_warnings)
+    src/synthetic_frames.cpp)
+target_link_libraries(bm_regress_support PUBLIC bm_tb bm_tlm bm_verilated_runtime
+                      PRIVATE bm_warnings)
+add_library(bm_regress STATIC src/regression.cpp)
+target_link_libraries(bm_regress PUBLIC bm_regress_support bm_rtl_pipelines PRIVATE bm_warnings)

@@ -1,19 +1,29 @@
 #include "bm/cli/regress_command.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <thread>
 
 #include "bm/cli/atomic_file.hpp"
+#include "bm/cli/hardware_build.hpp"
 #include "bm/cli/number_text.hpp"
 #include "bm/cli/option_values.hpp"
 #include "bm/cli/params_file.hpp"
+#include "bm/cli/random_hardware.hpp"
+#include "bm/cli/random_hardware_regress.hpp"
 #include "bm/cli/render_command.hpp"
 #include "bm/model/params_json.hpp"
 #include "bm/model/precision.hpp"
+#include "bm/model/rtl_build.hpp"
 #include "bm/model/texel_filter.hpp"
 #include "bm/tb/regression.hpp"
 #include "bm/tb/synthetic_frames.hpp"
@@ -44,13 +54,40 @@ double probability(const std::string& option, const std::string& text) {
   return v;
 }
 
+// Builds p's hardware in the cache (or finds it there) and runs this command
+// line in the program built for it, which has the build; does not return.
+[[noreturn]] void hand_on_to_verilated_build(const RegressOptions& o, const model::Params& p,
+                                             std::ostream& err) {
+  const std::string cache = o.build_cache.empty() ? default_hardware_cache() : o.build_cache;
+  err << "regress: no build here has this hardware; building hw_" << hardware_hash(p) << " in "
+      << cache << " (verilating takes minutes the first time)\n"
+      << std::flush;
+  const int jobs = o.build_jobs > 0
+                       ? o.build_jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const HardwareBuild b = build_hardware(p, cache, jobs);
+  err << "regress: " << b.name << (b.verilated ? " verilated in " : " in the cache, checked in ")
+      << fixed(b.seconds, 0) << " s\n"
+      << std::flush;
+  std::vector<std::string> args = o.command_line;
+  if (args.empty()) throw std::logic_error("regress: no command line to hand on");
+  args[0] = b.runner;
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::cout.flush();
+  ::execv(b.runner.c_str(), argv.data());
+  throw std::runtime_error("cannot run '" + b.runner + "': " + std::strerror(errno));
+}
+
 }  // namespace
 
 CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
   CLI::App* cmd = app.add_subcommand(
       "regress",
       "RTL regression: frames through the Verilated pipeline against the datapath's values and "
-      "the TLM model's cycles; exits 1 on any mismatch");
+      "the TLM model's cycles (--verilate: of any hardware; --random-hardware N: of N random "
+      "hardware configurations); exits 1 on any mismatch");
   cmd->add_option("--scene", o.scenes,
                   "flat, plane, sphere, torus (the standard scenes), banded (five draws with "
                   "their own materials, state changes between them), corners (directed corner "
@@ -73,9 +110,11 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
   cmd->add_option("--size", o.size, "Image size WxH of the scenes, at most 4096x4096")
       ->capture_default_str();
   add_view_options(*cmd, o.view);
-  cmd->add_option("--params", o.params,
-                  "Parameter file; its hardware (widths, tables, latencies, depths, pipes) must "
-                  "be one the RTL was built for (default: the defaults)");
+  CLI::Option* params =
+      cmd->add_option("--params", o.params,
+                      "Parameter file; its hardware (widths, tables, latencies, depths, pipes) "
+                      "must be one the RTL was built for, or see --verilate (default: the "
+                      "defaults)");
   cmd->add_option("--seeds", o.seeds,
                   "X seeds 1..N (registers without reset start random); their results must "
                   "agree")
@@ -99,13 +138,52 @@ CLI::App* add_regress_command(CLI::App& app, RegressOptions& o) {
                   "Directory for the FST waveform written around a frame's first mismatch")
       ->capture_default_str();
   cmd->add_option("--report", o.report, "Write the results as JSON");
-  cmd->add_option("--coverage", o.coverage_dir,
-                  "Run the coverage build (configured with -DBM_RTL_COVERAGE=ON) and write "
-                  "its line and toggle points to DIR/<frame>_seed<N>.dat for verilator_coverage");
+  CLI::Option* coverage =
+      cmd->add_option("--coverage", o.coverage_dir,
+                      "Run the coverage build (configured with -DBM_RTL_COVERAGE=ON) and write "
+                      "its line and toggle points to DIR/<frame>_seed<N>.dat for "
+                      "verilator_coverage");
+  cmd->add_flag("--verilate", o.verilate,
+                "When no build here has the parameter set's hardware, verilate it into the "
+                "build cache (once per hardware: minutes) and run the regression there");
+  cmd->add_option("--build-cache", o.build_cache,
+                  "The build cache of --verilate and --random-hardware, a folder per hardware "
+                  "hash (default: <build>/hardware)");
+  cmd->add_option("--build-jobs", o.build_jobs,
+                  "Parallel compiles of a verilation (default: the cores)")
+      ->check(CLI::Range(1, 256));
+  CLI::Option* random =
+      cmd->add_option("--random-hardware", o.random_hardware,
+                      "Regress N random legal hardware configurations (every hardware key: "
+                      "widths, roundings, tables, renormalization, domain, sampler, pipes, "
+                      "latencies, intervals, depths, state buffers) under random backpressure, "
+                      "bubbles and texture memory, each verilated once into the build cache; "
+                      "each configuration's parameter file, log and report go to "
+                      "--out-dir/config-<k>/, and a failing one's rerun command is printed")
+          ->check(CLI::Range(1, 10000));
+  random->excludes(params)->excludes(coverage);
+  cmd->add_option("--seed", o.seed, "Seed of the --random-hardware draw")
+      ->check(CLI::Range(0ULL, 1ULL << 62))
+      ->capture_default_str();
+  cmd->add_option("--engine", o.engine,
+                  "--random-hardware on local (verilations one at a time, --jobs regressions "
+                  "beside them) or slurm (a job-array task per configuration; the build "
+                  "cache, --out-dir and this program must be on a file system the nodes share)")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->capture_default_str();
+  cmd->add_option("--jobs", o.jobs, "Local engine: regressions at once")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  cmd->add_option("--out-dir", o.out_dir, "Folder of the --random-hardware configurations")
+      ->capture_default_str();
+  cmd->add_option("--partition", o.partition, "Slurm partition");
+  cmd->add_option("--time", o.time, "Slurm time limit per configuration")->capture_default_str();
+  cmd->add_option("--mem", o.mem, "Slurm memory per configuration")->capture_default_str();
   return cmd;
 }
 
 bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) {
+  if (o.random_hardware > 0) return run_random_hardware_regress(o, out, err);
   model::Params p = load_params(o.params);
   // Both patterns need a chance of a ready cycle: a probability of 1 would
   // hold the sink (or the source) for ever.
@@ -131,10 +209,19 @@ bool run_regress(const RegressOptions& o, std::ostream& out, std::ostream& err) 
   std::string why;
   const bool coverage = !o.coverage_dir.empty();
   const tb::RtlBuild* build = tb::find_rtl_build(p, why, coverage);
-  if (build == nullptr) throw UsageError((o.params.empty() ? "defaults" : o.params) + ": " + why);
+  const bool verilate =
+      build == nullptr && o.verilate && !coverage && model::rtl_pipe_latency_error(p).empty();
+  if (build == nullptr && !verilate) {
+    throw UsageError((o.params.empty() ? "defaults" : o.params) + ": " + why +
+                     (coverage || o.verilate ? "" : " (or pass --verilate)"));
+  }
   const Size size = parse_size("--size", o.size, 4096);
   require_writable_directory("--report", o.report);
   if (coverage) require_writable_directory("--coverage", o.coverage_dir + "/points.dat");
+  if (verilate) {
+    hand_on_to_verilated_build(o, p, err);
+    return false;  // not reached
+  }
 
   std::vector<std::string> names = o.scenes.empty() ? std::vector<std::string>{"all"} : o.scenes;
   std::vector<std::string> wanted;

@@ -21,38 +21,47 @@
 
 # A macro, not file-level variables, carries the paths: the callers are in several
 # directories (tb/, tests/rtl/), and CMake variables are per directory.
+# The repository is found from this file, so that a project of its own
+# (tb/hardware/, one build per hardware configuration) can call these too.
 macro(_bm_rtl_build_paths)
+  get_filename_component(_bm_repo ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../.. ABSOLUTE)
   set(_bm_rtl_build_sources
-      ${PROJECT_SOURCE_DIR}/cli/tools/bm_rtl_build.cpp
-      ${PROJECT_SOURCE_DIR}/cli/src/atomic_file.cpp
-      ${PROJECT_SOURCE_DIR}/cli/src/output_set.cpp
-      ${PROJECT_SOURCE_DIR}/cli/src/interrupt_cleanup.cpp
-      ${PROJECT_SOURCE_DIR}/golden/src/sampler_mode.cpp
-      ${PROJECT_SOURCE_DIR}/model/src/fixed.cpp
-      ${PROJECT_SOURCE_DIR}/model/src/params.cpp
-      ${PROJECT_SOURCE_DIR}/model/src/params_json.cpp
-      ${PROJECT_SOURCE_DIR}/model/src/memory_system_params.cpp
-      ${PROJECT_SOURCE_DIR}/model/src/tables.cpp
-      ${PROJECT_SOURCE_DIR}/model/src/rtl_build.cpp
-      ${PROJECT_SOURCE_DIR}/model/src/pipe_state.cpp)
+      ${_bm_repo}/cli/tools/bm_rtl_build.cpp
+      ${_bm_repo}/cli/src/atomic_file.cpp
+      ${_bm_repo}/cli/src/output_set.cpp
+      ${_bm_repo}/cli/src/interrupt_cleanup.cpp
+      ${_bm_repo}/golden/src/sampler_mode.cpp
+      ${_bm_repo}/model/src/fixed.cpp
+      ${_bm_repo}/model/src/params.cpp
+      ${_bm_repo}/model/src/params_json.cpp
+      ${_bm_repo}/model/src/memory_system_params.cpp
+      ${_bm_repo}/model/src/tables.cpp
+      ${_bm_repo}/model/src/rtl_build.cpp
+      ${_bm_repo}/model/src/pipe_state.cpp)
   set(_bm_rtl_build_headers
-      ${PROJECT_SOURCE_DIR}/cli/include/bm/cli/atomic_file.hpp
-      ${PROJECT_SOURCE_DIR}/cli/include/bm/cli/output_set.hpp
-      ${PROJECT_SOURCE_DIR}/cli/include/bm/cli/interrupt_cleanup.hpp
-      ${PROJECT_SOURCE_DIR}/golden/include/bm/golden/sampler_mode.hpp
-      ${PROJECT_SOURCE_DIR}/model/include/bm/model/fixed.hpp
-      ${PROJECT_SOURCE_DIR}/model/include/bm/model/params.hpp
-      ${PROJECT_SOURCE_DIR}/model/include/bm/model/params_json.hpp
-      ${PROJECT_SOURCE_DIR}/model/include/bm/model/tables.hpp
-      ${PROJECT_SOURCE_DIR}/model/include/bm/model/rtl_build.hpp
-      ${PROJECT_SOURCE_DIR}/model/include/bm/model/pipe_state.hpp)
-  set(BM_RTL_BUILD_TOOL ${CMAKE_BINARY_DIR}/bm_rtl_build)
+      ${_bm_repo}/cli/include/bm/cli/atomic_file.hpp
+      ${_bm_repo}/cli/include/bm/cli/output_set.hpp
+      ${_bm_repo}/cli/include/bm/cli/interrupt_cleanup.hpp
+      ${_bm_repo}/golden/include/bm/golden/sampler_mode.hpp
+      ${_bm_repo}/model/include/bm/model/fixed.hpp
+      ${_bm_repo}/model/include/bm/model/params.hpp
+      ${_bm_repo}/model/include/bm/model/params_json.hpp
+      ${_bm_repo}/model/include/bm/model/tables.hpp
+      ${_bm_repo}/model/include/bm/model/rtl_build.hpp
+      ${_bm_repo}/model/include/bm/model/pipe_state.hpp)
+  # BM_RTL_BUILD_PREBUILT: a generator already built (the main build's),
+  # used as it is.
+  if(BM_RTL_BUILD_PREBUILT)
+    set(BM_RTL_BUILD_TOOL ${BM_RTL_BUILD_PREBUILT})
+  else()
+    set(BM_RTL_BUILD_TOOL ${CMAKE_BINARY_DIR}/bm_rtl_build)
+  endif()
 endmacro()
 
 function(_bm_rtl_build_tool)
   _bm_rtl_build_paths()
   get_property(done GLOBAL PROPERTY _BM_RTL_BUILD_TOOL_DONE)
-  if(done)
+  if(done OR BM_RTL_BUILD_PREBUILT)
     return()
   endif()
   set_property(GLOBAL PROPERTY _BM_RTL_BUILD_TOOL_DONE TRUE)
@@ -75,7 +84,7 @@ function(_bm_rtl_build_tool)
   try_compile(built ${CMAKE_BINARY_DIR}/CMakeFiles/bm_rtl_build_tool
     SOURCES ${_bm_rtl_build_sources}
     CMAKE_FLAGS
-      "-DINCLUDE_DIRECTORIES=${PROJECT_SOURCE_DIR}/golden/include;${PROJECT_SOURCE_DIR}/model/include;${PROJECT_SOURCE_DIR}/cli/include"
+      "-DINCLUDE_DIRECTORIES=${_bm_repo}/golden/include;${_bm_repo}/model/include;${_bm_repo}/cli/include"
     LINK_LIBRARIES nlohmann_json::nlohmann_json CLI11::CLI11
     CXX_STANDARD 17
     CXX_STANDARD_REQUIRED ON

@@ -20,7 +20,7 @@
 include(${CMAKE_CURRENT_LIST_DIR}/bm_rtl_build.cmake)
 # bm_verilate: verilate() with one shared Verilator runtime, a model's small
 # files compiled as one, and precompiled Verilator headers (see there).
-include(${PROJECT_SOURCE_DIR}/cmake/bm_verilated.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/bm_verilated.cmake)
 
 # bm_rtl_verilate(<target> <prefix> <top module> [COVERAGE] <verilator args>...)
 # One Verilated model in <target>: every RTL source with the lint waivers,

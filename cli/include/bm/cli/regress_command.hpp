@@ -7,6 +7,7 @@
 // fragments compared and value and cycle mismatches per frame and X seed;
 // on a mismatch, the first few in full and an FST waveform around the
 // first. Exits non-zero on any mismatch.
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -34,6 +35,22 @@ struct RegressOptions {
   std::string wave_dir = ".";  // where a mismatch's waveform goes
   std::string report;          // JSON
   std::string coverage_dir;    // use the coverage build; its points go here
+  // Hardware no build here has: verilated into the build cache, then run.
+  bool verilate = false;
+  std::string build_cache;  // empty: default_hardware_cache() (hardware_build.hpp)
+  int build_jobs = 0;       // parallel compiles of a verilation; 0: the cores
+  // --random-hardware N (random_hardware_regress.hpp); 0: off.
+  int random_hardware = 0;
+  std::uint64_t seed = 1;  // of the draw
+  std::string engine = "local";
+  int jobs = 1;  // local: regressions at once (verilations are one at a time)
+  std::string out_dir = "random-hardware";
+  std::string partition;  // slurm
+  std::string time = "02:00:00";
+  std::string mem = "4G";
+  // The command line (argv), so that a regression can be handed on to the
+  // program built for its hardware.
+  std::vector<std::string> command_line;
 };
 
 CLI::App* add_regress_command(CLI::App& app, RegressOptions& options);
