@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/random_hardware.hpp"
@@ -97,9 +98,11 @@ HardwareBuild build_hardware(const model::Params& p, const std::string& cache, i
                    " -DBM_HARDWARE=" + shell_quote(params) + " -DBM_HARDWARE_NAME=" + b.name,
                b, "configuring its build");
   }
-  run_logged(shell_quote(BM_CMAKE_COMMAND) + " --build " + shell_quote(build) + " -j " +
-                 std::to_string(std::max(1, jobs)),
-             b, "building its Verilated pipeline");
+  run_logged(
+      shell_quote(BM_CMAKE_COMMAND) + " --build " + shell_quote(build) + " -j " +
+          std::to_string(
+              jobs > 0 ? jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
+      b, "building its Verilated pipeline");
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return b;
 }

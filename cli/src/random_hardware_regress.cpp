@@ -170,9 +170,6 @@ std::vector<std::string> regression_arguments(const RegressOptions& o, const Con
 void run_local(const RegressOptions& o, std::vector<Config>& configs, const std::string& cache,
                std::ostream& err) {
   const int count = static_cast<int>(configs.size());
-  const int build_jobs = o.build_jobs > 0
-                             ? o.build_jobs
-                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::mutex mutex;
   std::condition_variable changed;
   std::deque<std::size_t> built;  // configurations ready to regress
@@ -189,7 +186,7 @@ void run_local(const RegressOptions& o, std::vector<Config>& configs, const std:
       std::string error;
       HardwareBuild b;
       try {
-        b = build_hardware(c.drawn.params, cache, build_jobs);
+        b = build_hardware(c.drawn.params, cache, o.build_jobs);
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -247,7 +244,12 @@ void run_local(const RegressOptions& o, std::vector<Config>& configs, const std:
       Config& c = configs[i];
       const std::string runner = cache + "/" + c.hash + "/build/bumpsim-regress";
       err << "regress: " << label(c, count) << ": regressing (log " << c.log << ")\n" << std::flush;
-      running.push_back({i, start_logged(regression_arguments(o, c, runner), c.log), Clock::now()});
+      try {
+        running.push_back(
+            {i, start_logged(regression_arguments(o, c, runner), c.log), Clock::now()});
+      } catch (const std::exception& e) {
+        c.error = e.what();
+      }
     }
     if (building_done && built.empty() && running.empty()) break;
     changed.wait_for(lock, std::chrono::milliseconds(200));
@@ -329,7 +331,18 @@ bool run_random_hardware_regress(const RegressOptions& o, std::ostream& out, std
   // one in a writable folder.
   require_writable_directory("--out-dir",
                              fs::is_directory(out_path) ? out_dir + "/regress.sbatch" : out_dir);
+  require_writable_directory("--report", o.report);
   if (o.command_line.empty()) throw std::logic_error("regress: no command line to hand on");
+  if (o.engine == "slurm") {
+    // Before anything is written: a cluster that does not answer.
+    std::string output;
+    const int status = run_command("sinfo -h -o %P", output);
+    if (status != 0) {
+      throw std::runtime_error(
+          "regress: the Slurm cluster does not answer (`sinfo -h -o %P`, exit " +
+          std::to_string(status) + "): " + first_line(output));
+    }
+  }
 
   std::vector<Config> configs;
   int redraws = 0;
@@ -414,6 +427,35 @@ bool run_random_hardware_regress(const RegressOptions& o, std::ostream& out, std
         << fixed(regress_seconds, 0) << " s in all)";
   }
   out << "\n";
+  if (!o.report.empty()) {
+    nlohmann::ordered_json report;
+    report["seed"] = o.seed;
+    report["engine"] = o.engine;
+    report["build_cache"] = cache;
+    report["configurations"] = nlohmann::json::array();
+    for (const Config& c : configs) {
+      report["configurations"].push_back({{"index", c.drawn.index},
+                                          {"hardware", "hw_" + c.hash},
+                                          {"params", c.params},
+                                          {"redraws", c.drawn.redraws},
+                                          {"clean", c.clean},
+                                          {"error", c.error},
+                                          {"frames", c.frames},
+                                          {"compared", c.compared},
+                                          {"value_mismatches", c.value_mismatches},
+                                          {"cycle_mismatches", c.cycle_mismatches},
+                                          {"verilated", c.verilated},
+                                          {"build_seconds", c.build_seconds},
+                                          {"regress_seconds", c.regress_seconds}});
+    }
+    report["frames"] = frames;
+    report["compared"] = compared;
+    report["mismatches"] = mismatches;
+    report["wall_seconds"] = wall;
+    report["fragments_compared_per_hour"] = per_hour;
+    report["clean"] = clean;
+    write_text_atomically(o.report, report.dump(2) + "\n");
+  }
   return clean;
 }
 

@@ -11,7 +11,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <thread>
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/hardware_build.hpp"
@@ -59,16 +58,13 @@ double probability(const std::string& option, const std::string& text) {
 [[noreturn]] void hand_on_to_verilated_build(const RegressOptions& o, const model::Params& p,
                                              std::ostream& err) {
   const std::string cache = o.build_cache.empty() ? default_hardware_cache() : o.build_cache;
-  err << "regress: no build here has this hardware; building hw_" << hardware_hash(p) << " in "
-      << cache << " (verilating takes minutes the first time)\n"
+  err << "regress: no build here has this hardware; running hw_" << hardware_hash(p)
+      << " of the build cache " << cache << " (verilated there the first time: minutes)\n"
       << std::flush;
-  const int jobs = o.build_jobs > 0
-                       ? o.build_jobs
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const HardwareBuild b = build_hardware(p, cache, jobs);
-  err << "regress: " << b.name << (b.verilated ? " verilated in " : " in the cache, checked in ")
-      << fixed(b.seconds, 0) << " s\n"
-      << std::flush;
+  const HardwareBuild b = build_hardware(p, cache, o.build_jobs);
+  if (b.verilated)
+    err << "regress: " << b.name << " verilated in " << fixed(b.seconds, 0) << " s\n";
+  err.flush();
   std::vector<std::string> args = o.command_line;
   if (args.empty()) throw std::logic_error("regress: no command line to hand on");
   args[0] = b.runner;

@@ -26,7 +26,7 @@ struct HardwareBuild {
 std::string default_hardware_cache();
 
 // Configures (once) and builds the configuration's runner with `jobs`
-// parallel compiles. Throws std::runtime_error naming the log when CMake,
+// parallel compiles (0: one per core). Throws std::runtime_error naming the log when CMake,
 // Verilator or the compiler fails.
 HardwareBuild build_hardware(const model::Params& p, const std::string& cache, int jobs);
 
