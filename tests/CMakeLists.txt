@@ -41,10 +41,19 @@ if(BM_BUILD_RTL)
   add_subdirectory(rtl)
   add_subdirectory(rtl_timing)
   # The whole pipeline against the datapath and the TLM model (label rtl).
-  add_executable(bm_regress_tests regress/pipeline_regression_test.cpp)
-  target_link_libraries(bm_regress_tests PRIVATE bm_regress GTest::gtest_main bm_warnings)
+  add_executable(bm_regress_tests regress/pipeline_regression_test.cpp
+                                  regress/random_hardware_regress_test.cpp)
+  target_link_libraries(bm_regress_tests PRIVATE bm_regress_command bm_regress GTest::gtest_main
+                                                 bm_warnings)
   gtest_discover_tests(bm_regress_tests TEST_PREFIX regress. PROPERTIES LABELS rtl
                        DISCOVERY_TIMEOUT 60)
+  # One random hardware configuration verilated after the fact (into this
+  # build's cache, tb/hardware/) and regressed on the corner frame: minutes
+  # the first time, so label long (scripts/test leaves it out).
+  add_test(NAME regress.random_hardware
+           COMMAND bumpsim-regress regress --random-hardware 1 --seed 11 --scene corners
+                   --seeds 1 --out-dir ${CMAKE_CURRENT_BINARY_DIR}/random-hardware)
+  set_tests_properties(regress.random_hardware PROPERTIES LABELS "rtl;long" TIMEOUT 1800)
 endif()
 
 # End-to-end tests of the bumpsim executable: exit codes, one-line errors, no
@@ -66,6 +75,15 @@ set_tests_properties(cli.end_to_end PROPERTIES LABELS cli COST 50)
 add_test(NAME cluster.slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_test.sh $<TARGET_FILE:bumpsim>)
 set_tests_properties(cluster.slurm_sweep PROPERTIES LABELS cluster COST 40 TIMEOUT 300)
+# The same cluster runs `regress --random-hardware` (a job-array task per
+# configuration, each verilating its hardware: long).
+if(BM_BUILD_RTL)
+  add_test(NAME cluster.slurm_random_hardware
+           COMMAND ${CMAKE_COMMAND} -E env BM_CLUSTER_REGRESS=1
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_test.sh $<TARGET_FILE:bumpsim>)
+  set_tests_properties(cluster.slurm_random_hardware PROPERTIES LABELS "cluster;long"
+                       TIMEOUT 2400)
+endif()
 
 if(BM_BUILD_TOOLCHAIN_SMOKE)
   add_subdirectory(toolchain)

@@ -484,6 +484,20 @@ if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
   expect_error "regress angle domain" 2 \
     "none can be built: microarchitecture.l1_latency: 4 is below 30" -- \
     regress --scene corners --params "$in/regress_angle.json"
+  expect_error "regress angle domain, verilate" 2 "none can be built" -- \
+    regress --scene corners --params "$in/regress_angle.json" --verilate
+  # --random-hardware: bad counts and conflicts stop before anything is drawn
+  # or written.
+  expect_error "regress random hardware 0" 2 "--random-hardware" -- \
+    regress --random-hardware 0 --out-dir "$out/rh"
+  expect_error "regress random hardware not a number" 2 "--random-hardware" -- \
+    regress --random-hardware many --out-dir "$out/rh"
+  expect_error "regress random hardware with params" 2 "excludes" -- \
+    regress --random-hardware 2 --params "$in/regress_unbuilt.json" --out-dir "$out/rh"
+  expect_error "regress random hardware engine" 2 "--engine" -- \
+    regress --random-hardware 2 --engine cloud --out-dir "$out/rh"
+  expect_error "regress random hardware out-dir" 1 "cannot write (--out-dir)" -- \
+    regress --random-hardware 2 --out-dir "$work/missing/deeper/rh"
   expect_error "regress backpressure" 2 "--backpressure: '1.5' is not a probability" -- \
     regress --scene corners --backpressure 1.5
   expect_error "regress backpressure 1" 2 "--backpressure: 1 is outside [0, 1)" -- \

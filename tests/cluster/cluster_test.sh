@@ -8,6 +8,7 @@
 # end, whatever happens.
 #
 # Usage: cluster_test.sh BUMPSIM
+# (BM_CLUSTER_REGRESS=1: the random-hardware regression instead; see below.)
 set -euo pipefail
 bumpsim=$1
 here=$(cd "$(dirname "$0")" && pwd)
@@ -72,6 +73,18 @@ for _ in $(seq 100); do
   sleep 0.2
 done
 sinfo -h -o %T | grep -qE '^idle' || { echo "cluster test: the node never became idle: $(sinfo 2>&1)" >&2; exit 1; }
+
+# With BM_CLUSTER_REGRESS=1: `regress --random-hardware` through the same
+# cluster instead (a task verilates its configuration, minutes the first time).
+if [[ ${BM_CLUSTER_REGRESS:-0} == 1 ]]; then
+  "$bumpsim" regress --random-hardware 2 --seed 1 --scene corners --seeds 1 --engine slurm \
+    --out-dir "$dir/rh" >"$dir/regress.out"
+  grep -q '^PASS: 2 configurations' "$dir/regress.out" ||
+    { echo "cluster test: $(cat "$dir/regress.out")" >&2; exit 1; }
+  ls "$dir/rh/logs"/task-*.out >/dev/null
+  echo "cluster test: 2 random hardware configurations regressed through a single-node Slurm cluster"
+  exit 0
+fi
 
 study=(--scenes sphere,torus --size 64x64 --sweep microarchitecture.pipes=1,2
        --sweep memory_system.kind=shared --sweep memory_system.l1_bytes=1024,4096)
