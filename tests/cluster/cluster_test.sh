@@ -35,7 +35,7 @@ cleanup() {
   # The controller saves its state as it stops: wait for both to be gone.
   for pidfile in "$dir/slurmd.pid" "$dir/slurmctld.pid"; do
     [[ -f $pidfile ]] || continue
-    pid=$(cat "$pidfile")
+    pid=$(cat "$pidfile" 2>/dev/null) || continue  # the daemon may remove it as it stops
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
   done
   if [[ $started_munge -eq 1 && -f $dir/munged.pid ]]; then kill "$(cat "$dir/munged.pid")" 2>/dev/null || true; fi
@@ -77,10 +77,14 @@ sinfo -h -o %T | grep -qE '^idle' || { echo "cluster test: the node never became
 # With BM_CLUSTER_REGRESS=1: `regress --random-hardware` through the same
 # cluster instead (a task verilates its configuration, minutes the first time).
 if [[ ${BM_CLUSTER_REGRESS:-0} == 1 ]]; then
+  status=0
   "$bumpsim" regress --random-hardware 2 --seed 1 --scene corners --seeds 1 --engine slurm \
-    --out-dir "$dir/rh" >"$dir/regress.out"
-  grep -q '^PASS: 2 configurations' "$dir/regress.out" ||
-    { echo "cluster test: $(cat "$dir/regress.out")" >&2; exit 1; }
+    --out-dir "$dir/rh" >"$dir/regress.out" 2>"$dir/regress.err" || status=$?
+  if [[ $status -ne 0 ]] || ! grep -q '^PASS: 2 configurations' "$dir/regress.out"; then
+    echo "cluster test: regress exit $status: $(cat "$dir/regress.out" "$dir/regress.err")" >&2
+    for log in "$dir/rh/logs"/task-*.out; do [[ -f $log ]] && { echo "--- $log"; tail -5 "$log"; } >&2; done
+    exit 1
+  fi
   ls "$dir/rh/logs"/task-*.out >/dev/null
   echo "cluster test: 2 random hardware configurations regressed through a single-node Slurm cluster"
   exit 0
