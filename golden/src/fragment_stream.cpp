@@ -1,6 +1,8 @@
 #include "bm/golden/fragment_stream.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 
 #include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
@@ -27,27 +29,51 @@ Frame back_side(const Frame& f) { return {-f.t, -f.b, -f.n}; }
 
 namespace {
 
-// An early-depth candidate without its derivatives (kept apart, and only
-// when asked for): a large frame holds millions of them.
-struct Drawn {
-  int triangle = 0;
-  int x = 0;
-  int y = 0;
-  bool front = true;
-  double depth = 0.0;
-  std::array<double, 3> weights{};
+// Each pixel's nearest triangle (the last whose fragment passed the depth
+// test there), in as few bytes a pixel as the mesh's triangle count needs:
+// one for a handful of triangles, two for up to 65534, else four. At
+// 8192 x 8192 an int grid alone would be 268 MB.
+class NearestTriangles {
+ public:
+  NearestTriangles(int width, int height, std::size_t triangles)
+      : width_(static_cast<std::size_t>(width)),
+        bytes_(triangles < 0xff ? 1 : triangles < 0xffff ? 2 : 4),
+        cells_(width_ * static_cast<std::size_t>(height) * bytes_, 0) {}
+
+  // 0 for none, else 1 + the triangle.
+  void set(int x, int y, int triangle) {
+    const auto v = static_cast<std::uint32_t>(triangle) + 1;
+    std::uint8_t* c = cell(x, y);
+    for (std::size_t b = 0; b < bytes_; ++b) c[b] = static_cast<std::uint8_t>(v >> (8 * b));
+  }
+  bool is(int x, int y, int triangle) const {
+    const std::uint8_t* c = cells_.data() + index(x, y);
+    std::uint32_t v = 0;
+    for (std::size_t b = 0; b < bytes_; ++b) v |= static_cast<std::uint32_t>(c[b]) << (8 * b);
+    return v == static_cast<std::uint32_t>(triangle) + 1;
+  }
+
+ private:
+  std::size_t index(int x, int y) const {
+    return (static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(x)) * bytes_;
+  }
+  std::uint8_t* cell(int x, int y) { return cells_.data() + index(x, y); }
+
+  std::size_t width_;
+  std::size_t bytes_;
+  std::vector<std::uint8_t> cells_;
 };
 
-struct DrawnDerivatives {
-  std::array<double, 3> dx{};
-  std::array<double, 3> dy{};
-};
+// Pass 1 of the early depth test keeps one band of rows' depths at a time:
+// about this many pixels (32 MB of doubles), so that the pass needs the
+// nearest-triangle grid and little else whatever the frame's size.
+constexpr std::size_t kDepthBandPixels = std::size_t{1} << 22;
 
 // Rasterizes every triangle in drawing order, culling back faces except in
 // double-sided draws; calls emit(triangle, fragment).
 void rasterize_scene(const Scene& scene, const std::vector<VertexInput>& vertices, int width,
                      int height, RasterStats& stats, bool derivatives,
-                     const std::function<void(int, const Fragment&)>& emit) {
+                     const std::function<void(int, const Fragment&)>& emit, RowRange rows = {}) {
   const auto& triangles = scene.mesh.triangles;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const auto& tri = triangles[t];
@@ -63,8 +89,36 @@ void rasterize_scene(const Scene& scene, const std::vector<VertexInput>& vertice
           }
           emit(index, f);
         },
-        derivatives);
+        derivatives, rows);
   }
+}
+
+}  // namespace
+
+namespace {
+
+NearestTriangles nearest_triangles(const Scene& scene, const std::vector<VertexInput>& vertices,
+                                   int width, int height, std::int64_t& winners) {
+  NearestTriangles nearest(width, height, scene.mesh.triangles.size());
+  const int band = static_cast<int>(
+      std::clamp<std::size_t>(kDepthBandPixels / static_cast<std::size_t>(width), 1,
+                              static_cast<std::size_t>(height)));
+  DepthBuffer z(width, band);
+  winners = 0;
+  for (int first = 0; first < height; first += band) {
+    const int rows = std::min(band, height - first);
+    if (first > 0) z = DepthBuffer(width, band);
+    RasterStats ignored;  // pass 2 counts
+    rasterize_scene(
+        scene, vertices, width, height, ignored, false,
+        [&](int t, const Fragment& f) {
+          if (!z.test_and_set(f.x, f.y - first, f.depth)) return;
+          if (nearest.is(f.x, f.y, -1)) ++winners;  // the pixel's first
+          nearest.set(f.x, f.y, t);
+        },
+        {first, first + rows});
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -72,10 +126,35 @@ void rasterize_scene(const Scene& scene, const std::vector<VertexInput>& vertice
 void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
                               int width, int height, DepthTest depth, RasterStats& stats,
                               const std::function<void(int, const Fragment&, bool)>& visit,
-                              bool derivatives) {
+                              bool derivatives, const std::function<void(std::int64_t)>& counted) {
+  if (depth == DepthTest::kEarly) {
+    // Pass 1 finds each pixel's nearest triangle, the last fragment to pass
+    // the depth test there (the first drawn among equals); pass 2 draws again
+    // and shades, in drawing order, the fragments of those triangles there.
+    // Each pixel is then written once, so written and covered are shaded.
+    std::int64_t winners = 0;
+    const NearestTriangles nearest = nearest_triangles(scene, vertices, width, height, winners);
+    if (counted) counted(winners);
+    rasterize_scene(scene, vertices, width, height, stats, derivatives,
+                    [&](int t, const Fragment& f) {
+                      if (!nearest.is(f.x, f.y, t)) return;
+                      ++stats.shaded;
+                      ++stats.written;
+                      ++stats.covered;
+                      visit(t, f, true);
+                    });
+    return;
+  }
+  if (counted) {
+    RasterStats all;
+    rasterize_scene(scene, vertices, width, height, all, false, [](int, const Fragment&) {});
+    counted(all.fragments);
+  }
   DepthBuffer z(width, height);
   Grid<std::uint8_t> covered(width, height, 0);
-  auto shade = [&](int t, const Fragment& f, bool writes) {
+  rasterize_scene(scene, vertices, width, height, stats, derivatives, [&](int t, const Fragment& f) {
+    const bool passes = z.test_and_set(f.x, f.y, f.depth);
+    const bool writes = depth == DepthTest::kNone || passes;
     ++stats.shaded;
     if (writes) {
       ++stats.written;
@@ -85,40 +164,6 @@ void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>
       }
     }
     visit(t, f, writes);
-  };
-  if (depth == DepthTest::kEarly) {
-    // The fragments that pass at their time are the candidates; the last to
-    // pass at a pixel is its nearest (the first drawn among equals).
-    std::vector<Drawn> candidates;
-    std::vector<DrawnDerivatives> candidate_derivatives;
-    Grid<int> nearest(width, height, -1);
-    rasterize_scene(scene, vertices, width, height, stats, derivatives,
-                    [&](int t, const Fragment& f) {
-                      if (!z.test_and_set(f.x, f.y, f.depth)) return;
-                      nearest.at(f.x, f.y) = t;
-                      candidates.push_back({t, f.x, f.y, f.front, f.depth, f.weights});
-                      if (derivatives) candidate_derivatives.push_back({f.weights_dx, f.weights_dy});
-                    });
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      const Drawn& d = candidates[k];
-      if (nearest.at(d.x, d.y) != d.triangle) continue;
-      Fragment f;
-      f.x = d.x;
-      f.y = d.y;
-      f.depth = d.depth;
-      f.weights = d.weights;
-      f.front = d.front;
-      if (derivatives) {
-        f.weights_dx = candidate_derivatives[k].dx;
-        f.weights_dy = candidate_derivatives[k].dy;
-      }
-      shade(d.triangle, f, true);
-    }
-    return;
-  }
-  rasterize_scene(scene, vertices, width, height, stats, derivatives, [&](int t, const Fragment& f) {
-    const bool passes = z.test_and_set(f.x, f.y, f.depth);
-    shade(t, f, depth == DepthTest::kNone || passes);
   });
 }
 

@@ -213,14 +213,14 @@ bool inside(const Setup& t, Fixed px, Fixed py, std::array<Fixed, 3>& e) {
 }
 
 // Visits the pixel centres of the bounding box clipped to the viewport.
-void scan(const Setup& t, int width, int height, RasterStats& stats,
+void scan(const Setup& t, int width, int height, RowRange rows, RasterStats& stats,
           const std::function<void(const Fragment&)>& emit, bool derivatives) {
   const auto [min_x, max_x] = std::minmax({t.s[0].x, t.s[1].x, t.s[2].x});
   const auto [min_y, max_y] = std::minmax({t.s[0].y, t.s[1].y, t.s[2].y});
   const int x0 = first_centre_at_or_after(min_x, width);
   const int x1 = last_centre_at_or_before(max_x, width);
-  const int y0 = first_centre_at_or_after(min_y, height);
-  const int y1 = last_centre_at_or_before(max_y, height);
+  const int y0 = std::max(rows.first, first_centre_at_or_after(min_y, height));
+  const int y1 = std::min(rows.end - 1, last_centre_at_or_before(max_y, height));
   std::array<Fixed, 3> e{};
   // The two fragments of a quad's row share its coarse derivatives.
   WeightDerivatives quad;
@@ -281,13 +281,13 @@ bool set_up(CullMode cull, RasterStats& stats, Setup& t) {
 
 void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
                         RasterStats& stats, const std::function<void(const Fragment&)>& emit,
-                        bool derivatives) {
+                        bool derivatives, RowRange rows) {
   validate_inputs(v, width, height);
   Setup t;
   t.order = {0, 1, 2};
   for (int i = 0; i < 3; ++i) t.s[i] = to_screen(v[i], width, height);
   ++stats.triangles_in;  // only now: a rejected triangle leaves the stats alone
-  if (set_up(cull, stats, t)) scan(t, width, height, stats, emit, derivatives);
+  if (set_up(cull, stats, t)) scan(t, width, height, rows, stats, emit, derivatives);
 }
 
 UvDerivatives uv_derivatives(const Fragment& f, const std::array<Vec2, 3>& uv) {

@@ -16,6 +16,7 @@
 // - none: every rasterized fragment is shaded and written, so the image holds
 //   the last one drawn at each pixel.
 // early and late leave the same image; late shades the overdraw.
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -50,11 +51,20 @@ Frame back_side(const Frame& f);
 // pipe shades, in drawing order; writes says whether its result reaches the
 // image. Fills stats (raster.hpp), the depth test's counts included. With
 // `derivatives` the fragments carry their quad's weight derivatives (for the
-// level of detail), else those are 0 (rasterize_triangle).
+// level of detail), else those are 0 (rasterize_triangle). `counted`, when
+// given, is called once with the number of fragments to be visited, before
+// the first visit.
+//
+// Memory is O(pixels) and independent of the fragment count: the early test
+// draws twice (the first pass finds each pixel's nearest triangle, keeping
+// the depths of one band of rows at a time, in a grid of one, two or four
+// bytes a pixel by the mesh's triangle count; the second shades), late and
+// none keep a depth buffer of doubles and a covered mask.
 void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
                               int width, int height, DepthTest depth, RasterStats& stats,
                               const std::function<void(int, const Fragment&, bool)>& visit,
-                              bool derivatives = true);
+                              bool derivatives = true,
+                              const std::function<void(std::int64_t)>& counted = {});
 
 // The screen-space UV derivatives of the 2x2 quad of fragment f of triangle
 // t (raster.hpp: coarse differences at the quad's pixel centres), from the

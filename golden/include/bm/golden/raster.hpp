@@ -83,9 +83,16 @@ double overdraw(const RasterStats& s);
 // Without `derivatives` the fragments' weights_dx and weights_dy stay 0: only
 // a filtering sampler reads them, and the quad's three extra evaluations are
 // most of a fragment's cost.
+// `rows` limits the scan to the pixel rows [first, end) (a band of the
+// frame, for a pass that keeps per-pixel state of one band at a time); the
+// fragments in it are exactly those the whole frame's scan makes there.
+struct RowRange {
+  int first = 0;
+  int end = 1 << 30;
+};
 void rasterize_triangle(const std::array<ClipVertex, 3>& v, int width, int height, CullMode cull,
                         RasterStats& stats, const std::function<void(const Fragment&)>& emit,
-                        bool derivatives = true);
+                        bool derivatives = true, RowRange rows = {});
 
 // A z buffer cleared to +infinity, so that every depth in [-1, 1] passes.
 class DepthBuffer {
