@@ -30,7 +30,9 @@ std::vector<FragmentResult> datapath_results(const model::HostStream& host,
 }
 
 std::vector<tlm::Cycle> tlm_sink_cycles(const model::HostStream& host, const model::Params& p) {
-  const tlm::SimulationResult r = tlm::simulate(host, p, {});
+  tlm::SimulationOptions options;
+  options.records = true;
+  const tlm::SimulationResult r = tlm::simulate(host, p, options);
   std::vector<tlm::Cycle> cycles;
   cycles.reserve(r.records.stamps.size());
   for (const tlm::StageStamps& s : r.records.stamps) cycles.push_back(s.sink);

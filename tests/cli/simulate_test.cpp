@@ -74,6 +74,7 @@ Frame make_frame() {
 
 SimulationResult run(const Frame& f, TimingMode mode) {
   bm::tlm::SimulationOptions options;
+  options.records = true;
   options.mode = mode;
   return bm::tlm::simulate(f.host, f.params, options);
 }
@@ -269,6 +270,7 @@ SimulationReport make_report(TimingMode mode) {
   report.scene = {{"name", "sphere"}};
   report.params = f.params;
   report.result = run(f, mode);
+  report.accounting = bm::tlm::cycle_accounting(report.result, f.params);
   return report;
 }
 

@@ -14,6 +14,13 @@
 namespace bm::tlm {
 namespace {
 
+// Every fragment's code and stamps kept, for the checks that read them.
+const bm::tlm::SimulationOptions kRecorded = [] {
+  bm::tlm::SimulationOptions o;
+  o.records = true;
+  return o;
+}();
+
 struct Accounted {
   SimulationResult result;
   CycleAccounting accounting;
@@ -21,7 +28,7 @@ struct Accounted {
 
 Accounted run(const model::Params& p, golden::SceneKind kind = golden::SceneKind::kSphere) {
   const auto w = testing::bricks_workload(p, kind, 64);
-  Accounted r{simulate(w->host, p, {}), {}};
+  Accounted r{simulate(w->host, p, kRecorded), {}};
   r.accounting = cycle_accounting(r.result, p);
   return r;
 }

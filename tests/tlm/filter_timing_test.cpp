@@ -17,6 +17,13 @@
 namespace bm::tlm {
 namespace {
 
+// Every fragment's code and stamps kept, for the checks that read them.
+const bm::tlm::SimulationOptions kRecorded = [] {
+  bm::tlm::SimulationOptions o;
+  o.records = true;
+  return o;
+}();
+
 std::unique_ptr<testing::BricksWorkload> sphere(const model::Params& p, int size) {
   return testing::bricks_workload(p, golden::SceneKind::kSphere, size);
 }
@@ -36,7 +43,7 @@ TEST(FilterTiming, ImagesAreTheDatapathsAndEveryTapIsARequest) {
       p.microarchitecture.cache_bytes = cache;
       p.microarchitecture.pipes = cache ? 2 : 1;
       const auto w = sphere(p, 40);
-      const SimulationResult r = simulate(w->host, p, {});
+      const SimulationResult r = simulate(w->host, p, kRecorded);
       const model::FixedRenderResult f =
           model::render_fixed(w->scene, *w->texture, w->bump.edge, w->settings, p, w->mips.get());
       EXPECT_EQ(r.codes.data, f.codes.data) << golden::to_string(mode) << " cache " << cache;
@@ -62,7 +69,7 @@ TEST(FilterTiming, FootprintRequestsTakeOneCycleEach) {
   p.microarchitecture.memory_latency = 7;
   p.microarchitecture.memory_bytes_per_cycle = 64;  // the port never paces A2
   const auto w = sphere(p, 32);
-  const SimulationResult r = simulate(w->host, p, {});
+  const SimulationResult r = simulate(w->host, p, kRecorded);
   const auto& s = r.records.stamps;
   ASSERT_EQ(s.size(), w->host.fragments.size());
   int eight = 0;

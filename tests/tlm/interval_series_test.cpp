@@ -15,6 +15,13 @@
 namespace bm::tlm {
 namespace {
 
+// Every fragment's code and stamps kept, for the checks that read them.
+const bm::tlm::SimulationOptions kRecorded = [] {
+  bm::tlm::SimulationOptions o;
+  o.records = true;
+  return o;
+}();
+
 TEST(BusyTimeline, SpreadsARequestOverTheBinsItCovers) {
   BusyTimeline t;
   t.add(10, 10);  // cycles 10..19: 6 in bin 0, 4 in bin 1
@@ -39,7 +46,7 @@ TEST(IntervalSeries, AddsUpToTheFrame) {
   p.microarchitecture.memory_latency = 40;
   p.microarchitecture.sink_ready_probability = 0.8;
   const auto w = testing::bricks_workload(p, golden::SceneKind::kSphere, 64);
-  const SimulationResult r = simulate(w->host, p, {});
+  const SimulationResult r = simulate(w->host, p, kRecorded);
   const IntervalSeries series = interval_series(r, p, 64);
   ASSERT_EQ(series.interval, 64);
   ASSERT_EQ(static_cast<Cycle>(series.rows.size()), (r.cycles + 63) / 64);

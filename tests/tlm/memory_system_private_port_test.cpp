@@ -24,6 +24,13 @@
 namespace bm::tlm {
 namespace {
 
+// Every fragment's code and stamps kept, for the checks that read them.
+const bm::tlm::SimulationOptions kRecorded = [] {
+  bm::tlm::SimulationOptions o;
+  o.records = true;
+  return o;
+}();
+
 struct Issued {
   Cycle issue;
   std::uint64_t address;
@@ -210,7 +217,7 @@ TEST(MemorySystemPrivatePort, ReplaysTheSimulatorsResponses) {
         golden::gradients(golden::bricks(size, size), golden::Filter::kCentral, edge, 4.0), edge);
     const model::AngularTexture texture = model::quantize_texture(bump.gradients, p);
     const model::HostStream host = model::build_host_stream(scene, texture, edge, settings, p);
-    const SimulationResult r = simulate(host, p, {});
+    const SimulationResult r = simulate(host, p, kRecorded);
     const int bytes = model::texel_bytes(p);
     const TextureLayout linear{LayoutKind::kLinear, 4};
 

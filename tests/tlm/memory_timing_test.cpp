@@ -26,6 +26,13 @@
 namespace bm::tlm {
 namespace {
 
+// Every fragment's code and stamps kept, for the checks that read them.
+const bm::tlm::SimulationOptions kRecorded = [] {
+  bm::tlm::SimulationOptions o;
+  o.records = true;
+  return o;
+}();
+
 // ---------------------------------------------------------------------------
 // MemoryPort: start = max(issue, free), free = start + ceil(n / W), data =
 // start + M.
@@ -297,7 +304,7 @@ TEST(TexelMemoryTiming, ReplayOfTheModelsRequestsGivesItsResponses) {
     SCOPED_TRACE(c.name);
     const auto w = sphere(128, c.p);
     ASSERT_GT(w->host.fragments.size(), 1000u);
-    const SimulationResult r = simulate(w->host, c.p, {});
+    const SimulationResult r = simulate(w->host, c.p, kRecorded);
     const Replay replay = expect_replay_matches(w->host, c.p, r);
     if (c.p.microarchitecture.cache_bytes > 0) {
       // Hits behind a miss wait for it: the in-order term is exercised.

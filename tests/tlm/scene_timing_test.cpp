@@ -63,6 +63,7 @@ constexpr Map kMaps[] = {Map::kBricks, Map::kNoise};
 
 SimulationResult run(const model::HostStream& h, const model::Params& p, TimingMode mode) {
   SimulationOptions o;
+  o.records = true;
   o.mode = mode;
   return simulate(h, p, o);
 }

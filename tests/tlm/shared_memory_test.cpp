@@ -23,6 +23,13 @@
 namespace bm::tlm {
 namespace {
 
+// Every fragment's code and stamps kept, for the checks that read them.
+const bm::tlm::SimulationOptions kRecorded = [] {
+  bm::tlm::SimulationOptions o;
+  o.records = true;
+  return o;
+}();
+
 std::unique_ptr<testing::BricksWorkload> workload(const model::Params& p, golden::SceneKind kind,
                                                   int size) {
   return testing::bricks_workload(p, kind, size);
@@ -76,7 +83,7 @@ TEST(SharedMemory, ReplaysTheSimulatorsRequestsInCycleOrder) {
       p.microarchitecture.memory_system.layout = layout;
       p.microarchitecture.sink_ready_probability = 0.7;
       const auto w = workload(p, golden::SceneKind::kSphere, 96);
-      const SimulationResult r = simulate(w->host, p, {});
+      const SimulationResult r = simulate(w->host, p, kRecorded);
       ASSERT_TRUE(r.memory_system.has_value());
       const TexelAddressMap map = texel_address_map(w->host, p);
       std::map<Cycle, std::vector<std::size_t>> by_cycle;
@@ -123,7 +130,7 @@ TEST(SharedMemory, ImagesAreTheDatapathsInEveryLayout) {
       p.microarchitecture.memory_system.layout = layout;
       p.microarchitecture.memory_system.layout_block = 8;
       const auto w = workload(p, golden::SceneKind::kPlane, 48);
-      const SimulationResult r = simulate(w->host, p, {});
+      const SimulationResult r = simulate(w->host, p, kRecorded);
       const model::FixedRenderResult f =
           model::render_fixed(w->scene, *w->texture, w->bump.edge, w->settings, p, w->mips.get());
       EXPECT_EQ(r.codes.data, f.codes.data)
@@ -147,8 +154,8 @@ TEST(SharedMemory, ASharedSystemLikeThePrivatePortTimesOnePipeAlike) {
     ms.kind = model::MemorySystemKind::kShared;
     static_cast<model::MemoryHierarchyParams&>(ms) = private_port_config(priv.microarchitecture);
     const auto w = workload(priv, golden::SceneKind::kSphere, 64);
-    const SimulationResult a = simulate(w->host, priv, {});
-    const SimulationResult b = simulate(w->host, sh, {});
+    const SimulationResult a = simulate(w->host, priv, kRecorded);
+    const SimulationResult b = simulate(w->host, sh, kRecorded);
     ASSERT_EQ(a.records.stamps.size(), b.records.stamps.size());
     EXPECT_EQ(a.cycles, b.cycles);
     for (std::size_t k = 0; k < a.records.stamps.size(); ++k) {
@@ -169,7 +176,7 @@ TEST(SharedMemory, EveryTapOfAFilteringSamplerIsARequest) {
   model::Params p = shared(2);
   p.angular_unit.sampler = golden::SamplerMode::kBilinear;
   const auto w = workload(p, golden::SceneKind::kSphere, 48);
-  const SimulationResult r = simulate(w->host, p, {});
+  const SimulationResult r = simulate(w->host, p, kRecorded);
   std::int64_t taps = 0;
   for (const model::HostFragment& f : w->host.fragments) {
     taps += static_cast<std::int64_t>(linear_addresses(w->host, f, p).size());
@@ -200,7 +207,7 @@ Locality locality(golden::SamplerMode mode, model::LayoutKind layout, int l1_byt
         scene.camera.target = {0.0, 0.0, 0.0};
         scene.camera.up = {0.0, 0.0, 1.0};
       });
-  const SimulationResult r = simulate(w->host, p, {});
+  const SimulationResult r = simulate(w->host, p, kRecorded);
   const double fragments = static_cast<double>(r.fragments);
   const CacheStats l1 = r.memory_system->l1_total();
   return {l1.hit_rate(), static_cast<double>(l1.bytes_requested) / fragments,
@@ -266,8 +273,9 @@ TEST(SharedMemory, LooseIsWithinTwoPercentOfExactOnTheStandardScenes) {
                                    golden::SceneKind::kSphere, golden::SceneKind::kTorus}) {
       const auto w = workload(p, kind, 64);
       SimulationOptions loose;
+      loose.records = true;
       loose.mode = TimingMode::kLoose;
-      const double exact = static_cast<double>(simulate(w->host, p, {}).cycles);
+      const double exact = static_cast<double>(simulate(w->host, p, kRecorded).cycles);
       const double approximate = static_cast<double>(simulate(w->host, p, loose).cycles);
       EXPECT_NEAR(approximate / exact, 1.0, 0.02)
           << golden::to_string(kind) << ", " << p.microarchitecture.pipes << " pipes: loose "
@@ -279,7 +287,7 @@ TEST(SharedMemory, LooseIsWithinTwoPercentOfExactOnTheStandardScenes) {
 TEST(SharedMemory, ThePrivatePortReportsNoMemorySystem) {
   model::Params p;
   const auto w = workload(p, golden::SceneKind::kSphere, 32);
-  EXPECT_FALSE(simulate(w->host, p, {}).memory_system.has_value());
+  EXPECT_FALSE(simulate(w->host, p, kRecorded).memory_system.has_value());
 }
 
 }  // namespace

@@ -20,6 +20,13 @@
 namespace bm::tlm {
 namespace {
 
+// Every fragment's code and stamps kept, for the checks that read them.
+const bm::tlm::SimulationOptions kRecorded = [] {
+  bm::tlm::SimulationOptions o;
+  o.records = true;
+  return o;
+}();
+
 struct Banded {
   std::unique_ptr<model::AngularTexture> texture;
   model::HostStream host;
@@ -92,6 +99,7 @@ TEST_P(StateChanges, EachDrawHasItsStateAndWaitsForItsCommit) {
   const Banded b = banded(p, 64);
   ASSERT_EQ(b.host.changes.size(), 4u);
   SimulationOptions o;
+  o.records = true;
   const SimulationResult r = simulate(b.host, p, o);
   EXPECT_EQ(r.records.codes, datapath_codes(b.host, p));
   for (int pipe = 0; pipe < p.microarchitecture.pipes; ++pipe) {
@@ -112,6 +120,7 @@ TEST(StateChanges, TwoBuffersOverlapTheWritesWithTheDrawBefore) {
   const Banded b1 = banded(one, 64);
   const Banded b2 = banded(two, 64);
   SimulationOptions o;
+  o.records = true;
   const SimulationResult r1 = simulate(b1.host, one, o);
   const SimulationResult r2 = simulate(b2.host, two, o);
   // One buffer waits at every change for the last fragment to read the
@@ -129,7 +138,7 @@ TEST(StateChanges, AFrameOfOneDrawHasNone) {
   const model::Params p;
   Banded b = banded(p, 32);
   b.host.changes.clear();
-  const SimulationResult r = simulate(b.host, p, SimulationOptions{});
+  const SimulationResult r = simulate(b.host, p, kRecorded);
   EXPECT_EQ(r.state_port.changes, 0);
   EXPECT_EQ(r.state_held_cycles, 0);
 }

@@ -112,6 +112,7 @@ SyntheticStream triangles_of(const model::Params& p, int n, int per_triangle) {
 SimulationResult run(const model::HostStream& h, const model::Params& p,
                      TimingMode mode = TimingMode::kExact) {
   SimulationOptions o;
+  o.records = true;
   o.mode = mode;
   return simulate(h, p, o);
 }
@@ -1126,6 +1127,7 @@ TEST(Timing, ReportsProgress) {
   const model::Params p = defaults();
   const SyntheticStream h = one_triangle(p, 5000);
   SimulationOptions o;
+  o.records = true;
   std::int64_t last_done = -1, total = 0;
   o.progress = [&](std::int64_t done, std::int64_t all) {
     EXPECT_GE(done, last_done);

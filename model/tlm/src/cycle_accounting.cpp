@@ -18,37 +18,36 @@ struct Item {
   Cycle held_from;     // A3: the fragment entered A2 (memory) from here
 };
 
-void account(const std::vector<Item>& items, Cycle frame, CycleUse unavailable_late,
-             StageAccounting& out) {
-  auto& c = out.cycles;
+// Item `it`, the next of its stage, into the running counts.
+void account(const Item& it, CycleUse unavailable_late, CycleAccountant::Running& run) {
+  auto& c = run.cycles;
   const auto add = [&](CycleUse u, Cycle from, Cycle to) {
     if (to > from) c[static_cast<std::size_t>(u)] += to - from;
   };
-  Cycle after = 0;    // first cycle after the previous accept
-  Cycle allowed = 0;  // the previous item's interval ends here
-  for (const Item& it : items) {
-    // Cycles [after, accept) wait for this item: not there, then there.
-    const Cycle there = std::clamp(it.in, after, it.accept);
-    if (unavailable_late == CycleUse::kStarved) {
-      add(CycleUse::kStarved, after, there);
-    } else {
-      // Before `late`, nothing to take; from it, the item is held upstream
-      // for a reason this stage names (L2: the set-up, A3: memory).
-      const Cycle late =
-          std::clamp(unavailable_late == CycleUse::kSetup ? it.offer : it.held_from, after, there);
-      add(CycleUse::kStarved, after, late);
-      add(unavailable_late, late, there);
-    }
-    const Cycle ii_end = std::clamp(allowed, there, it.accept);
-    add(CycleUse::kIi, there, ii_end);
-    add(CycleUse::kBlocked, ii_end, it.accept);
-    add(CycleUse::kBusy, it.accept, it.accept + 1);
-    after = it.accept + 1;
-    allowed = it.next_allowed;
+  const Cycle after = run.after;
+  // Cycles [after, accept) wait for this item: not there, then there.
+  const Cycle there = std::clamp(it.in, after, it.accept);
+  if (unavailable_late == CycleUse::kStarved) {
+    add(CycleUse::kStarved, after, there);
+  } else {
+    // Before `late`, nothing to take; from it, the item is held upstream
+    // for a reason this stage names (L2: the set-up, A3: memory).
+    const Cycle late =
+        std::clamp(unavailable_late == CycleUse::kSetup ? it.offer : it.held_from, after, there);
+    add(CycleUse::kStarved, after, late);
+    add(unavailable_late, late, there);
   }
-  add(CycleUse::kStarved, after, frame);
-  out.total += frame;
+  const Cycle ii_end = std::clamp(run.allowed, there, it.accept);
+  add(CycleUse::kIi, there, ii_end);
+  add(CycleUse::kBlocked, ii_end, it.accept);
+  add(CycleUse::kBusy, it.accept, it.accept + 1);
+  run.after = it.accept + 1;
+  run.allowed = it.next_allowed;
 }
+
+constexpr std::array<CycleUse, 6> kUnavailableLate = {CycleUse::kStarved, CycleUse::kSetup,
+                                                      CycleUse::kStarved, CycleUse::kStarved,
+                                                      CycleUse::kMemory,  CycleUse::kStarved};
 
 }  // namespace
 
@@ -76,36 +75,52 @@ std::string to_string(CycleUse u) {
   return "busy";
 }
 
+CycleAccountant::CycleAccountant(const model::Params& p)
+    : m_(p.microarchitecture), pipes_(static_cast<std::size_t>(p.microarchitecture.pipes)) {}
+
+void CycleAccountant::add(int pipe, const StageStamps& s) {
+  const model::MicroArchParams& m = m_;
+  PipeAccount& a = pipes_[static_cast<std::size_t>(pipe)];
+  auto& st = a.stages;
+  if (s.l1 >= 0) {  // the first fragment of a triangle in this pipe
+    account({s.offer, s.offer, s.l1, s.l1 + m.l1.ii, 0}, kUnavailableLate[0], st[0]);
+    a.setup_done = s.l1 + m.l1.latency;
+  }
+  account({s.offer, std::max(s.offer, a.setup_done), s.l2, s.l2 + m.l2.ii, 0},
+          kUnavailableLate[1], st[1]);
+  account({0, s.l2 + m.l2.latency, s.a1, s.a1 + m.a1.ii, 0}, kUnavailableLate[2], st[2]);
+  account({0, s.a1 + m.a1.latency, s.a2, std::max(s.a2, s.a2_last_request) + 1, 0},
+          kUnavailableLate[3], st[3]);
+  // From A2's last request to its response the fragment waits for memory;
+  // before it, A2 was still issuing (A2's ii, A3 starved).
+  account({0, s.a2_response, s.a3, s.a3 + m.a3.ii, s.a2_last_request}, kUnavailableLate[4],
+          st[4]);
+  account({0, s.a3 + m.a3.latency, s.sink, s.sink + 1, 0}, kUnavailableLate[5], st[5]);
+}
+
 CycleAccounting cycle_accounting(const SimulationResult& r, const model::Params& p) {
-  const model::MicroArchParams& m = p.microarchitecture;
+  CycleAccountant accountant(p);
+  const auto pipes = static_cast<std::size_t>(p.microarchitecture.pipes);
+  const std::vector<StageStamps>& st = r.records.stamps;
+  for (std::size_t k = 0; k < st.size(); ++k) accountant.add(static_cast<int>(k % pipes), st[k]);
+  return accountant.finish(r.cycles);
+}
+
+CycleAccounting CycleAccountant::finish(Cycle frame) const {
   CycleAccounting out;
   for (const char* name : {"l1", "l2", "a1", "a2", "a3", "sink"})
     out.stages.push_back({name, {}, 0});
-  const auto pipes = static_cast<std::size_t>(m.pipes);
-  const std::vector<StageStamps>& st = r.records.stamps;
-  for (std::size_t pipe = 0; pipe < pipes; ++pipe) {
-    std::vector<Item> l1, l2, a1, a2, a3, sink;
-    Cycle setup_done = 0;
-    for (std::size_t k = pipe; k < st.size(); k += pipes) {
-      const StageStamps& s = st[k];
-      if (s.l1 >= 0) {  // the first fragment of a triangle in this pipe
-        l1.push_back({s.offer, s.offer, s.l1, s.l1 + m.l1.ii, 0});
-        setup_done = s.l1 + m.l1.latency;
+  for (const PipeAccount& a : pipes_) {
+    for (std::size_t s = 0; s < a.stages.size(); ++s) {
+      const Running& run = a.stages[s];
+      StageAccounting& to = out.stages[s];
+      for (std::size_t u = 0; u < run.cycles.size(); ++u) to.cycles[u] += run.cycles[u];
+      // After the last item, nothing to take.
+      if (frame > run.after) {
+        to.cycles[static_cast<std::size_t>(CycleUse::kStarved)] += frame - run.after;
       }
-      l2.push_back({s.offer, std::max(s.offer, setup_done), s.l2, s.l2 + m.l2.ii, 0});
-      a1.push_back({0, s.l2 + m.l2.latency, s.a1, s.a1 + m.a1.ii, 0});
-      a2.push_back({0, s.a1 + m.a1.latency, s.a2, std::max(s.a2, s.a2_last_request) + 1, 0});
-      // From A2's last request to its response the fragment waits for memory;
-      // before it, A2 was still issuing (A2's ii, A3 starved).
-      a3.push_back({0, s.a2_response, s.a3, s.a3 + m.a3.ii, s.a2_last_request});
-      sink.push_back({0, s.a3 + m.a3.latency, s.sink, s.sink + 1, 0});
+      to.total += frame;
     }
-    account(l1, r.cycles, CycleUse::kStarved, out.stages[0]);
-    account(l2, r.cycles, CycleUse::kSetup, out.stages[1]);
-    account(a1, r.cycles, CycleUse::kStarved, out.stages[2]);
-    account(a2, r.cycles, CycleUse::kStarved, out.stages[3]);
-    account(a3, r.cycles, CycleUse::kMemory, out.stages[4]);
-    account(sink, r.cycles, CycleUse::kStarved, out.stages[5]);
   }
   // The limit: the largest share of a cause that is not a symptom.
   Bottleneck& b = out.bottleneck;

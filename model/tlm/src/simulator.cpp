@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "bm/tlm/angle_unit_module.hpp"
+#include "bm/tlm/fragment_window.hpp"
 #include "bm/tlm/light_unit_module.hpp"
 #include "bm/tlm/shade_unit_module.hpp"
 #include "bm/tlm/shared_memory_module.hpp"
@@ -74,7 +75,14 @@ std::string to_string(TimingMode m) { return m == TimingMode::kExact ? "exact" :
 
 SimulationResult simulate(const model::HostStream& host, const model::Params& p,
                           const SimulationOptions& options) {
+  model::HostStreamFeed feed(host);
+  return simulate(feed, p, options);
+}
+
+SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
+                          const SimulationOptions& options) {
   model::validate(p);
+  const model::HostStream& host = feed.host();
   require_simulated(p, host);
   const auto wall_start = std::chrono::steady_clock::now();
   fresh_simulation_context();
@@ -85,14 +93,20 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
 
   SimulationResult r;
   r.mode = options.mode;
-  r.fragments = static_cast<std::int64_t>(host.fragments.size());
-  r.records.codes.assign(host.fragments.size(), 0);
-  r.records.stamps.assign(host.fragments.size(), {});
-
-  std::vector<std::vector<std::int64_t>> by_pipe(static_cast<std::size_t>(m.pipes));
-  for (std::size_t k = 0; k < host.fragments.size(); ++k) {
-    by_pipe[k % static_cast<std::size_t>(m.pipes)].push_back(static_cast<std::int64_t>(k));
+  r.fragments = feed.fragments();
+  if (options.records) {
+    r.records.codes.assign(static_cast<std::size_t>(r.fragments), 0);
+    r.records.stamps.assign(static_cast<std::size_t>(r.fragments), {});
   }
+  FragmentWindow window(feed, m.pipes, host.width, host.height);
+  const auto accepted = [&](const FragmentToken& t) {
+    window.set_code(t.index, t.code);
+    if (options.records) {
+      r.records.codes[static_cast<std::size_t>(t.index)] = t.code;
+      r.records.stamps[static_cast<std::size_t>(t.index)] = t.stamps;
+    }
+    if (options.on_fragment) options.on_fragment(t.pipe, t.stamps);
+  };
   std::vector<std::int64_t> done(static_cast<std::size_t>(m.pipes), 0);
   // TIMING.md section 11: one memory system for all pipes, whose pipes then
   // run as threads (SharedMemoryModule waits for the others' requests).
@@ -119,15 +133,14 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
       options.progress(all, r.fragments);
     };
     pipe->source = std::make_unique<SourceModule>(
-        (n + "source").c_str(), c, by_pipe[static_cast<std::size_t>(i)],
-        exact ? 1 : options.loose_batch, progress, shared, [&shared_memory, i] {
+        (n + "source").c_str(), c, window, m.pipes, exact ? 1 : options.loose_batch, progress, shared, [&shared_memory, i] {
           if (shared_memory) shared_memory->finished(i);
         });
     pipe->light = std::make_unique<LightUnitModule>((n + "light_unit").c_str(), c);
     pipe->angle = std::make_unique<AngleUnitModule>((n + "angle_unit").c_str(), c);
     pipe->fetch = std::make_unique<TexelFetchModule>((n + "texel_fetch").c_str(), c);
     pipe->shade = std::make_unique<ShadeUnitModule>((n + "shade_unit").c_str(), c);
-    pipe->sink = std::make_unique<SinkModule>((n + "sink").c_str(), c, r.records);
+    pipe->sink = std::make_unique<SinkModule>((n + "sink").c_str(), c, accepted);
     pipe->source->out.bind(pipe->light->in);
     pipe->light->out.bind(pipe->angle->in);
     pipe->angle->out.bind(pipe->fetch->in);
@@ -148,6 +161,8 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
   }
 
   sc_core::sc_start();
+  window.rethrow_error();
+  window.finish();
 
   Cycle last = -1;
   for (const auto& pipe : pipes) last = std::max(last, pipe->sink->last_accept());
@@ -196,14 +211,9 @@ SimulationResult simulate(const model::HostStream& host, const model::Params& p,
   r.fragments_per_cycle = r.cycles > 0 ? static_cast<double>(r.fragments) / r.cycles : 0.0;
   r.pixels_per_second = r.fragments_per_cycle * m.clock_mhz * 1e6;
 
-  r.codes = model::CodeImage(host.width, host.height, 0);
-  r.covered = golden::Grid<std::uint8_t>(host.width, host.height, 0);
-  for (std::size_t k = 0; k < host.fragments.size(); ++k) {
-    const model::HostFragment& f = host.fragments[k];
-    if (!f.writes) continue;  // rejected by the late depth test
-    r.codes.at(f.x, f.y) = static_cast<std::uint16_t>(r.records.codes[k]);
-    r.covered.at(f.x, f.y) = 1;
-  }
+  r.codes = std::move(window.codes());
+  r.covered = std::move(window.covered());
+  r.peak_window_fragments = window.peak_fragments();
   pipes.clear();
   shared_memory.reset();
   r.wall_seconds =

@@ -16,8 +16,11 @@ Cycle sink_ready_cycle(const model::MicroArchParams& m, int pipe, Cycle earliest
 }
 
 SinkModule::SinkModule(sc_core::sc_module_name name, const PipeContext& context,
-                       FragmentRecords& records)
-    : sc_core::sc_module(name), in("in"), context_(context), records_(records) {
+                       Accepted accepted)
+    : sc_core::sc_module(name),
+      in("in"),
+      context_(context),
+      accepted_fragment_(std::move(accepted)) {
   in.register_b_transport(this, &SinkModule::b_transport);
 }
 
@@ -31,8 +34,7 @@ void SinkModule::b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_ti
     t.stamps.sink = c;
     last_ = c;
     ++accepted_;
-    records_.codes[static_cast<std::size_t>(t.index)] = t.code;
-    records_.stamps[static_cast<std::size_t>(t.index)] = t.stamps;
+    accepted_fragment_(t);
   }
   payload.set_response_status(::tlm::TLM_OK_RESPONSE);
 }

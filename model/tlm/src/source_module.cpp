@@ -7,26 +7,39 @@
 
 namespace bm::tlm {
 
+namespace {
+
+Cycle next_offer_after(const model::MicroArchParams& m, int pipe, std::size_t k, Cycle previous) {
+  const Cycle bubble = pattern_event(static_cast<std::uint64_t>(m.seed), source_stream(pipe), k,
+                                     m.source_bubble_probability)
+                           ? 1
+                           : 0;
+  return k == 0 ? bubble : previous + m.source_interval + bubble;
+}
+
+}  // namespace
+
 std::vector<Cycle> offer_cycles(const model::MicroArchParams& m, int pipe, std::size_t n) {
   std::vector<Cycle> o(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Cycle bubble = pattern_event(static_cast<std::uint64_t>(m.seed), source_stream(pipe), k,
-                                       m.source_bubble_probability)
-                             ? 1
-                             : 0;
-    o[k] = k == 0 ? bubble : o[k - 1] + m.source_interval + bubble;
-  }
+  for (std::size_t k = 0; k < n; ++k) o[k] = next_offer_after(m, pipe, k, k == 0 ? 0 : o[k - 1]);
   return o;
 }
 
+Cycle SourceModule::next_offer() {
+  last_offer_ = next_offer_after(context_.params->microarchitecture, context_.pipe,
+                                 static_cast<std::size_t>(next_), last_offer_);
+  return last_offer_;
+}
+
 SourceModule::SourceModule(sc_core::sc_module_name name, PipeContext& context,
-                           std::vector<std::int64_t> fragments, std::size_t batch,
+                           FragmentWindow& window, int pipes, std::size_t batch,
                            std::function<void(std::int64_t)> progress, bool threaded,
                            std::function<void()> done)
     : sc_core::sc_module(name),
       out("out"),
       context_(context),
-      fragments_(std::move(fragments)),
+      window_(window),
+      pipes_(pipes),
       batch_size_(batch == 0 ? 1 : batch),
       progress_(std::move(progress)),
       done_(std::move(done)),
@@ -63,6 +76,7 @@ void SourceModule::flush() {
   transport(batch_);
   for (const FragmentToken& t : batch_) state_port_.fragment(t.draw, t.stamps.l2, t.stamps.a3);
   batch_.clear();
+  window_.passed(context_.pipe, next_index_);
 }
 
 void SourceModule::state_changes_before(std::int64_t index) {
@@ -100,31 +114,36 @@ void SourceModule::run_thread() {
 
 bool SourceModule::send_until_sync(sc_core::sc_time& sync) {
   if (!started_) {
-    offers_ = offer_cycles(context_.params->microarchitecture, context_.pipe, fragments_.size());
+    next_index_ = context_.pipe;
+    next_fragment_ = window_.fragment(next_index_);
     batch_.reserve(batch_size_);
     started_ = true;
   }
   keeper_.reset();
-  const auto& host = *context_.host;
-  while (next_ < fragments_.size()) {
-    const std::size_t k = next_++;
-    state_changes_before(fragments_[k]);
+  while (next_fragment_ != nullptr) {
+    const std::int64_t index = next_index_;
+    const model::HostFragment* fragment = next_fragment_;
+    state_changes_before(index);
     FragmentToken& t = batch_.emplace_back();
-    t.index = fragments_[k];
+    t.index = index;
     t.pipe = context_.pipe;
-    t.fragment = &host.fragments[static_cast<std::size_t>(t.index)];
+    t.fragment = fragment;
     t.first_of_triangle = t.fragment->triangle != last_triangle_;
     last_triangle_ = t.fragment->triangle;
     t.draw = next_change_;
-    const Cycle offer = std::max(offers_[k], not_before_);
+    const Cycle offered = next_offer();
+    const Cycle offer = std::max(offered, not_before_);
     if (held_) {
-      state_held_ += offer - offers_[k];
+      state_held_ += offer - offered;
       held_ = false;
     }
     t.stamps.offer = offer;
     t.ready = offer;
-    if (progress_ && (k + 1) % 4096 == 0) progress_(static_cast<std::int64_t>(k + 1));
-    if (batch_.size() == batch_size_ || next_ == fragments_.size()) {
+    ++next_;
+    next_index_ += pipes_;
+    next_fragment_ = window_.fragment(next_index_);
+    if (progress_ && next_ % 4096 == 0) progress_(next_);
+    if (batch_.size() == batch_size_ || next_fragment_ == nullptr) {
       flush();
       // Temporal decoupling: run ahead of SystemC time up to a quantum. (A
       // memory that waited for the other pipes may have let SystemC time
@@ -132,13 +151,14 @@ bool SourceModule::send_until_sync(sc_core::sc_time& sync) {
       const sc_core::sc_time at = context_.clock.at(offer);
       const sc_core::sc_time now = sc_core::sc_time_stamp();
       keeper_.set(at > now ? at - now : sc_core::SC_ZERO_TIME);
-      if (keeper_.need_sync() && next_ < fragments_.size()) {
+      if (keeper_.need_sync() && next_fragment_ != nullptr) {
         sync = keeper_.get_local_time();
         return true;
       }
     }
   }
-  if (progress_) progress_(static_cast<std::int64_t>(fragments_.size()));
+  window_.passed(context_.pipe, next_index_);
+  if (progress_) progress_(next_);
   return false;
 }
 

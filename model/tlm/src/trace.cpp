@@ -106,20 +106,17 @@ class ReplayModule : public sc_core::sc_module {
 
 }  // namespace
 
-WaveformReplay::WaveformReplay(const SimulationResult& result, const model::Params& params,
-                               TraceWindow window)
-    : window_(window) {
-  const model::MicroArchParams& m = params.microarchitecture;
+WaveformReplay::WaveformReplay(const model::Params& params, TimingMode mode, TraceWindow window)
+    : window_(window), m_(params.microarchitecture) {
+  const model::MicroArchParams& m = m_;
   seed_ = static_cast<std::uint64_t>(m.seed);
   sink_ready_probability_ = m.sink_ready_probability;
   // Without credits (loosely timed) every FIFO is taken as infinite.
-  const bool credits = result.mode == TimingMode::kExact;
+  const bool credits = mode == TimingMode::kExact;
   const std::array<model::StageTiming, kTracedStages> timing = {
       m.l1, m.l2,
       m.a1, model::StageTiming{1, 1, m.a2_fifo_depth},
       m.a3, model::StageTiming{0, 1, 0}};
-  const std::vector<StageStamps>& stamps = result.records.stamps;
-  const std::size_t n = stamps.size();
   const auto pipes = static_cast<std::size_t>(m.pipes);
   pipes_.resize(pipes);
   for (std::size_t p = 0; p < pipes; ++p) {
@@ -130,25 +127,40 @@ WaveformReplay::WaveformReplay(const SimulationResult& result, const model::Para
       st.ii = timing[static_cast<std::size_t>(s)].ii;
       st.depth = credits ? timing[static_cast<std::size_t>(s)].fifo_depth : 0;
     }
-    auto& t = track.stages;
-    bool in_triangle = false;
-    Item triangle{};
-    for (std::size_t k = p; k < n; k += pipes) {
-      const StageStamps& f = stamps[k];
-      if (f.l1 >= 0) {
-        // A triangle's set-up leaves the L1 FIFO when L2 takes its last fragment.
-        if (in_triangle) add(t[kL1], triangle);
-        triangle = {f.l1, f.l1 + m.l1.latency, f.l2};
-        in_triangle = true;
-      }
-      triangle.pop = f.l2;
-      add(t[kL2], {f.l2, f.l2 + m.l2.latency, f.a1});
-      add(t[kA1], {f.a1, f.a1 + m.a1.latency, f.a2});
-      add(t[kA2], {f.a2, f.a2_response, f.a3});
-      add(t[kA3], {f.a3, f.a3 + m.a3.latency, f.sink});
-      add(t[kSink], {f.sink, f.sink, f.sink});
-    }
-    if (in_triangle) add(t[kL1], triangle);
+  }
+}
+
+WaveformReplay::WaveformReplay(const SimulationResult& result, const model::Params& params,
+                               TraceWindow window)
+    : WaveformReplay(params, result.mode, window) {
+  const std::vector<StageStamps>& stamps = result.records.stamps;
+  const std::size_t pipes = pipes_.size();
+  for (std::size_t k = 0; k < stamps.size(); ++k) add(static_cast<int>(k % pipes), stamps[k]);
+  finish();
+}
+
+void WaveformReplay::add(int pipe, const StageStamps& f) {
+  const model::MicroArchParams& m = m_;
+  PipeTrack& track = pipes_[static_cast<std::size_t>(pipe)];
+  auto& t = track.stages;
+  if (f.l1 >= 0) {
+    // A triangle's set-up leaves the L1 FIFO when L2 takes its last fragment.
+    if (track.in_triangle) add(t[kL1], track.triangle);
+    track.triangle = {f.l1, f.l1 + m.l1.latency, f.l2};
+    track.in_triangle = true;
+  }
+  track.triangle.pop = f.l2;
+  add(t[kL2], {f.l2, f.l2 + m.l2.latency, f.a1});
+  add(t[kA1], {f.a1, f.a1 + m.a1.latency, f.a2});
+  add(t[kA2], {f.a2, f.a2_response, f.a3});
+  add(t[kA3], {f.a3, f.a3 + m.a3.latency, f.sink});
+  add(t[kSink], {f.sink, f.sink, f.sink});
+}
+
+void WaveformReplay::finish() {
+  for (PipeTrack& track : pipes_) {
+    if (track.in_triangle) add(track.stages[kL1], track.triangle);
+    track.in_triangle = false;
   }
 }
 
@@ -193,6 +205,12 @@ void WaveformReplay::advance(Cycle c) {
 
 void write_vcd_trace(const std::string& path, const SimulationResult& result,
                      const model::Params& params, TraceWindow window) {
+  WaveformReplay replay(result, params, window);
+  write_vcd_trace(path, replay, params, window);
+}
+
+void write_vcd_trace(const std::string& path, WaveformReplay& replay,
+                     const model::Params& params, TraceWindow window) {
   if (path.size() <= kVcdExtension.size() ||
       path.compare(path.size() - kVcdExtension.size(), kVcdExtension.size(), kVcdExtension) != 0) {
     throw std::invalid_argument("write_vcd_trace: '" + path + "' does not end in .vcd");
@@ -209,7 +227,6 @@ void write_vcd_trace(const std::string& path, const SimulationResult& result,
   } else {
     throw std::runtime_error("'" + path + "': cannot write: " + std::strerror(errno));
   }
-  WaveformReplay replay(result, params, window);
   fresh_simulation_context();
   const sc_core::sc_time period(1e3 / params.microarchitecture.clock_mhz, sc_core::SC_NS);
   sc_core::sc_trace_file* file =

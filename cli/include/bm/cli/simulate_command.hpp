@@ -12,6 +12,7 @@
 
 #include "bm/cli/render_command.hpp"
 #include "bm/model/params.hpp"
+#include "bm/tlm/cycle_accounting.hpp"
 #include "bm/tlm/simulator.hpp"
 #include "bm/tlm/trace.hpp"
 
@@ -75,11 +76,13 @@ struct SimulationReport {
   std::string visibility;        // one line: the depth test and overdraw
   nlohmann::ordered_json scene;  // the same, as JSON
   model::Params params;
-  // Host time before the simulation: reading the scene (import, bump map)
-  // and building the frame's stream (vertex set-up, rasterization, depth).
+  // Host time: reading the scene (import, bump map) before the simulation,
+  // and building the frame's stream (vertex set-up, rasterization, depth),
+  // which the simulation reads while it is made.
   double import_seconds = 0.0;
   double stream_seconds = 0.0;
   bm::tlm::SimulationResult result;
+  bm::tlm::CycleAccounting accounting;  // of result
   std::optional<ModeComparison> comparison;
 };
 

@@ -11,7 +11,8 @@
 //   memory    A3: the fragment was in A2 waiting for its texels (from the
 //             memory taking its last request to its response)
 //   starved   nothing to take
-// computed from the fragments' stamps after the run. The bottleneck is the
+// computed from the fragments' stamps, during the run (CycleAccountant, fed
+// at the sink) or after it from the records. The bottleneck is the
 // stage and cause of lost cycles, of ii, setup, memory and blocked-at-the-
 // sink, with the largest share (starved and blocked elsewhere are symptoms of
 // a limit up- or downstream); below 1% nothing limits but the source.
@@ -46,6 +47,32 @@ struct CycleAccounting {
   Bottleneck bottleneck;
 };
 
+// The accounting of a run fed a fragment at a time, each pipe's in its order
+// (SimulationOptions::on_fragment), and finished with the frame's cycles.
+// Holds a few cycles per stage and pipe, whatever the frame's length.
+class CycleAccountant {
+ public:
+  explicit CycleAccountant(const model::Params& p);
+  void add(int pipe, const StageStamps& s);
+  CycleAccounting finish(Cycle frame) const;
+
+  // A stage's cycles so far: those before the last item's accept.
+  struct Running {
+    Cycle after = 0;    // first cycle after the previous accept
+    Cycle allowed = 0;  // the previous item's interval ends here
+    std::array<Cycle, kCycleUses> cycles{};
+  };
+
+ private:
+  struct PipeAccount {
+    std::array<Running, 6> stages;
+    Cycle setup_done = 0;
+  };
+  model::MicroArchParams m_;
+  std::vector<PipeAccount> pipes_;
+};
+
+// From the records of a run (SimulationOptions::records).
 CycleAccounting cycle_accounting(const SimulationResult& r, const model::Params& p);
 
 std::string to_string(CycleUse u);

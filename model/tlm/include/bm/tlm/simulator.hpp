@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bm/golden/render.hpp"
+#include "bm/model/fragment_feed.hpp"
 #include "bm/model/host_stream.hpp"
 #include "bm/model/metrics.hpp"
 #include "bm/model/params.hpp"
@@ -33,6 +34,15 @@ struct SimulationOptions {
   std::int64_t quantum_cycles = 10000;
   // Called with (fragments done, fragments in all) from time to time.
   std::function<void(std::int64_t, std::int64_t)> progress;
+  // Keep every fragment's code and stamps (SimulationResult::records), as
+  // the RTL regression and the timing tests read them. Without, the run's
+  // memory does not grow with the fragments: the window of fragments in
+  // flight, the frame and the memories' busy timeline.
+  bool records = false;
+  // Called at the sink with each fragment's pipe and stamps, in each pipe's
+  // order (the pipes' calls interleave): where the cycle accounting, the
+  // interval series and the trace read a run without records.
+  std::function<void(int, const StageStamps&)> on_fragment;
 };
 
 struct StageReport {
@@ -78,7 +88,8 @@ struct SimulationResult {
   std::int64_t state_held_cycles = 0;
   model::CodeImage codes;  // the frame, last fragment per pixel in drawing order
   golden::Grid<std::uint8_t> covered;
-  FragmentRecords records;  // per fragment, frame order
+  FragmentRecords records;  // per fragment, frame order (SimulationOptions::records)
+  std::size_t peak_window_fragments = 0;  // the most fragments held at once
   double wall_seconds = 0.0;
 };
 
@@ -86,6 +97,10 @@ struct SimulationResult {
 // parameter set's A2 reads: a filtering sampler needs the mip chain.
 void require_simulated(const model::Params& p, const model::HostStream& host);
 
+// Simulates a frame whose fragments come from `feed`, in chunks
+// (fragment_feed.hpp); the result is the one the complete stream gives.
+SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
+                          const SimulationOptions& options);
 SimulationResult simulate(const model::HostStream& host, const model::Params& p,
                           const SimulationOptions& options);
 

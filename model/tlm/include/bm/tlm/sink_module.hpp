@@ -1,10 +1,12 @@
 #pragma once
 // The pixel sink of one pipe: accepts each fragment on the first cycle its
-// seeded ready pattern allows (TIMING.md section 5) and records its output
-// code and every stamp.
+// seeded ready pattern allows (TIMING.md section 5) and hands each fragment,
+// with its output code and every stamp, to the frame's collector, in the
+// pipe's order.
 #include <tlm_utils/simple_target_socket.h>
 
 #include <cstdint>
+#include <functional>
 #include <systemc>
 #include <tlm>
 #include <vector>
@@ -27,7 +29,8 @@ class SinkModule : public sc_core::sc_module {
  public:
   tlm_utils::simple_target_socket<SinkModule> in;
 
-  SinkModule(sc_core::sc_module_name name, const PipeContext& context, FragmentRecords& records);
+  using Accepted = std::function<void(const FragmentToken&)>;
+  SinkModule(sc_core::sc_module_name name, const PipeContext& context, Accepted accepted);
 
   std::int64_t accepted() const { return accepted_; }
   Cycle backpressure_stall() const { return backpressure_stall_; }
@@ -37,7 +40,7 @@ class SinkModule : public sc_core::sc_module {
   void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
 
   const PipeContext& context_;
-  FragmentRecords& records_;
+  Accepted accepted_fragment_;
   Cycle last_ = -1;
   std::int64_t accepted_ = 0;
   Cycle backpressure_stall_ = 0;

@@ -13,6 +13,7 @@
 #include <tlm>
 #include <vector>
 
+#include "bm/tlm/fragment_window.hpp"
 #include "bm/tlm/pipe_context.hpp"
 #include "bm/tlm/state_port_timer.hpp"
 
@@ -22,14 +23,15 @@ class SourceModule : public sc_core::sc_module {
  public:
   tlm_utils::simple_initiator_socket<SourceModule> out;
 
-  // fragments: this pipe's fragment indices into the host stream, in order.
-  // batch: tokens per transaction (1 in the exact mode). progress is called
-  // with the number of fragments sent so far, now and then.
+  // The pipe's fragments are frame indices pipe, pipe + pipes, ... of the
+  // window, which it tells when they are done. batch: tokens per
+  // transaction (1 in the exact mode). progress is called with the number of
+  // fragments sent so far, now and then.
   // threaded: run as an SC_THREAD, so that a memory downstream may wait()
   // in b_transport (the shared memory system); `done` is then called once
   // the last fragment came back.
   SourceModule(sc_core::sc_module_name name, PipeContext& context,
-               std::vector<std::int64_t> fragments, std::size_t batch,
+               FragmentWindow& window, int pipes, std::size_t batch,
                std::function<void(std::int64_t)> progress, bool threaded = false,
                std::function<void()> done = {});
 
@@ -54,16 +56,22 @@ class SourceModule : public sc_core::sc_module {
   // The host stream's state changes ahead of fragment `index`.
   void state_changes_before(std::int64_t index);
 
+  // The offer of the pipe's next fragment (TIMING.md section 2).
+  Cycle next_offer();
+
   PipeContext& context_;
-  std::vector<std::int64_t> fragments_;
+  FragmentWindow& window_;
+  std::int64_t pipes_;
   std::size_t batch_size_;
   std::function<void(std::int64_t)> progress_;
   std::function<void()> done_;
   // Where run() resumes after a synchronization.
   bool started_ = false;
-  std::vector<Cycle> offers_;
+  Cycle last_offer_ = 0;
   std::vector<FragmentToken> batch_;
-  std::size_t next_ = 0;
+  std::int64_t next_ = 0;  // of this pipe's fragments
+  std::int64_t next_index_ = 0;  // its frame index
+  const model::HostFragment* next_fragment_ = nullptr;
   int last_triangle_ = -1;
   std::size_t next_change_ = 0;  // the host stream's next state change
   Cycle not_before_ = 0;         // the current draw's COMMIT + 1

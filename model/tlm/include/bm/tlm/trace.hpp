@@ -52,12 +52,19 @@ struct StageSignals {
   int occupancy = 0;    // items in its output FIFO, the one being popped included
 };
 
-// Reconstructs the signals of every pipe and stage, cycle by cycle, from a
-// result's stamps. Only the items that touch the window are kept, so memory
-// stays bounded by the window rather than by the frame.
+// Reconstructs the signals of every pipe and stage, cycle by cycle, from the
+// fragments' stamps: fed during the run (add, each pipe's fragments in
+// order, SimulationOptions::on_fragment; then finish) or from a result's
+// records. Only the items that touch the window are kept, so memory stays
+// bounded by the window rather than by the frame.
 class WaveformReplay {
  public:
+  WaveformReplay(const model::Params& params, TimingMode mode, TraceWindow window);
   WaveformReplay(const SimulationResult& result, const model::Params& params, TraceWindow window);
+
+  void add(int pipe, const StageStamps& f);
+  // After the last add: the triangles still in L1 leave it.
+  void finish();
 
   int pipes() const { return static_cast<int>(pipes_.size()); }
   // Moves to cycle c, which must be inside the window and not before the
@@ -87,11 +94,14 @@ class WaveformReplay {
     int pipe = 0;
     std::array<StageTrack, kTracedStages> stages;
     std::array<StageSignals, kTracedStages> now;
+    bool in_triangle = false;  // the set-up of `triangle` is in L1 (while added)
+    Item triangle{};
   };
 
   void add(StageTrack& s, const Item& item);
 
   TraceWindow window_;
+  model::MicroArchParams m_;
   std::uint64_t seed_ = 0;
   double sink_ready_probability_ = 1.0;
   std::vector<PipeTrack> pipes_;
@@ -105,6 +115,9 @@ class WaveformReplay {
 // SystemC context. Throws std::runtime_error naming the file if it cannot be
 // written; a partly written file is then removed.
 void write_vcd_trace(const std::string& path, const SimulationResult& result,
+                     const model::Params& params, TraceWindow window);
+// The same from a finished replay of the window (consumed: it advances).
+void write_vcd_trace(const std::string& path, WaveformReplay& replay,
                      const model::Params& params, TraceWindow window);
 
 }  // namespace bm::tlm
