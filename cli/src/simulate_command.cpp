@@ -27,6 +27,7 @@
 #include "bm/cli/svg_plot.hpp"
 #include "bm/model/host_interface.hpp"
 #include "bm/model/host_stream.hpp"
+#include "bm/model/streamed_host.hpp"
 #include "bm/model/params_json.hpp"
 #include "bm/tlm/cycle_accounting.hpp"
 #include "bm/tlm/interval_series.hpp"
@@ -117,14 +118,39 @@ class SimulationProgress {
   std::size_t units_done_ = 0;
 };
 
-SimulationResult run_mode(const model::HostStream& host, const model::Params& p, TimingMode mode,
-                          std::ostream& err, const std::string& what, bool known_long) {
-  SimulationProgress progress(err, what, known_long,
-                              static_cast<std::int64_t>(host.fragments.size()));
+// What a run reads of its fragments' stamps as they leave the pipes, in
+// place of per-fragment records: the cycle accounting, and when asked the
+// interval series and the trace window.
+struct RunReaders {
+  RunReaders(const model::Params& p, TimingMode mode, bool intervals, Cycle interval,
+             std::optional<bm::tlm::TraceWindow> trace)
+      : accounting(p) {
+    if (intervals) series.emplace(p, interval);
+    if (trace) replay.emplace(p, mode, *trace);
+  }
+  void add(int pipe, const bm::tlm::StageStamps& s) {
+    accounting.add(pipe, s);
+    if (series) series->add(s);
+    if (replay) replay->add(pipe, s);
+  }
+  bm::tlm::CycleAccountant accounting;
+  std::optional<bm::tlm::IntervalAccumulator> series;
+  std::optional<bm::tlm::WaveformReplay> replay;
+};
+
+SimulationResult run_mode(model::FragmentFeed& feed, const model::Params& p, TimingMode mode,
+                          std::ostream& err, const std::string& what, bool known_long,
+                          RunReaders* readers) {
+  SimulationProgress progress(err, what, known_long, feed.fragments());
   bm::tlm::SimulationOptions options;
   options.mode = mode;
   options.progress = [&](std::int64_t done, std::int64_t total) { progress.update(done, total); };
-  SimulationResult r = bm::tlm::simulate(host, p, options);
+  if (readers != nullptr) {
+    options.on_fragment = [readers](int pipe, const bm::tlm::StageStamps& s) {
+      readers->add(pipe, s);
+    };
+  }
+  SimulationResult r = bm::tlm::simulate(feed, p, options);
   progress.finish();
   return r;
 }
@@ -165,13 +191,13 @@ ordered_json stage_json(const StageReport& s) {
 
 // SystemC appends ".vcd" to the name it is given, so the temporary ends in
 // ".vcd" (write_vcd_trace strips it again); its messages name the target.
-void write_trace(OutputSet& files, const std::string& path, const SimulationResult& result,
+void write_trace(OutputSet& files, const std::string& path, bm::tlm::WaveformReplay& replay,
                  const model::Params& p, bm::tlm::TraceWindow window) {
   files.write(
       path,
       [&](const std::string& temp) {
         try {
-          bm::tlm::write_vcd_trace(temp, result, p, window);
+          bm::tlm::write_vcd_trace(temp, replay, p, window);
         } catch (const std::exception& e) {
           std::string message = e.what();
           const std::size_t at = message.find(temp);
@@ -190,10 +216,9 @@ std::string light_json_kind(const golden::Light& l) {
 // (unless --allow-long-run), and says on stderr what to expect of one beyond
 // kLongRunNoticeCycles. True for a long run, whose progress then starts at
 // once.
-bool check_run_length(const model::HostStream& host, const model::Params& p,
-                      const SimulateOptions& o, std::ostream& err, const std::string& label) {
+bool check_run_length(std::int64_t fragments, const model::Params& p, const SimulateOptions& o,
+                      std::ostream& err, const std::string& label) {
   const double probability = p.microarchitecture.sink_ready_probability;
-  const auto fragments = static_cast<std::int64_t>(host.fragments.size());
   const double cycles = expected_sink_cycles(fragments, probability) * (o.compare_modes ? 2 : 1);
   if (cycles <= kLongRunNoticeCycles) return false;
   std::ostringstream estimate;
@@ -338,7 +363,7 @@ ordered_json report_json(const SimulationReport& r) {
   } else {
     j["cache"] = nullptr;
   }
-  j["cycle_accounting"] = cycle_accounting_json(bm::tlm::cycle_accounting(s, r.params));
+  j["cycle_accounting"] = cycle_accounting_json(r.accounting);
   j["memory_system"] = memory_system_json(s);
   j["bound"] = verdict_json(bound_verdict(s, r.params));
   j["datapath_counters"] = counters_json(s.counters);
@@ -404,7 +429,7 @@ void print_report(std::ostream& out, const SimulationReport& r) {
   }
 
   out << "  (the stall columns are summed over items, in fragment-cycles)\n";
-  print_cycle_accounting(out, bm::tlm::cycle_accounting(s, r.params));
+  print_cycle_accounting(out, r.accounting);
 
   out << "  memory: " << s.memory_bytes << " bytes in " << s.memory_requests << " requests, "
       << fixed(ratio(static_cast<double>(s.memory_bytes), s.fragments), 2)
@@ -604,6 +629,9 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   if (p.angular_unit.sampler != golden::SamplerMode::kNearest) {
     mips = model::texel_mip_chain(job.texture, p);
   }
+  // The texels (and the chain) are all the frames read of the bump map: its
+  // gradients, 16 bytes a texel, go (on flat the map is the frame's size).
+  job.texture.gradients = golden::GradientMap();
   const double import_seconds = seconds_since(import_start);  // with the texture's conversion
   // All outputs or none: they appear together once the last one is written.
   OutputSet files;
@@ -615,15 +643,20 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
     for (int k = 0; k < frames; ++k) {
       job.scene.camera = cameras[static_cast<std::size_t>(k)];
       const std::string label = frame_label(k, frames);
-      const auto stream_start = std::chrono::steady_clock::now();
       phase.emplace("rasterizing the " + std::to_string(job.settings.width) + "x" +
                     std::to_string(job.settings.height) + " frame into the host stream");
-      const model::HostStream host = model::build_host_stream(
-          job.scene, texture, job.texture.edge, job.settings, p, mips ? &*mips : nullptr);
-      const bool long_run = check_run_length(host, p, o, err, label);
+      // The stream is rasterized on a thread of its own while the
+      // simulation reads it, a chunk at a time, so the frame's fragments are
+      // never held at once; a second run (--compare-modes) draws it again.
+      const auto stream = [&] {
+        return std::make_unique<model::StreamedHost>(job.scene, texture, job.texture.edge,
+                                                     job.settings, p, mips ? &*mips : nullptr);
+      };
+      std::unique_ptr<model::StreamedHost> host = stream();
+      const std::int64_t fragments = host->fragments();
+      const bool long_run = check_run_length(fragments, p, o, err, label);
       SimulationReport report;
       report.import_seconds = k == 0 ? import_seconds : 0.0;
-      report.stream_seconds = seconds_since(stream_start);
       report.setup = describe(job, o.render);
       const golden::Light& l = job.settings.light;
       const golden::Camera& c = job.scene.camera;
@@ -640,7 +673,17 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                         {"target", {c.target.x, c.target.y, c.target.z}},
                         {"up", {c.up.x, c.up.y, c.up.z}}}}};
       if (frames > 1) report.scene["frame"] = k;
-      const golden::RasterStats& v = host.raster;
+      report.params = p;
+      phase.emplace("simulating " + std::to_string(fragments) + " fragments on " +
+                    std::to_string(p.microarchitecture.pipes) + " pipe(s)");
+      const bool series_wanted = !o.intervals.empty() || !o.intervals_svg.empty();
+      RunReaders readers(p, mode, series_wanted, static_cast<Cycle>(o.interval),
+                         o.trace.empty() ? std::nullopt : std::optional{window});
+      report.result = run_mode(*host, p, mode, err, "simulate" + label, long_run, &readers);
+      report.accounting = readers.accounting.finish(report.result.cycles);
+      report.stream_seconds = host->raster_seconds();
+      const golden::RasterStats v = host->host().raster;
+      host.reset();
       report.scene["visibility"] = {{"depth", golden::to_string(job.settings.depth)},
                                     {"rasterized", v.fragments},
                                     {"shaded", v.shaded},
@@ -651,16 +694,14 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                                     {"back_faces_drawn", v.back_faces}};
       report.visibility = describe_visibility(v, job.settings.depth);
       if (!job.import_summary.empty()) report.scene["import"] = job.import_summary;
-      report.params = p;
-      phase.emplace("simulating " + std::to_string(host.fragments.size()) + " fragments on " +
-                    std::to_string(p.microarchitecture.pipes) + " pipe(s)");
-      report.result = run_mode(host, p, mode, err, "simulate" + label, long_run);
       if (o.compare_modes) {
         const TimingMode other =
             mode == TimingMode::kExact ? TimingMode::kLoose : TimingMode::kExact;
+        std::unique_ptr<model::StreamedHost> again = stream();
         const SimulationResult second =
-            run_mode(host, p, other, err,
-                     "simulate" + label + " (" + bm::tlm::to_string(other) + ")", long_run);
+            run_mode(*again, p, other, err,
+                     "simulate" + label + " (" + bm::tlm::to_string(other) + ")", long_run,
+                     nullptr);
         const SimulationResult& exact = mode == TimingMode::kExact ? report.result : second;
         const SimulationResult& loose = mode == TimingMode::kExact ? second : report.result;
         report.comparison =
@@ -676,11 +717,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                            "last cycle is " + std::to_string(report.result.cycles - 1) +
                            "; nothing would be traced");
         }
-        write_trace(files, o.trace, report.result, p, window);
+        readers.replay->finish();
+        write_trace(files, o.trace, *readers.replay, p, window);
       }
-      if (!o.intervals.empty() || !o.intervals_svg.empty()) {
-        const bm::tlm::IntervalSeries series =
-            bm::tlm::interval_series(report.result, p, static_cast<bm::tlm::Cycle>(o.interval));
+      if (series_wanted) {
+        const bm::tlm::IntervalSeries series = readers.series->finish(report.result);
         if (!o.intervals.empty()) write_text(files, o.intervals, bm::tlm::interval_csv(series));
         if (!o.intervals_svg.empty()) {
           write_svg(files, o.intervals_svg, interval_plot(series, p, o.render.scene));
