@@ -6,6 +6,7 @@
 
 #include "bm/golden/enum_names.hpp"
 #include "bm/golden/error.hpp"
+#include "bm/golden/parallel_for.hpp"
 
 namespace bm::golden {
 
@@ -68,6 +69,7 @@ class NearestTriangles {
 // about this many pixels (32 MB of doubles), so that the pass needs the
 // nearest-triangle grid and little else whatever the frame's size.
 constexpr std::size_t kDepthBandPixels = std::size_t{1} << 22;
+constexpr int kDepthBandThreads = 2;
 
 // Rasterizes every triangle in drawing order, culling back faces except in
 // double-sided draws; calls emit(triangle, fragment).
@@ -103,21 +105,27 @@ NearestTriangles nearest_triangles(const Scene& scene, const std::vector<VertexI
   const int band = static_cast<int>(
       std::clamp<std::size_t>(kDepthBandPixels / static_cast<std::size_t>(width), 1,
                               static_cast<std::size_t>(height)));
-  DepthBuffer z(width, band);
-  winners = 0;
-  for (int first = 0; first < height; first += band) {
+  const auto bands = static_cast<std::size_t>((height + band - 1) / band);
+  // The bands are independent (each its own depth buffer and rows of the
+  // grid): two at a time. The first band's error is the serial pass's, as
+  // every band meets the same triangles in the same order.
+  std::vector<std::int64_t> firsts(bands, 0);
+  parallel_for(bands, kDepthBandThreads, [&](std::size_t b) {
+    const int first = static_cast<int>(b) * band;
     const int rows = std::min(band, height - first);
-    if (first > 0) z = DepthBuffer(width, band);
+    DepthBuffer z(width, rows);
     RasterStats ignored;  // pass 2 counts
     rasterize_scene(
         scene, vertices, width, height, ignored, false,
         [&](int t, const Fragment& f) {
           if (!z.test_and_set(f.x, f.y - first, f.depth)) return;
-          if (nearest.is(f.x, f.y, -1)) ++winners;  // the pixel's first
+          if (nearest.is(f.x, f.y, -1)) ++firsts[b];  // the pixel's first
           nearest.set(f.x, f.y, t);
         },
         {first, first + rows});
-  }
+  });
+  winners = 0;
+  for (std::int64_t n : firsts) winners += n;
   return nearest;
 }
 

@@ -57,9 +57,10 @@ Frame back_side(const Frame& f);
 //
 // Memory is O(pixels) and independent of the fragment count: the early test
 // draws twice (the first pass finds each pixel's nearest triangle, keeping
-// the depths of one band of rows at a time, in a grid of one, two or four
-// bytes a pixel by the mesh's triangle count; the second shades), late and
-// none keep a depth buffer of doubles and a covered mask.
+// the depths of a band of rows at a time, two bands on two threads, in a
+// grid of one, two or four bytes a pixel by the mesh's triangle count; the
+// second shades), late and none keep a depth buffer of doubles and a
+// covered mask.
 void for_each_shaded_fragment(const Scene& scene, const std::vector<VertexInput>& vertices,
                               int width, int height, DepthTest depth, RasterStats& stats,
                               const std::function<void(int, const Fragment&, bool)>& visit,
