@@ -27,8 +27,8 @@ class StreamedHost : public FragmentFeed {
   // checked before drawing; starts the rasterizer.
   StreamedHost(const golden::Scene& scene, const AngularTexture& texture, golden::Edge edge,
                const golden::RenderSettings& settings, const Params& p,
-               const VectorMipChain* mips = nullptr, std::size_t chunk_fragments = 16384,
-               std::size_t queued_chunks = 4);
+               const VectorMipChain* mips = nullptr, std::size_t chunk_fragments = 4096,
+               std::size_t queued_chunks = 8);
   // Stops the rasterizer if it has not finished.
   ~StreamedHost() override;
   StreamedHost(const StreamedHost&) = delete;
