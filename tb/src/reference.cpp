@@ -31,7 +31,9 @@ std::vector<FragmentResult> datapath_results(const model::HostStream& host,
 
 std::vector<tlm::StageStamps> tlm_stage_stamps(const model::HostStream& host,
                                                const model::Params& p) {
-  return tlm::simulate(host, p, {}).records.stamps;
+  tlm::SimulationOptions options;
+  options.records = true;
+  return tlm::simulate(host, p, options).records.stamps;
 }
 
 std::vector<tlm::Cycle> sink_cycles(const std::vector<tlm::StageStamps>& stamps) {
