@@ -301,6 +301,8 @@ std::string rtl_pipe_latency_error(const Params& p) {
   return "";
 }
 
+int rtl_parameter_value(const std::string& name, const Params& p) { return value_of(name, p); }
+
 std::string rtl_parameter_file_name(RtlModule m) {
   return std::string(spec_of(m).file_stem) + ".f";
 }

@@ -108,6 +108,11 @@ struct RtlParameter {
 std::vector<RtlParameter> rtl_parameters(const Params& p, RtlModule m,
                                          const std::string& table_dir);
 
+// The parameter set's value of one RTL parameter, by its SystemVerilog name
+// ("AngleBits", "L1Depth", "CordicRounding" as its code). Throws
+// std::logic_error for a name no module takes.
+int rtl_parameter_value(const std::string& name, const Params& p);
+
 // A Verilator -f file: a comment line, then one -G<name>=<value> per line.
 std::string verilator_parameter_file(const std::vector<RtlParameter>& parameters,
                                      const std::string& comment);
