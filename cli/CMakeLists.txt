@@ -3,6 +3,8 @@
 add_library(bm_cli_lib STATIC
     src/angular_map_command.cpp
     src/app.cpp
+    src/area_command.cpp
+    src/area_synthesis.cpp
     src/atomic_file.cpp
     src/bump_source.cpp
     src/file_scene.cpp
@@ -23,15 +25,21 @@ add_library(bm_cli_lib STATIC
     src/quoted_text.cpp
     src/render_command.cpp
     src/render_fixed.cpp
+    src/shell_command.cpp
     src/simulate_command.cpp
     src/svg_plot.cpp
     src/study.cpp
+    src/study_area.cpp
     src/study_db.cpp
     src/sweep.cpp
     src/sweep_command.cpp
     src/tables_command.cpp
+    src/text_hash.cpp
     src/view_options.cpp)
 target_include_directories(bm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The area cache's default synthesis command is the source tree's scripts/synth.
+set_property(SOURCE src/area_synthesis.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             BM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(SQLite3 REQUIRED)
 target_link_libraries(bm_cli_lib PUBLIC bm_golden bm_scene bm_model bm_tlm PNG::PNG CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3
                       PRIVATE bm_warnings)

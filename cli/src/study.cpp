@@ -11,6 +11,7 @@
 #include "bm/cli/memory_report.hpp"
 #include "bm/cli/option_values.hpp"
 #include "bm/cli/render_command.hpp"
+#include "bm/cli/text_hash.hpp"
 #include "bm/golden/render.hpp"
 #include "bm/model/host_stream.hpp"
 #include "bm/model/metrics.hpp"
@@ -112,16 +113,8 @@ StudySpec study_spec_from_json(const json& j) {
 }
 
 std::string study_id(const StudySpec& spec) {
-  // FNV-1a over the canonical text: stable across runs and machines.
-  const std::string text = to_json(spec).dump();
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
+  // Over the canonical text: stable across runs and machines.
+  return text_hash(to_json(spec).dump());
 }
 
 const std::vector<std::string>& figure_names() {
@@ -140,6 +133,9 @@ const std::vector<std::string>& figure_names() {
                                                  "stall_backpressure",
                                                  "verdict",
                                                  "table_bytes",
+                                                 "area_cells",
+                                                 "area_ffs",
+                                                 "area_levels",
                                                  "error_mean_lsb",
                                                  "error_max_lsb",
                                                  "psnr_db",

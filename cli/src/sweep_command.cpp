@@ -23,7 +23,9 @@
 #include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
 #include "bm/cli/params_file.hpp"
+#include "bm/cli/shell_command.hpp"
 #include "bm/cli/study.hpp"
+#include "bm/cli/study_area.hpp"
 #include "bm/cli/study_db.hpp"
 #include "bm/cli/svg_plot.hpp"
 #include "bm/model/params_json.hpp"
@@ -99,10 +101,13 @@ std::size_t count_result_lines(const std::string& study) {
   return n;
 }
 
-// Merges the tasks' result files into the database, then removes them.
-std::size_t collect(const std::string& study, const StudySpec& spec, StudyDb& db) {
+// Merges the tasks' result files into the database, with their area
+// figures, then removes them.
+std::size_t collect(const std::string& study, const StudySpec& spec, StudyDb& db,
+                    const StudyAreaOptions& area, std::ostream& log) {
   const std::vector<StudyPoint> points = study_points(spec);
-  const std::vector<PointResult> results = read_results(study);
+  std::vector<PointResult> results = read_results(study);
+  add_area_figures(points, results, area, log);
   db.store(points, results);
   if (fs::exists(results_dir(study))) {
     for (const auto& e : fs::directory_iterator(results_dir(study))) {
@@ -127,30 +132,6 @@ pid_t spawn(const std::vector<std::string>& args) {
   const int rc = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
   if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
   return pid;
-}
-
-// Runs a command, returns its exit status and output (stdout and stderr).
-int run_command(const std::string& command, std::string& output) {
-  output.clear();
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) output.append(buf.data(), n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string first_line(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-  const std::size_t nl = s.find('\n');
-  return nl == std::string::npos ? s : s.substr(0, nl) + " ...";
 }
 
 void run_local(const std::string& study, std::size_t todo, int jobs, std::ostream& err) {
@@ -365,6 +346,19 @@ SweepCommands add_sweep_command(CLI::App& app, SweepOptions& o) {
                       "figure), plotted and listed");
   c.sweep->add_option("--pareto-out", o.pareto_out, "The --pareto file (.svg)")
       ->capture_default_str();
+  const auto area_options = [&o](CLI::App* app) {
+    app->add_option("--area", o.area.mode,
+                    "Area figures (area_cells, area_ffs, area_levels) of every point: model (the "
+                    "fitted per-unit model), synth (the whole pipe through scripts/synth, once per "
+                    "hardware configuration, cached) or off")
+        ->check(CLI::IsMember(area_modes()))
+        ->capture_default_str();
+    app->add_option("--area-cache", o.area.synthesis.cache_dir,
+                    "Folder of the synthesized configurations, one JSON file each (default: "
+                    "$XDG_CACHE_HOME/bumpsim/area or ~/.cache/bumpsim/area); the command is "
+                    "$BM_SYNTH, else the source tree's scripts/synth");
+  };
+  area_options(c.sweep);
   c.task = c.sweep->add_subcommand("task", "Run one task's share of a study (the engines run it)");
   c.task->add_option("--study", o.study, "The study's folder")->required();
   c.task->add_option("--task", o.task, "This task's number, 0 .. tasks - 1")->required();
@@ -374,6 +368,7 @@ SweepCommands add_sweep_command(CLI::App& app, SweepOptions& o) {
   c.collect = c.sweep->add_subcommand(
       "collect", "Merge the results a Slurm job wrote into the study's database");
   c.collect->add_option("study", o.collect_study, "The study's folder")->required();
+  area_options(c.collect);
   return c;
 }
 
@@ -501,7 +496,8 @@ void run_sweep(const SweepCommands& c, const SweepOptions& o, std::ostream& out,
   if (*c.collect) {
     const StudySpec spec = load_spec(o.collect_study);
     StudyDb db(db_path(o.collect_study).string(), spec, false);
-    const std::size_t n = collect(o.collect_study, spec, db);
+    if (o.area.mode == "synth") prepare_area_cache(o.area.synthesis);
+    const std::size_t n = collect(o.collect_study, spec, db, o.area, out);
     SweepOptions report = o;
     report.study = o.collect_study;
     out << "bumpsim sweep collect: merged " << n << " results\n";
@@ -524,12 +520,13 @@ void run_sweep(const SweepCommands& c, const SweepOptions& o, std::ostream& out,
     throw UsageError("the study has " + std::to_string(points.size()) +
                      " points; pass --yes to run more than " + std::to_string(kSweepConfirmPoints));
   }
+  if (o.area.mode == "synth") prepare_area_cache(o.area.synthesis);
   fs::create_directories(o.study);
   StudyDb db(db_path(o.study).string(), spec, o.force);
   if (!resume || o.force)
     write_text_atomically(spec_path(o.study).string(), to_json(spec).dump(2) + "\n");
   // Results a killed run left behind count before choosing what to do.
-  collect(o.study, spec, db);
+  collect(o.study, spec, db, o.area, out);
   const std::set<std::size_t> done = db.done();
   const std::set<std::size_t> failed = db.failed();
   std::vector<std::size_t> todo;
@@ -557,7 +554,7 @@ void run_sweep(const SweepCommands& c, const SweepOptions& o, std::ostream& out,
       }
       wait_slurm(o.study, job, todo.size(), err);
     }
-    collect(o.study, spec, db);
+    collect(o.study, spec, db, o.area, out);
   }
   export_and_report(o, db, out);
 }
