@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bm/cli/angular_map_command.hpp"
+#include "bm/cli/area_command.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/memory_context.hpp"
 #include "bm/cli/normal_map_command.hpp"
@@ -52,6 +53,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
   CLI::App* tables_cmd = add_tables_command(app, tables);
   PrecisionOptions precision;
   CLI::App* precision_cmd = add_precision_command(app, precision);
+  AreaOptions area;
+  const AreaCommands area_cmds = add_area_command(app, area);
   SweepOptions sweep;
   const SweepCommands sweep_cmds = add_sweep_command(app, sweep);
   AngularMapOptions angular_map;
@@ -98,6 +101,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
     if (*tables_cmd) run_tables(tables, out);
     if (*angular_map_cmd) run_angular_map(angular_map, out);
     if (*precision_cmd) run_precision(precision, out, err);
+    if (*area_cmds.area) run_area(area_cmds, area, out);
     if (*sweep_cmds.sweep) run_sweep(sweep_cmds, sweep, out, err);
     if (*simulate_cmd) run_simulate(simulate, out, err);
     if (*regress_cmd && !run_regress(out, err)) return kExitFailure;

@@ -435,6 +435,51 @@ if expect_ok "simulate slow sink" simulate --scene flat --size 20x21 --config "$
     fail "simulate slow sink: no progress: $(cat "$work/stderr")"
 fi
 
+# --- sweep: area figures ------------------------------------------------------
+printf 'x' >"$in/plain_file"
+expect_error "sweep unknown --area" 2 "--area" -- sweep --study "$out/s" --area gates
+expect_error "sweep unwritable area cache" 1 "--area-cache" -- sweep --study "$out/s" \
+  --area synth --area-cache "$in/plain_file/cache"
+# The synthesis through a fake command that counts its runs: two hardware
+# configurations (pipes), each in two environments (memory latency), are two
+# runs; a second study over the same hardware finds them in the cache.
+cat >"$in/fake_synth" <<EOF_FAKE
+#!/bin/sh
+echo run >>"$in/synth_runs"
+pipes=\$(grep -o '"pipes": [0-9]*' "\$2" | tr -dc 0-9)
+echo "bm_top \$((50000 * pipes)) \$((900 * pipes)) 44"
+EOF_FAKE
+chmod +x "$in/fake_synth"
+area_study=(--size 16x16 --jobs 1 --sweep microarchitecture.pipes=1,2
+            --sweep microarchitecture.memory_latency=10,30 --area synth
+            --area-cache "$in/area_cache")
+if BM_SYNTH="$in/fake_synth" expect_ok "sweep --area synth" sweep --study "$in/area1" \
+  "${area_study[@]}" --pareto x=area_cells,y=gpixels_per_second --pareto-out "$in/pareto.svg"; then
+  [[ $(wc -l <"$in/synth_runs") -eq 2 ]] ||
+    fail "sweep --area synth: $(wc -l <"$in/synth_runs") synthesis runs for 2 configurations"
+  grep -q "Pareto-optimal (least area_cells, most gpixels_per_second)" "$work/stdout" ||
+    fail "sweep --area synth: no Pareto front over area_cells: $(cat "$work/stdout")"
+  grep -q "area_cells 100000" "$work/stdout" ||
+    fail "sweep --area synth: the 2-pipe configuration's cells are not listed: $(cat "$work/stdout")"
+fi
+if BM_SYNTH="$in/fake_synth" expect_ok "sweep --area synth, cached" sweep --study "$in/area2" \
+  "${area_study[@]}" --sweep memory_system.l1_bytes=1024,4096; then
+  [[ $(wc -l <"$in/synth_runs") -eq 2 ]] ||
+    fail "sweep --area synth, cached: the cached configurations were synthesized again"
+  grep -q "0 configuration(s) synthesized, 2 from the cache" "$work/stdout" ||
+    fail "sweep --area synth, cached: $(cat "$work/stdout")"
+fi
+if expect_ok "sweep --area model" sweep --study "$in/area3" --size 16x16 --jobs 1 \
+  --sweep microarchitecture.pipes=1,2 --json "$in/area3.json"; then
+  jq -e 'all(.[]; .area_cells > 0 and .area_ffs > 0 and .area_levels > 0)' "$in/area3.json" \
+    >/dev/null || fail "sweep --area model: a point lacks its area: $(cat "$in/area3.json")"
+fi
+if expect_ok "sweep --area off" sweep --study "$in/area4" --size 16x16 --jobs 1 --area off \
+  --json "$in/area4.json"; then
+  jq -e 'all(.[]; .area_cells == null)' "$in/area4.json" >/dev/null ||
+    fail "sweep --area off: area figures present"
+fi
+
 # --- bumpsim regress (bumpsim-regress, built with the RTL only) -----------------
 # --- huge and tiny vectors: normalized without overflow, or refused ---------
 for light in 1e155,0,1e155 1e-200,0,1e-200; do

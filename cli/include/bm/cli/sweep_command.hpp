@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "bm/cli/study_area.hpp"
+
 namespace bm::cli {
 
 struct SweepOptions {
@@ -34,6 +36,7 @@ struct SweepOptions {
   std::string plot_out = "sweep.svg";
   std::string pareto;  // "x=COST,y=FIGURE" (cost minimised, figure maximised)
   std::string pareto_out = "pareto.svg";
+  StudyAreaOptions area;  // --area, --area-cache (sweep and sweep collect)
   // sweep task (run by the engines)
   std::size_t task = 0;
   std::size_t task_count = 1;
