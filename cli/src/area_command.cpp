@@ -111,8 +111,7 @@ AreaCommands add_area_command(CLI::App& app, AreaOptions& o) {
                      "(what scripts/area-fit synthesizes)");
   c.fit = c.area->add_subcommand(
       "fit", "Fit the area model's coefficients to synthesized units (scripts/area-fit runs it)");
-  c.fit->add_option("--samples", o.samples, "Training samples, one JSON object a line")
-      ->required();
+  c.fit->add_option("--samples", o.samples, "Training samples, one JSON object a line")->required();
   c.fit->add_option("--heldout", o.heldout, "Held-out samples: the fit's error on them");
   c.fit->add_option("--out", o.out, "Coefficient file to write")->required();
   c.fit->add_option("--report", o.report, "Write the held-out error table (Markdown) here");
@@ -127,9 +126,10 @@ void run_area(const AreaCommands& c, const AreaOptions& o, std::ostream& out) {
   const model::Params p = load_params(o.params);
   model::AreaCoefficients coefficients;
   try {
-    coefficients = o.coefficients.empty()
-                       ? model::committed_area_coefficients()
-                       : model::area_coefficients_from_json(read_json("--coefficients", o.coefficients));
+    coefficients =
+        o.coefficients.empty()
+            ? model::committed_area_coefficients()
+            : model::area_coefficients_from_json(read_json("--coefficients", o.coefficients));
   } catch (const std::invalid_argument& e) {
     throw UsageError("--coefficients: " + std::string(e.what()));
   }

@@ -4,12 +4,12 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <stdexcept>
 
@@ -110,15 +110,15 @@ model::AreaFigures AreaSynthesis::figures(const model::Params& p) {
   static const std::regex line(R"((^|\n)bm_top\s+([0-9]+)\s+([0-9]+)\s+([0-9]+))");
   std::smatch m;
   if (!std::regex_search(output, m, line)) {
-    throw std::runtime_error("area synthesis: `" + command +
-                             "` printed no line 'bm_top <cells> <flip-flops> <levels>': " +
-                             first_line(output));
+    throw std::runtime_error(
+        "area synthesis: `" + command +
+        "` printed no line 'bm_top <cells> <flip-flops> <levels>': " + first_line(output));
   }
   model::AreaFigures f;
   f.cells = std::stod(m[2]);
   f.ffs = std::stod(m[3]);
   f.levels = std::stod(m[4]);
-  const json entry = {{"hash", hash},       {"cells", f.cells},     {"ffs", f.ffs},
+  const json entry = {{"hash", hash},       {"cells", f.cells},   {"ffs", f.ffs},
                       {"levels", f.levels}, {"seconds", seconds}, {"hardware", hardware}};
   write_text_atomically(file.string(), entry.dump(2) + "\n");
   ++synthesized_;

@@ -44,8 +44,8 @@ const std::vector<UnitModel>& unit_models() {
                  [](const Parameters& p) {
                    const double w = get(p, "Width"), d = get(p, "Depth");
                    const double pad = get(p, "Latency") - get(p, "UnitLatency");
-                   return std::vector<double>{1, w, w * d, w * pad, bits_for(d),
-                                              bits_for(get(p, "Ii"))};
+                   return std::vector<double>{1,       w,           w * d,
+                                              w * pad, bits_for(d), bits_for(get(p, "Ii"))};
                  },
                  {"1", "log2(D)"},
                  [](const Parameters& p) {
@@ -75,8 +75,8 @@ const std::vector<UnitModel>& unit_models() {
                  [](const Parameters& p) {
                    const double n = get(p, "CordicIterations"), c = get(p, "CordicFracBits");
                    const double ag = get(p, "AngleBits") + get(p, "CordicGuardBits");
-                   return std::vector<double>{1,         n * c, n * ag, n * get(p, "UserWidth"),
-                                              c * c,     get(p, "InBits")};
+                   return std::vector<double>{
+                       1, n * c, n * ag, n * get(p, "UserWidth"), c * c, get(p, "InBits")};
                  },
                  {"1", "C", "A+G"},
                  [](const Parameters& p) {
@@ -84,17 +84,17 @@ const std::vector<UnitModel>& unit_models() {
                                               get(p, "AngleBits") + get(p, "CordicGuardBits")};
                  }});
     // Weights and 18 weighted sums of (B + 1) x X products, narrowed to P.
-    m.push_back({"l2_interpolate",
-                 {"1", "B*X", "B+X", "P", "U"},
-                 [](const Parameters& p) {
-                   const double b = get(p, "BaryFracBits"), x = get(p, "VertexBits");
-                   return std::vector<double>{1, b * x, b + x, get(p, "InterpBits"),
-                                              get(p, "UserWidth")};
-                 },
-                 {"1", "B+X"},
-                 [](const Parameters& p) {
-                   return std::vector<double>{1, get(p, "BaryFracBits") + get(p, "VertexBits")};
-                 }});
+    m.push_back(
+        {"l2_interpolate",
+         {"1", "B*X", "B+X", "P", "U"},
+         [](const Parameters& p) {
+           const double b = get(p, "BaryFracBits"), x = get(p, "VertexBits");
+           return std::vector<double>{1, b * x, b + x, get(p, "InterpBits"), get(p, "UserWidth")};
+         },
+         {"1", "B+X"},
+         [](const Parameters& p) {
+           return std::vector<double>{1, get(p, "BaryFracBits") + get(p, "VertexBits")};
+         }});
     // The same for 12 angles of A bits.
     m.push_back({"l2_angles",
                  {"1", "B*A", "B+A", "U"},
@@ -109,20 +109,19 @@ const std::vector<UnitModel>& unit_models() {
     // |v|^2 (P x P squares), the 1/sqrt table (2^a entries of E bits), v y
     // (P x E products); Newton's steps add E x E products.
     const auto renormalize = [](const char* unit) {
-      return UnitModel{unit,
-                       {"1", "P*P", "P*E", "2^a*E", "U"},
-                       [](const Parameters& p) {
-                         const double pb = get(p, "InterpBits"), e = get(p, "RenormEntryBits");
-                         return std::vector<double>{1, pb * pb, pb * e,
-                                                    std::ldexp(e, static_cast<int>(get(
-                                                                      p, "RenormAddrBits"))),
-                                                    get(p, "UserWidth")};
-                       },
-                       {"1", "P", "E"},
-                       [](const Parameters& p) {
-                         return std::vector<double>{1, get(p, "InterpBits"),
-                                                    get(p, "RenormEntryBits")};
-                       }};
+      return UnitModel{
+          unit,
+          {"1", "P*P", "P*E", "2^a*E", "U"},
+          [](const Parameters& p) {
+            const double pb = get(p, "InterpBits"), e = get(p, "RenormEntryBits");
+            return std::vector<double>{1, pb * pb, pb * e,
+                                       std::ldexp(e, static_cast<int>(get(p, "RenormAddrBits"))),
+                                       get(p, "UserWidth")};
+          },
+          {"1", "P", "E"},
+          [](const Parameters& p) {
+            return std::vector<double>{1, get(p, "InterpBits"), get(p, "RenormEntryBits")};
+          }};
     };
     m.push_back(renormalize("renormalize_table"));
     m.push_back(renormalize("renormalize_newton"));
@@ -143,54 +142,53 @@ const std::vector<UnitModel>& unit_models() {
     // The footprint's waiting fragments (D x U), the blend of V-bit texels
     // by U-bit weights, the conversion's CORDIC.
     const auto filter = [](const char* unit) {
-      return UnitModel{unit,
-                       {"1", "D*U", "V*Uv", "N*C"},
-                       [](const Parameters& p) {
-                         return std::vector<double>{
-                             1, get(p, "Depth") * get(p, "UserWidth"),
-                             get(p, "TexelVectorBits") * get(p, "UvFracBits"),
-                             get(p, "CordicIterations") * get(p, "CordicFracBits")};
-                       },
-                       {"1", "V+Uv"},
-                       [](const Parameters& p) {
-                         return std::vector<double>{
-                             1, get(p, "TexelVectorBits") + get(p, "UvFracBits")};
-                       }};
+      return UnitModel{
+          unit,
+          {"1", "D*U", "V*Uv", "N*C"},
+          [](const Parameters& p) {
+            return std::vector<double>{1, get(p, "Depth") * get(p, "UserWidth"),
+                                       get(p, "TexelVectorBits") * get(p, "UvFracBits"),
+                                       get(p, "CordicIterations") * get(p, "CordicFracBits")};
+          },
+          {"1", "V+Uv"},
+          [](const Parameters& p) {
+            return std::vector<double>{1, get(p, "TexelVectorBits") + get(p, "UvFracBits")};
+          }};
     };
     m.push_back(filter("a2_filter_bilinear"));
     m.push_back(filter("a2_filter_trilinear"));
     // Six cosine lookups (2^ca entries of Ec bits), the dot products'
     // Ec x Ec products, the power tables (copies x 2^sa entries of Es bits,
     // flip-flops), their interpolation (Es x S) and the output (B x S).
-    m.push_back({"a3_shade",
-                 {"1", "2^ca*Ec", "Ec*Ec", "SB*2^sa*Es", "Es*S", "O*S"},
-                 [](const Parameters& p) {
-                   const double ec = get(p, "CosEntryBits"), es = get(p, "SpecEntryBits");
-                   const double s = get(p, "ShadeFracBits");
-                   return std::vector<double>{
-                       1,
-                       std::ldexp(ec, static_cast<int>(get(p, "CosAddrBits"))),
-                       ec * ec,
-                       get(p, "StateBuffers") *
-                           std::ldexp(es, static_cast<int>(get(p, "SpecAddrBits"))),
-                       es * s,
-                       get(p, "OutputBits") * s};
-                 },
-                 {"1", "ca", "Ec", "S"},
-                 [](const Parameters& p) {
-                   return std::vector<double>{1, get(p, "CosAddrBits"), get(p, "CosEntryBits"),
-                                              get(p, "ShadeFracBits")};
-                 }});
+    m.push_back(
+        {"a3_shade",
+         {"1", "2^ca*Ec", "Ec*Ec", "SB*2^sa*Es", "Es*S", "O*S"},
+         [](const Parameters& p) {
+           const double ec = get(p, "CosEntryBits"), es = get(p, "SpecEntryBits");
+           const double s = get(p, "ShadeFracBits");
+           return std::vector<double>{
+               1,
+               std::ldexp(ec, static_cast<int>(get(p, "CosAddrBits"))),
+               ec * ec,
+               get(p, "StateBuffers") * std::ldexp(es, static_cast<int>(get(p, "SpecAddrBits"))),
+               es * s,
+               get(p, "OutputBits") * s};
+         },
+         {"1", "ca", "Ec", "S"},
+         [](const Parameters& p) {
+           return std::vector<double>{1, get(p, "CosAddrBits"), get(p, "CosEntryBits"),
+                                      get(p, "ShadeFracBits")};
+         }});
     // The material copies, the write port (rate x Es), the fragment counters
     // per copy and the triangle counter.
     m.push_back({"state",
                  {"1", "SB*Cf", "R*Es", "SB*log2(Frag)", "log2(Tri)"},
                  [](const Parameters& p) {
                    const double sb = get(p, "StateBuffers");
-                   return std::vector<double>{
-                       1, sb * get(p, "CoefFracBits"),
-                       get(p, "TableWriteRate") * get(p, "SpecEntryBits"),
-                       sb * bits_for(get(p, "Fragments")), bits_for(get(p, "Triangles"))};
+                   return std::vector<double>{1, sb * get(p, "CoefFracBits"),
+                                              get(p, "TableWriteRate") * get(p, "SpecEntryBits"),
+                                              sb * bits_for(get(p, "Fragments")),
+                                              bits_for(get(p, "Triangles"))};
                  },
                  {"1", "log2(Frag)"},
                  [](const Parameters& p) {
@@ -221,7 +219,8 @@ std::vector<double> numbers(const nlohmann::json& j, const std::string& where, s
   }
   std::vector<double> out;
   for (const auto& v : j) {
-    if (!v.is_number()) throw std::invalid_argument("area coefficients: " + where + ": not a number");
+    if (!v.is_number())
+      throw std::invalid_argument("area coefficients: " + where + ": not a number");
     out.push_back(v.get<double>());
   }
   return out;
@@ -259,7 +258,8 @@ AreaCoefficients area_coefficients_from_json(const nlohmann::json& j) {
   for (const auto& [unit, u] : j["units"].items()) {
     const UnitModel& m = model_of(unit);
     const std::string where = "units." + unit;
-    if (!u.is_object()) throw std::invalid_argument("area coefficients: " + where + ": not an object");
+    if (!u.is_object())
+      throw std::invalid_argument("area coefficients: " + where + ": not an object");
     if (u.value("size_features", nlohmann::json()) != nlohmann::json(m.size_names) ||
         u.value("level_features", nlohmann::json()) != nlohmann::json(m.level_names)) {
       throw std::invalid_argument("area coefficients: " + where +
@@ -279,8 +279,10 @@ nlohmann::json to_json(const AreaCoefficients& c) {
   nlohmann::json units = nlohmann::json::object();
   for (const auto& [unit, u] : c.units) {
     const UnitModel& m = model_of(unit);
-    units[unit] = {{"size_features", m.size_names}, {"cells", u.cells},
-                   {"ffs", u.ffs},                  {"level_features", m.level_names},
+    units[unit] = {{"size_features", m.size_names},
+                   {"cells", u.cells},
+                   {"ffs", u.ffs},
+                   {"level_features", m.level_names},
                    {"levels", u.levels}};
   }
   return {{"units", units}};

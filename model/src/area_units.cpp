@@ -65,8 +65,8 @@ std::vector<AreaUnitInstance> area_units(const Params& p) {
          {"Depth", t.fifo_depth}});
   };
   const auto a1_to_angles = [&](std::int64_t in_bits, std::int64_t user_width) {
-    auto m = with({"AngleBits", "CordicIterations", "CordicFracBits", "CordicGuardBits",
-                   "CordicRounding"});
+    auto m = with(
+        {"AngleBits", "CordicIterations", "CordicFracBits", "CordicGuardBits", "CordicRounding"});
     m["InBits"] = in_bits;
     m["UserWidth"] = user_width;
     return m;
@@ -148,8 +148,8 @@ std::vector<AreaUnitInstance> area_units(const Params& p) {
   add("a3", "a3_shade", "bm_a3_shade", 1, shade);
 
   // The programmable state.
-  auto state = with({"CoefFracBits", "SpecAddrBits", "SpecEntryBits", "StateBuffers",
-                     "TableWriteRate"});
+  auto state =
+      with({"CoefFracBits", "SpecAddrBits", "SpecEntryBits", "StateBuffers", "TableWriteRate"});
   state["Triangles"] = a.l1.fifo_depth;
   state["Fragments"] = a.l2.fifo_depth + a.a1.fifo_depth + a.a2_fifo_depth + a.a3.fifo_depth;
   add("state", "state", "bm_state", 1, state);

@@ -124,7 +124,7 @@ TEST_F(StudyAreaTest, ModelAndOff) {
   const double one = r[0].figures["area_cells"].get<double>();
   EXPECT_GT(one, 0);
   EXPECT_NEAR(r[2].figures["area_cells"].get<double>(), 2 * one, 1.0);  // pipes = 2
-  EXPECT_EQ(r[0].figures["area_cells"], r[1].figures["area_cells"]);     // same hardware
+  EXPECT_EQ(r[0].figures["area_cells"], r[1].figures["area_cells"]);    // same hardware
   o.mode = "off";
   std::vector<PointResult> none = ok_results();
   add_area_figures(points_, none, o, log);

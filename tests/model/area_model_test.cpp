@@ -74,18 +74,19 @@ TEST(AreaUnits, AnglesRenormalizationFilterAndPipes) {
 
 // Coefficients chosen by hand for the state unit alone.
 AreaCoefficients hand_coefficients() {
-  return area_coefficients_from_json(nlohmann::json::parse(R"({"units": {"state": {
+  return area_coefficients_from_json(nlohmann::json::parse(R"json({"units": {"state": {
       "size_features": ["1", "SB*Cf", "R*Es", "SB*log2(Frag)", "log2(Tri)"],
       "cells": [100, 2, 3, 4, 5],
       "ffs": [10, 1, 0, 1, 1],
       "level_features": ["1", "log2(Frag)"],
-      "levels": [3, 0.5]}}})"));
+      "levels": [3, 0.5]}}})json"));
 }
 
 TEST(AreaModel, EvaluatesTheCoefficientsOnTheFeatures) {
   // The default state unit: SB = 1, Cf = 10, R = 1, Es = 12, 62 fragments
   // (6 bits), 32 triangles (6 bits).
-  const AreaFigures f = unit_area(hand_coefficients(), "state", instance(area_units(Params{}), "state").parameters);
+  const AreaFigures f =
+      unit_area(hand_coefficients(), "state", instance(area_units(Params{}), "state").parameters);
   EXPECT_DOUBLE_EQ(f.cells, 100 + 2 * 10 + 3 * 12 + 4 * 6 + 5 * 6);
   EXPECT_DOUBLE_EQ(f.ffs, 10 + 10 + 0 + 6 + 6);
   EXPECT_DOUBLE_EQ(f.levels, 3 + 0.5 * 6);
