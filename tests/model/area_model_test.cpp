@@ -94,6 +94,17 @@ TEST(AreaModel, EvaluatesTheCoefficientsOnTheFeatures) {
   EXPECT_THROW(estimate_area(Params{}, hand_coefficients()), std::invalid_argument);
 }
 
+TEST(AreaModel, CommittedCoefficientsOfTheDefaultStateByHand) {
+  // model/data/area_coefficients.json's state unit (rounded), at SB = 1,
+  // Cf = 10, R = 1, Es = 12, log2(Frag) = log2(Tri) = 6; Yosys gives this
+  // unit 364 cells, 38 flip-flops and 25 levels (model/data/area_train.jsonl).
+  const AreaFigures f = unit_area(committed_area_coefficients(), "state",
+                                  instance(area_units(Params{}), "state").parameters);
+  EXPECT_NEAR(f.cells, 253.4036 + 2.5302 * 10 + 1.3258 * 12 + 11.5844 * 6 + 0.2198 * 6, 0.01);
+  EXPECT_NEAR(f.ffs, 7.3946 + 2.0771 * 10 - 0.0289 * 12 + 1.3695 * 6 + 0.3288 * 6, 0.01);
+  EXPECT_NEAR(f.levels, 19.6667 + 1.0 * 6, 0.01);
+}
+
 TEST(AreaModel, CommittedCoefficientsCoverEveryUnitAndScaleWithPipes) {
   const AreaCoefficients& c = committed_area_coefficients();
   for (const std::string& unit : area_model_units()) EXPECT_EQ(c.units.count(unit), 1u) << unit;
