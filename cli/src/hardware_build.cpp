@@ -13,6 +13,7 @@
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/random_hardware.hpp"
+#include "bm/cli/shell_command.hpp"
 #include "bm/cli/slurm_array.hpp"
 #include "bm/model/params_json.hpp"
 

@@ -23,6 +23,7 @@
 #include "bm/cli/number_text.hpp"
 #include "bm/cli/option_values.hpp"
 #include "bm/cli/random_hardware.hpp"
+#include "bm/cli/shell_command.hpp"
 #include "bm/cli/slurm_array.hpp"
 #include "bm/model/params_json.hpp"
 

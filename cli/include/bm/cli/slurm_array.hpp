@@ -39,12 +39,4 @@ void wait_slurm_array(const SlurmJob& job, const std::string& what, std::size_t 
                       const std::string& unit, const std::function<std::size_t()>& done,
                       std::ostream& err);
 
-// A command's exit status (-1 when it did not exit) and its output, stdout and
-// stderr together.
-int run_command(const std::string& command, std::string& output);
-// `s` as one word for sh.
-std::string shell_quote(const std::string& s);
-// The first line of a command's output, marked when more followed.
-std::string first_line(std::string s);
-
 }  // namespace bm::cli
