@@ -64,10 +64,6 @@ std::string default_area_cache() {
   return (fs::path(home != nullptr ? home : ".") / ".cache" / "bumpsim" / "area").string();
 }
 
-std::string hardware_hash(const model::Params& p) {
-  return text_hash(model::hardware_json(p).dump());
-}
-
 void prepare_area_cache(const AreaSynthesisOptions& o) {
   const std::string dir = cache_dir_of(o);
   std::error_code ec;

@@ -166,17 +166,5 @@ std::vector<RandomHardware> draw_random_hardware_set(std::uint64_t seed, int cou
   return v;
 }
 
-std::string hardware_hash(const model::Params& p) {
-  const std::string text = model::hardware_json(p).dump();
-  std::uint64_t h = 0xCBF29CE484222325ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001B3ull;
-  }
-  static const char* digits = "0123456789abcdef";
-  std::string out(16, '0');
-  for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = digits[h & 15];
-  return out;
-}
 
 }  // namespace bm::cli

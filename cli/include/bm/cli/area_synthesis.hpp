@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bm/model/area_model.hpp"
+#include "bm/cli/text_hash.hpp"
 #include "bm/model/params.hpp"
 
 namespace bm::cli {
@@ -21,8 +22,7 @@ struct AreaSynthesisOptions {
 
 // $XDG_CACHE_HOME/bumpsim/area, else $HOME/.cache/bumpsim/area.
 std::string default_area_cache();
-// The cache's name for p's hardware: text_hash of hardware_json's text.
-std::string hardware_hash(const model::Params& p);
+// The cache names p's hardware by hardware_hash (text_hash.hpp).
 
 // Creates the cache folder and checks that it can be written: FileError
 // "'<dir>': cannot write (--area-cache): <reason>" otherwise.

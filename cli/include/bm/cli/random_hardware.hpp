@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "bm/cli/text_hash.hpp"
+
 #include "bm/model/params.hpp"
 
 namespace bm::cli {
@@ -27,8 +29,6 @@ struct RandomHardware {
 RandomHardware draw_random_hardware(std::uint64_t seed, int index);
 std::vector<RandomHardware> draw_random_hardware_set(std::uint64_t seed, int count);
 
-// 16 hexadecimal digits naming the hardware part of p (FNV-1a of
-// model::hardware_json): the key of its verilated build.
-std::string hardware_hash(const model::Params& p);
+// The key of a configuration's verilated build: hardware_hash (text_hash.hpp).
 
 }  // namespace bm::cli

@@ -4,8 +4,15 @@
 // file names; not a defence against a crafted collision).
 #include <string>
 
+#include "bm/model/params.hpp"
+
 namespace bm::cli {
 
 std::string text_hash(const std::string& text);
+
+// text_hash of model::hardware_json(p): the name of p's hardware, the key of
+// its verilated build (regress --verilate) and of its synthesis (the area
+// cache).
+std::string hardware_hash(const model::Params& p);
 
 }  // namespace bm::cli
