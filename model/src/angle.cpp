@@ -10,14 +10,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
-std::int64_t wrap_angle(std::int64_t v, int bits) {
-  const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
-  const std::uint64_t u = static_cast<std::uint64_t>(v) & mask;
-  const std::uint64_t half = std::uint64_t{1} << (bits - 1);
-  return u >= half ? static_cast<std::int64_t>(u) - static_cast<std::int64_t>(mask + 1)
-                   : static_cast<std::int64_t>(u);
-}
-
 double angle_to_radians(std::int64_t angle, int bits) {
   return static_cast<double>(angle) * (2.0 * kPi) / std::ldexp(1.0, bits);
 }

@@ -18,6 +18,24 @@ TEST(Angle, WrapIsTwosComplementModuloTheCircle) {
   EXPECT_EQ(wrap_angle(-256 * 3 - 1, 8), -1);
 }
 
+// The low bits read as two's complement, for every width the datapath can
+// use and values on both sides of every multiple of the circle.
+TEST(Angle, WrapEqualsTheModuloDefinition) {
+  for (int bits = 1; bits <= 62; ++bits) {
+    const std::int64_t circle = std::int64_t{1} << bits;
+    const std::int64_t most = bits <= 60 ? 3 : 1;  // |v| below 2^63
+    for (std::int64_t turns = -most; turns <= most; ++turns) {
+      for (std::int64_t offset : {std::int64_t{0}, std::int64_t{1}, circle / 2 - 1, circle / 2,
+                                  circle / 2 + 1, circle - 1}) {
+        const std::int64_t v = turns * circle + offset;
+        std::int64_t expected = ((v % circle) + circle) % circle;
+        if (expected >= circle / 2) expected -= circle;
+        EXPECT_EQ(wrap_angle(v, bits), expected) << v << " on " << bits << " bits";
+      }
+    }
+  }
+}
+
 TEST(Angle, DifferenceAcrossTheCutIsTheShortArc) {
   const int bits = 12;
   const std::int64_t a = radians_to_angle(kPi - 0.01, bits);

@@ -89,6 +89,25 @@ TEST(ShiftRightRounded, ExtremeInputsDoNotOverflow) {
   expect_shift({3 * kTwo61, 63, 0, 1, 1});  // 3/4
 }
 
+// Every raw value of a small range against the definition: the floored
+// quotient, raised by one when twice the remainder passes the divisor (or
+// equals it: always for half-up, for an odd quotient when convergent).
+TEST(ShiftRightRounded, MatchesTheDefinitionOnASmallDomain) {
+  for (int shift = 1; shift <= 12; ++shift) {
+    const std::int64_t divisor = std::int64_t{1} << shift;
+    for (std::int64_t raw = -4 * divisor - 3; raw <= 4 * divisor + 3; ++raw) {
+      std::int64_t q = raw / divisor;
+      if (q * divisor > raw) --q;
+      const std::int64_t twice_rem = 2 * (raw - q * divisor);
+      const std::int64_t up = q + 1;
+      const std::int64_t half_up = twice_rem >= divisor ? up : q;
+      const std::int64_t convergent =
+          twice_rem > divisor || (twice_rem == divisor && (q & 1) != 0) ? up : q;
+      expect_shift({raw, shift, q, half_up, convergent});
+    }
+  }
+}
+
 TEST(ShiftRightRounded, ShiftsOfSixtyFourAndMore) {
   expect_shift({kInt64Min, 64, -1, 0, 0});  // exactly -1/2
   expect_shift({kInt64Max, 64, 0, 0, 0});   // just below 1/2

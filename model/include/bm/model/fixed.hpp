@@ -136,13 +136,18 @@ inline std::int64_t shift_right_rounded(std::int64_t raw, int shift, Rounding r)
   const std::int64_t floor_q = raw >> shift;  // at most INT64_MAX / 2, so +1 is safe
   const std::uint64_t rem = static_cast<std::uint64_t>(raw) & ((std::uint64_t{1} << shift) - 1);
   const std::uint64_t half = std::uint64_t{1} << (shift - 1);
+  // The round-up decisions as comparisons, not as || of branches: the
+  // discarded bits are data, so a branch on them is mispredicted often.
+  // Convergent: rem > half, or rem == half with an odd quotient, is
+  // rem + odd > half (rem < 2 half, so the sum cannot wrap).
   switch (r) {
     case Rounding::kTruncate:
       return floor_q;
     case Rounding::kRoundHalfUp:
-      return floor_q + (rem >= half ? 1 : 0);
+      return floor_q + static_cast<std::int64_t>(rem >= half);
     case Rounding::kConvergent:
-      return floor_q + ((rem > half || (rem == half && (floor_q & 1) != 0)) ? 1 : 0);
+      return floor_q +
+             static_cast<std::int64_t>(rem + (static_cast<std::uint64_t>(floor_q) & 1) > half);
   }
   return floor_q;
 }
