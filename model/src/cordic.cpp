@@ -1,65 +1,104 @@
 #include "bm/model/cordic.hpp"
 
+#include <array>
+
 #include "bm/model/angle.hpp"
 #include "bm/model/fixed.hpp"
 
 namespace bm::model {
 
-CordicResult cordic_vectoring(std::int64_t x, std::int64_t y, const Tables& t, int iterations) {
-  std::int64_t angle = 0;
+namespace {
+
+// cordic_vectoring on N independent operand pairs in one loop: each
+// iteration's data dependence is a chain through y, so interleaving the
+// lanes lets the CPU run them side by side (A1 converts l' and h' of one
+// fragment together). Bit for bit what N calls would give.
+template <std::size_t N>
+void cordic_lanes(std::array<std::int64_t, N>& x, std::array<std::int64_t, N>& y,
+                  std::array<std::int64_t, N>& angle, const Tables& t, int iterations) {
+  // The direction depends on the data, so a branch would be mispredicted
+  // half the time; negate through the sign mask instead (0 or -1).
   for (int i = 0; i < iterations; ++i) {
-    const std::int64_t dx = y >> i;
-    const std::int64_t dy = x >> i;
-    // The direction depends on the data, so a branch would be mispredicted
-    // half the time; negate through the sign mask instead (0 or -1).
-    const std::int64_t s = y >> 63;
-    x += (dx ^ s) - s;
-    y -= (dy ^ s) - s;
-    angle += (t.atan[static_cast<std::size_t>(i)] ^ s) - s;
+    const std::int64_t step = t.atan[static_cast<std::size_t>(i)];
+    for (std::size_t k = 0; k < N; ++k) {
+      const std::int64_t dx = y[k] >> i;
+      const std::int64_t dy = x[k] >> i;
+      const std::int64_t s = y[k] >> 63;
+      x[k] += (dx ^ s) - s;
+      y[k] -= (dy ^ s) - s;
+      angle[k] += (step ^ s) - s;
+    }
   }
-  return {angle, x};
 }
 
-FxAngles vector_to_angles(FxVec3 v, int in_frac, const Params& p, const Tables& t) {
+// vector_to_angles on N vectors at once. A lane whose operands are both zero
+// still runs through the CORDIC (branches on the data would serialize the
+// lanes again); its angle is then replaced by 0, and its magnitude stays 0.
+template <std::size_t N>
+std::array<FxAngles, N> vectors_to_angles(const std::array<FxVec3, N>& v, int in_frac,
+                                          const Params& p, const Tables& t) {
   const AngularUnitParams& a = p.angular_unit;
   const int c = a.cordic_frac_bits;
   const int acc_bits = a.angle_bits + a.cordic_guard_bits;
-  std::int64_t x = align_fraction(v.x, in_frac, c, a.cordic_rounding);
-  std::int64_t y = align_fraction(v.y, in_frac, c, a.cordic_rounding);
-  const std::int64_t z = align_fraction(v.z, in_frac, c, a.cordic_rounding);
-
+  std::array<std::int64_t, N> x{}, y{}, acc{}, zx{}, zy{}, theta_acc{};
+  std::array<bool, N> phi_zero{}, theta_zero{};
   // phi: bring (x, y) into the right half-plane by a half turn, then vector.
-  std::int64_t phi_acc = 0, rho = 0;
-  if (x != 0 || y != 0) {
-    if (x < 0) {
-      x = -x;
-      y = -y;
-      phi_acc = std::int64_t{1} << (acc_bits - 1);
+  for (std::size_t k = 0; k < N; ++k) {
+    x[k] = align_fraction(v[k].x, in_frac, c, a.cordic_rounding);
+    y[k] = align_fraction(v[k].y, in_frac, c, a.cordic_rounding);
+    phi_zero[k] = x[k] == 0 && y[k] == 0;
+    if (x[k] < 0) {
+      x[k] = -x[k];
+      y[k] = -y[k];
+      acc[k] = std::int64_t{1} << (acc_bits - 1);
     }
-    const CordicResult r = cordic_vectoring(x, y, t, a.cordic_iterations);
-    phi_acc += r.angle;
-    rho = r.magnitude;
   }
+  cordic_lanes(x, y, acc, t, a.cordic_iterations);
   // theta = atan2(rho, z) with both scaled by K; a negative z is first
   // turned a quarter circle so that the CORDIC starts with x >= 0.
-  std::int64_t theta_acc = 0;
-  std::int64_t zx = shift_right_rounded(z * t.cordic_gain, c, a.cordic_rounding);
-  std::int64_t zy = rho;
-  if (zx != 0 || zy != 0) {
-    if (zx < 0) {
-      const std::int64_t old_x = zx;
-      zx = zy;
-      zy = -old_x;
-      theta_acc = std::int64_t{1} << (acc_bits - 2);
+  for (std::size_t k = 0; k < N; ++k) {
+    const std::int64_t z = align_fraction(v[k].z, in_frac, c, a.cordic_rounding);
+    zx[k] = shift_right_rounded(z * t.cordic_gain, c, a.cordic_rounding);
+    zy[k] = phi_zero[k] ? 0 : x[k];  // rho
+    theta_zero[k] = zx[k] == 0 && zy[k] == 0;
+    if (zx[k] < 0) {
+      const std::int64_t old_x = zx[k];
+      zx[k] = zy[k];
+      zy[k] = -old_x;
+      theta_acc[k] = std::int64_t{1} << (acc_bits - 2);
     }
-    theta_acc += cordic_vectoring(zx, zy, t, a.cordic_iterations).angle;
   }
+  cordic_lanes(zx, zy, theta_acc, t, a.cordic_iterations);
   const std::int64_t half_circle = std::int64_t{1} << (a.angle_bits - 1);
-  std::int64_t theta = shift_right_rounded(theta_acc, a.cordic_guard_bits, a.cordic_rounding);
-  theta = theta < 0 ? 0 : (theta > half_circle ? half_circle : theta);
-  const std::int64_t phi = wrap_angle(
-      shift_right_rounded(phi_acc, a.cordic_guard_bits, a.cordic_rounding), a.angle_bits);
-  return {theta, phi};
+  std::array<FxAngles, N> out;
+  for (std::size_t k = 0; k < N; ++k) {
+    const std::int64_t phi_acc = phi_zero[k] ? 0 : acc[k];
+    std::int64_t theta = theta_zero[k] ? 0
+                                       : shift_right_rounded(theta_acc[k], a.cordic_guard_bits,
+                                                             a.cordic_rounding);
+    theta = theta < 0 ? 0 : (theta > half_circle ? half_circle : theta);
+    const std::int64_t phi = wrap_angle(
+        shift_right_rounded(phi_acc, a.cordic_guard_bits, a.cordic_rounding), a.angle_bits);
+    out[k] = {theta, phi};
+  }
+  return out;
+}
+
+}  // namespace
+
+CordicResult cordic_vectoring(std::int64_t x, std::int64_t y, const Tables& t, int iterations) {
+  std::array<std::int64_t, 1> xs{x}, ys{y}, angle{0};
+  cordic_lanes(xs, ys, angle, t, iterations);
+  return {angle[0], xs[0]};
+}
+
+FxAngles vector_to_angles(FxVec3 v, int in_frac, const Params& p, const Tables& t) {
+  return vectors_to_angles<1>({v}, in_frac, p, t)[0];
+}
+
+std::array<FxAngles, 2> vector_pair_to_angles(FxVec3 a, FxVec3 b, int in_frac, const Params& p,
+                                              const Tables& t) {
+  return vectors_to_angles<2>({a, b}, in_frac, p, t);
 }
 
 }  // namespace bm::model

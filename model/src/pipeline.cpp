@@ -15,8 +15,9 @@ TriangleState setup_triangle(const std::array<VertexWord, 3>& v, const Params& p
     c.l1_saturated += sat;
     if (p.light_unit.domain == Domain::kAngle) {
       const int frac = p.light_unit.vertex_bits - 2;
-      s.l_angles[k] = vector_to_angles(s.l[k], frac, p, t);
-      s.h_angles[k] = vector_to_angles(s.h[k], frac, p, t);
+      const std::array<FxAngles, 2> lh = vector_pair_to_angles(s.l[k], s.h[k], frac, p, t);
+      s.l_angles[k] = lh[0];
+      s.h_angles[k] = lh[1];
     }
   }
   ++c.triangles;
@@ -53,8 +54,9 @@ LightAngles a1_fragment(const LightVectors& v, const Params& p, const Tables& t)
     return out;
   }
   const int frac = p.light_unit.interp_bits - 2;
-  out.l = vector_to_angles(v.l, frac, p, t);
-  out.h = vector_to_angles(v.h, frac, p, t);
+  const std::array<FxAngles, 2> lh = vector_pair_to_angles(v.l, v.h, frac, p, t);
+  out.l = lh[0];
+  out.h = lh[1];
   out.l_vector = v.l_interpolated;
   return out;
 }

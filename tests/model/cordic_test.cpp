@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace bm::model {
 namespace {
@@ -284,6 +285,43 @@ TEST(VectorToAngles, OtherParameterSetsWithinTheirBounds) {
       const FxVec3 v{std::llround(d[0] * l), std::llround(d[1] * l), std::llround(d[2] * l)};
       const Measured m = measure(v, p, t);
       ASSERT_WITHIN_BOUNDS(m, v);
+    }
+  }
+}
+
+TEST(VectorPairToAngles, EqualsTwoSingleConversions) {
+  // The pair runs both CORDICs in one loop; every lane must still give what
+  // vector_to_angles gives alone, zero vectors, poles and negative x or z
+  // included, and whatever the other lane holds.
+  struct Set {
+    int iterations, frac_bits, in_frac;
+    Rounding rounding;
+  };
+  for (const Set& s : {Set{12, 16, 16, Rounding::kRoundHalfUp}, Set{8, 12, 16, Rounding::kTruncate},
+                       Set{16, 20, 14, Rounding::kConvergent}}) {
+    SCOPED_TRACE(::testing::Message() << "n " << s.iterations << " C " << s.frac_bits);
+    Params p;
+    p.angular_unit.cordic_iterations = s.iterations;
+    p.angular_unit.cordic_frac_bits = s.frac_bits;
+    p.angular_unit.cordic_rounding = s.rounding;
+    validate(p);
+    const Tables t = make_tables(p, 32.0);
+    const std::int64_t one = std::int64_t{1} << s.in_frac;
+    std::vector<FxVec3> vs = {{0, 0, 0},    {0, 0, one},  {0, 0, -one}, {one, 0, 0},
+                              {-one, 0, 0}, {0, -one, 0}, {-1, 1, -1},  {1, 0, 0}};
+    std::mt19937_64 rng(11);
+    std::uniform_int_distribution<std::int64_t> c(-2 * one, 2 * one);
+    std::uniform_int_distribution<std::int64_t> small(-2, 2);
+    for (int k = 0; k < 4000; ++k) vs.push_back({c(rng), c(rng), c(rng)});
+    for (int k = 0; k < 200; ++k) vs.push_back({small(rng), small(rng), small(rng)});
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const FxVec3 a = vs[i];
+      const FxVec3 b = vs[(i * 7 + 3) % vs.size()];
+      const std::array<FxAngles, 2> pair = vector_pair_to_angles(a, b, s.in_frac, p, t);
+      const FxAngles alone_a = vector_to_angles(a, s.in_frac, p, t);
+      const FxAngles alone_b = vector_to_angles(b, s.in_frac, p, t);
+      ASSERT_EQ(pair[0], alone_a) << show(a) << " beside " << show(b);
+      ASSERT_EQ(pair[1], alone_b) << show(b) << " beside " << show(a);
     }
   }
 }

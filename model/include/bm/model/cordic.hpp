@@ -4,6 +4,7 @@
 // yields phi and K |(x, y)|; the second takes (K z, K |(x, y)|) and yields
 // theta. Scaling z by the CORDIC gain K keeps both operands of the second
 // CORDIC equally scaled, so no vector is ever normalized.
+#include <array>
 #include <cstdint>
 
 #include "bm/model/fx_vec.hpp"
@@ -25,5 +26,11 @@ CordicResult cordic_vectoring(std::int64_t x, std::int64_t y, const Tables& t, i
 // The angles of v (components with in_frac fraction bits). The zero vector,
 // and the zero (x, y) part for phi, map to angle 0, as atan2(0, 0) does.
 FxAngles vector_to_angles(FxVec3 v, int in_frac, const Params& p, const Tables& t);
+
+// vector_to_angles of a and of b, bit for bit, computed side by side (A1's
+// l' and h'): twice as fast as two calls, whose CORDICs are chains of
+// dependent steps.
+std::array<FxAngles, 2> vector_pair_to_angles(FxVec3 a, FxVec3 b, int in_frac, const Params& p,
+                                              const Tables& t);
 
 }  // namespace bm::model
