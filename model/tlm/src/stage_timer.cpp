@@ -5,6 +5,13 @@
 
 namespace bm::tlm {
 
+void CycleQueue::grow() {
+  std::vector<Cycle> bigger(2 * ring_.size());
+  for (std::size_t k = 0; k < size_; ++k) bigger[k] = ring_[(head_ + k) & (ring_.size() - 1)];
+  ring_.swap(bigger);
+  head_ = 0;
+}
+
 StageTimer::StageTimer(model::StageTiming timing, bool credits)
     : timing_(timing),
       credits_(credits),
@@ -24,7 +31,7 @@ Cycle StageTimer::accept(Cycle in) {
     }
   }
   if (credits_ && k >= timing_.fifo_depth) {
-    const Cycle by_credit = pops_[static_cast<std::size_t>(k % timing_.fifo_depth)] + 1;
+    const Cycle by_credit = pops_[accept_slot_] + 1;
     if (by_credit > a) {
       stats_.credit_stall += by_credit - a;
       a = by_credit;
@@ -33,7 +40,7 @@ Cycle StageTimer::accept(Cycle in) {
   if (!credits_ && next_accept_ && k >= timing_.fifo_depth) {
     // Loosely timed: the pops are not known yet, so the credit is taken
     // from the next stage's accept as bound_pops_by computes it.
-    const Cycle by_estimate = estimated_pops_[static_cast<std::size_t>(k % timing_.fifo_depth)] + 1;
+    const Cycle by_estimate = estimated_pops_[accept_slot_] + 1;
     if (by_estimate > a) {
       stats_.credit_stall += by_estimate - a;
       a = by_estimate;
@@ -41,6 +48,7 @@ Cycle StageTimer::accept(Cycle in) {
   }
   last_accept_ = a;
   any_ = true;
+  accept_slot_ = next_slot(accept_slot_);
   ++stats_.items;
   return a;
 }
@@ -50,16 +58,17 @@ void StageTimer::arrived(Cycle done) {
     // The next stage takes at most one item a cycle, and none before it
     // arrives: p[k] = its accept from max(done[k], p[k-1] + 1).
     const Cycle estimate = next_accept_(std::max(done, last_estimated_pop_ + 1));
-    estimated_pops_[static_cast<std::size_t>(arrivals_ % timing_.fifo_depth)] = estimate;
+    estimated_pops_[arrival_slot_] = estimate;
+    arrival_slot_ = next_slot(arrival_slot_);
     last_estimated_pop_ = estimate;
-    ++arrivals_;
   }
   pending_arrivals_.push_back(done);
   count_arrivals();
 }
 
 void StageTimer::popped(Cycle p) {
-  pops_[static_cast<std::size_t>(popped_ % timing_.fifo_depth)] = p;
+  pops_[pop_slot_] = p;
+  pop_slot_ = next_slot(pop_slot_);
   ++popped_;
   later_pops_.push_back(p);
   count_arrivals();

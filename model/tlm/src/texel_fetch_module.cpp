@@ -30,7 +30,8 @@ model::Texel decode_texel_word(const unsigned char* bytes, int texel_bytes,
 TexelFetchModule::TexelFetchModule(sc_core::sc_module_name name, PipeContext& context)
     : StageModule(name, context),
       memory("memory"),
-      timer_({1, 1, context.params->microarchitecture.a2_fifo_depth}, context.credits) {
+      timer_({1, 1, context.params->microarchitecture.a2_fifo_depth}, context.credits),
+      texel_bytes_(model::texel_bytes(*context.params)) {
   const model::MicroArchParams& m = context.params->microarchitecture;
   if (m.memory_system.kind == model::MemorySystemKind::kShared) {
     const model::MemorySystemParams& ms = m.memory_system;
@@ -93,7 +94,7 @@ Cycle TexelFetchModule::read(Cycle issue, std::uint64_t address, int bytes, unsi
 void TexelFetchModule::process(FragmentToken& t) {
   const model::Params& p = *context_.params;
   const model::HostStream& host = *context_.host;
-  const int bytes = model::texel_bytes(p);
+  const int bytes = texel_bytes_;
   const Cycle a = timer_.accept(t.ready);
   t.stamps.a2 = a;
 

@@ -12,7 +12,6 @@
 // timed) a batch may be accepted before any of its pops is reported.
 #include <algorithm>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <vector>
 
@@ -27,6 +26,32 @@ struct StageStats {
   Cycle ii_stall = 0;      // cycles the initiation interval held items
   Cycle credit_stall = 0;  // cycles a full FIFO held items beyond that
   int peak_occupancy = 0;  // most items in the FIFO on one cycle, pop cycle included
+};
+
+// A first-in first-out queue of cycles on a power-of-two ring that grows when
+// full: the timer pushes and pops an entry or two per item, and std::deque
+// spends more on its chunk bookkeeping (and an allocation every few dozen
+// items) than the recurrence itself costs.
+class CycleQueue {
+ public:
+  bool empty() const { return size_ == 0; }
+  Cycle front() const { return ring_[head_]; }
+  void pop_front() {
+    head_ = (head_ + 1) & (ring_.size() - 1);
+    --size_;
+  }
+  void push_back(Cycle c) {
+    if (size_ == ring_.size()) grow();
+    ring_[(head_ + size_) & (ring_.size() - 1)] = c;
+    ++size_;
+  }
+
+ private:
+  void grow();
+
+  std::vector<Cycle> ring_ = std::vector<Cycle>(16);
+  std::size_t head_ = 0;
+  std::size_t size_ = 0;
 };
 
 class StageTimer {
@@ -58,6 +83,11 @@ class StageTimer {
  private:
   // Counts the pending arrivals whose earlier items' pops are all known.
   void count_arrivals();
+  // The rings' next index: item numbers modulo the FIFO depth, counted up
+  // instead of divided (a division per item costs more than the rest).
+  std::size_t next_slot(std::size_t slot) const {
+    return slot + 1 == static_cast<std::size_t>(timing_.fifo_depth) ? 0 : slot + 1;
+  }
 
   model::StageTiming timing_;
   bool credits_;
@@ -67,19 +97,21 @@ class StageTimer {
   // Pop cycles of the last fifo_depth items, a ring indexed by item number.
   std::vector<Cycle> pops_;
   std::int64_t popped_ = 0;
+  std::size_t pop_slot_ = 0;     // popped_ modulo the depth
+  std::size_t accept_slot_ = 0;  // stats_.items modulo the depth
   // For the peak occupancy: the pops of items gone_ .. popped_ - 1, where
   // items before gone_ had left by the last counted arrival (pops are in
   // order), and the done cycles of arrivals counted_, counted_ + 1, ... not
   // yet counted because an earlier item's pop is still unknown.
-  std::deque<Cycle> later_pops_;
+  CycleQueue later_pops_;
   std::int64_t gone_ = 0;
-  std::deque<Cycle> pending_arrivals_;
+  CycleQueue pending_arrivals_;
   // Loosely timed with bound_pops_by: each pop, from the arrivals, in a ring
   // like pops_, for the FIFO term.
   std::vector<Cycle> estimated_pops_;
   Cycle last_estimated_pop_ = -1;
   std::function<Cycle(Cycle)> next_accept_;
-  std::int64_t arrivals_ = 0;
+  std::size_t arrival_slot_ = 0;  // arrivals counted by next_accept_, modulo the depth
   std::int64_t counted_ = 0;
   StageStats stats_;
 };

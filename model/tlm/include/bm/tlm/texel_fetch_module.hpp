@@ -32,6 +32,7 @@ class TexelFetchModule : public StageModule {
   Cycle read(Cycle issue, std::uint64_t address, int bytes, unsigned char* data);
 
   StageTimer timer_;
+  int texel_bytes_;  // model::texel_bytes, once and not per fragment
   ::tlm::tlm_generic_payload request_;
   Cycle last_response_ = -1;
   Cycle last_accepted_ = -1;
