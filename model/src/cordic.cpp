@@ -9,6 +9,10 @@ namespace bm::model {
 
 namespace {
 
+// The most iterations a parameter set may ask for (cordic_iterations is at
+// most cordic_frac_bits, at most 30).
+constexpr int kMaxIterations = 30;
+
 // cordic_vectoring on N independent operand pairs in one loop: each
 // iteration's data dependence is a chain through y, so interleaving the
 // lanes lets the CPU run them side by side (A1 converts l' and h' of one
@@ -17,18 +21,27 @@ template <std::size_t N>
 void cordic_lanes(std::array<std::int64_t, N>& x, std::array<std::int64_t, N>& y,
                   std::array<std::int64_t, N>& angle, const Tables& t, int iterations) {
   // The direction depends on the data, so a branch would be mispredicted
-  // half the time; negate through the sign mask instead (0 or -1).
-  for (int i = 0; i < iterations; ++i) {
+  // half the time; negate through the sign mask instead (0 or -1). The angle
+  // adds every step, less twice the steps taken clockwise (step & mask).
+  std::int64_t all_steps = 0;
+  std::array<std::int64_t, N> clockwise{};
+  // Unrolled so that every shift count is a constant: a shift by a register
+  // count costs several micro-operations on common x86 cores.
+#pragma GCC unroll 30
+  for (int i = 0; i < kMaxIterations; ++i) {
+    if (i == iterations) break;
     const std::int64_t step = t.atan[static_cast<std::size_t>(i)];
+    all_steps += step;
     for (std::size_t k = 0; k < N; ++k) {
       const std::int64_t dx = y[k] >> i;
       const std::int64_t dy = x[k] >> i;
       const std::int64_t s = y[k] >> 63;
       x[k] += (dx ^ s) - s;
       y[k] -= (dy ^ s) - s;
-      angle[k] += (step ^ s) - s;
+      clockwise[k] += step & s;
     }
   }
+  for (std::size_t k = 0; k < N; ++k) angle[k] += all_steps - 2 * clockwise[k];
 }
 
 // vector_to_angles on N vectors at once. A lane whose operands are both zero
