@@ -18,8 +18,11 @@ constexpr int kMaxIterations = 30;
 // lanes lets the CPU run them side by side (A1 converts l' and h' of one
 // fragment together). Bit for bit what N calls would give.
 template <std::size_t N>
-void cordic_lanes(std::array<std::int64_t, N>& x, std::array<std::int64_t, N>& y,
+void cordic_lanes(std::array<std::int64_t, N>& x_io, std::array<std::int64_t, N>& y_io,
                   std::array<std::int64_t, N>& angle, const Tables& t, int iterations) {
+  // Local copies: through the references the compiler must assume x and y
+  // may alias, and keeps them in memory across every step.
+  std::array<std::int64_t, N> x = x_io, y = y_io;
   // The direction depends on the data, so a branch would be mispredicted
   // half the time; negate through the sign mask instead (0 or -1). The angle
   // adds every step, less twice the steps taken clockwise (step & mask).
@@ -42,6 +45,8 @@ void cordic_lanes(std::array<std::int64_t, N>& x, std::array<std::int64_t, N>& y
     }
   }
   for (std::size_t k = 0; k < N; ++k) angle[k] += all_steps - 2 * clockwise[k];
+  x_io = x;
+  y_io = y;
 }
 
 // vector_to_angles on N vectors at once. A lane whose operands are both zero
@@ -60,11 +65,11 @@ std::array<FxAngles, N> vectors_to_angles(const std::array<FxVec3, N>& v, int in
     x[k] = align_fraction(v[k].x, in_frac, c, a.cordic_rounding);
     y[k] = align_fraction(v[k].y, in_frac, c, a.cordic_rounding);
     phi_zero[k] = x[k] == 0 && y[k] == 0;
-    if (x[k] < 0) {
-      x[k] = -x[k];
-      y[k] = -y[k];
-      acc[k] = std::int64_t{1} << (acc_bits - 1);
-    }
+    // The sign of x is data too: the half turn through a mask, not a branch.
+    const std::int64_t left = x[k] >> 63;
+    x[k] = (x[k] ^ left) - left;
+    y[k] = (y[k] ^ left) - left;
+    acc[k] = left & (std::int64_t{1} << (acc_bits - 1));
   }
   cordic_lanes(x, y, acc, t, a.cordic_iterations);
   // theta = atan2(rho, z) with both scaled by K; a negative z is first
@@ -74,12 +79,12 @@ std::array<FxAngles, N> vectors_to_angles(const std::array<FxVec3, N>& v, int in
     zx[k] = shift_right_rounded(z * t.cordic_gain, c, a.cordic_rounding);
     zy[k] = phi_zero[k] ? 0 : x[k];  // rho
     theta_zero[k] = zx[k] == 0 && zy[k] == 0;
-    if (zx[k] < 0) {
-      const std::int64_t old_x = zx[k];
-      zx[k] = zy[k];
-      zy[k] = -old_x;
-      theta_acc[k] = std::int64_t{1} << (acc_bits - 2);
-    }
+    // (zx, zy) <- (zy, -zx) where zx < 0, selected through the mask.
+    const std::int64_t below = zx[k] >> 63;
+    const std::int64_t old_x = zx[k];
+    zx[k] ^= (zx[k] ^ zy[k]) & below;
+    zy[k] ^= (zy[k] ^ -old_x) & below;
+    theta_acc[k] = below & (std::int64_t{1} << (acc_bits - 2));
   }
   cordic_lanes(zx, zy, theta_acc, t, a.cordic_iterations);
   const std::int64_t half_circle = std::int64_t{1} << (a.angle_bits - 1);
