@@ -39,6 +39,7 @@ LightVectors l2_fragment(const TriangleState& tri, const FragmentWord& f, const 
   out.h = interpolate(tri.h, w, p, &sat);
   c.l2_saturated += sat;
   out.l_interpolated = out.l;
+  if (p.light_unit.renormalize == Renormalize::kOff) return out;  // the common case, no calls
   bool renorm_sat = false;
   out.l = renormalize(out.l, p, t, &renorm_sat);
   out.h = renormalize(out.h, p, t, &renorm_sat);

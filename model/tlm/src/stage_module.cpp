@@ -1,6 +1,7 @@
 #include "bm/tlm/stage_module.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace bm::tlm {
 
@@ -13,8 +14,22 @@ TokenExtension& tokens_of(::tlm::tlm_generic_payload& payload) {
 
 StageModule::StageModule(sc_core::sc_module_name name, PipeContext& context)
     : sc_core::sc_module(name), in("in"), out("out"), context_(context) {
-  in.register_b_transport(this, &StageModule::b_transport);
+  in.bind(*this);
 }
+
+::tlm::tlm_sync_enum StageModule::nb_transport_fw(::tlm::tlm_generic_payload& /*payload*/,
+                                                  ::tlm::tlm_phase& /*phase*/,
+                                                  sc_core::sc_time& /*delay*/) {
+  throw std::logic_error(std::string(name()) + ": a stage takes blocking transactions only");
+}
+
+bool StageModule::get_direct_mem_ptr(::tlm::tlm_generic_payload& /*payload*/, ::tlm::tlm_dmi& dmi) {
+  dmi.set_start_address(0);
+  dmi.set_end_address(~sc_dt::uint64{0});
+  return false;
+}
+
+unsigned int StageModule::transport_dbg(::tlm::tlm_generic_payload& /*payload*/) { return 0; }
 
 void StageModule::b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay) {
   TokenExtension& batch = tokens_of(payload);

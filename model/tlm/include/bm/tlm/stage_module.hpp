@@ -5,7 +5,6 @@
 // targets: they never wait(); the cycle stamps travel in the tokens and the
 // annotated delay is left to the source.
 #include <tlm_utils/simple_initiator_socket.h>
-#include <tlm_utils/simple_target_socket.h>
 
 #include <string>
 #include <systemc>
@@ -15,12 +14,25 @@
 
 namespace bm::tlm {
 
-class StageModule : public sc_core::sc_module {
+// The module is its target socket's forward interface (as in Accellera's
+// lt_target examples), not a simple_target_socket: a transaction reaches
+// b_transport through one virtual call instead of the socket's adaptor and a
+// member-function pointer, which the exact mode pays per fragment and stage.
+class StageModule : public sc_core::sc_module, public ::tlm::tlm_fw_transport_if<> {
  public:
-  tlm_utils::simple_target_socket<StageModule> in;
+  ::tlm::tlm_target_socket<> in;
   tlm_utils::simple_initiator_socket<StageModule> out;
 
   StageModule(sc_core::sc_module_name name, PipeContext& context);
+
+  void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay) override;
+  // Stages are blocking targets only: no non-blocking path, no DMI, no
+  // debug access (what a simple_target_socket with only b_transport
+  // registered answers to the last two).
+  ::tlm::tlm_sync_enum nb_transport_fw(::tlm::tlm_generic_payload& payload, ::tlm::tlm_phase& phase,
+                                       sc_core::sc_time& delay) override;
+  bool get_direct_mem_ptr(::tlm::tlm_generic_payload& payload, ::tlm::tlm_dmi& dmi) override;
+  unsigned int transport_dbg(::tlm::tlm_generic_payload& payload) override;
 
  protected:
   // Called for each token before the batch goes downstream, and after it
@@ -29,9 +41,6 @@ class StageModule : public sc_core::sc_module {
   virtual void returned(const FragmentToken& token) = 0;
 
   PipeContext& context_;
-
- private:
-  void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
 };
 
 // Sends the payload and checks the response status; throws naming `who`.

@@ -62,27 +62,93 @@ class StageTimer {
 
   // a[k] for an item available at `in`; the caller then reports when the
   // item reaches the FIFO (arrived) and, later, when it leaves (popped).
-  Cycle accept(Cycle in);
+  // Inline, as arrived and popped: every stage calls them per fragment.
+  Cycle accept(Cycle in) {
+    const std::int64_t k = stats_.items;
+    if (credits_ && popped_ != k) throw_unpopped();
+    Cycle a = in;
+    if (any_) {
+      const Cycle by_ii = std::max(last_accept_ + timing_.ii, not_before_);
+      if (by_ii > a) {
+        stats_.ii_stall += by_ii - a;
+        a = by_ii;
+      }
+    }
+    if (credits_ && k >= timing_.fifo_depth) {
+      const Cycle by_credit = pops_[accept_slot_] + 1;
+      if (by_credit > a) {
+        stats_.credit_stall += by_credit - a;
+        a = by_credit;
+      }
+    }
+    if (!credits_ && next_accept_ && k >= timing_.fifo_depth) {
+      // Loosely timed: the pops are not known yet, so the credit is taken
+      // from the next stage's accept as bound_pops_by computes it.
+      const Cycle by_estimate = estimated_pops_[accept_slot_] + 1;
+      if (by_estimate > a) {
+        stats_.credit_stall += by_estimate - a;
+        a = by_estimate;
+      }
+    }
+    last_accept_ = a;
+    any_ = true;
+    accept_slot_ = next_slot(accept_slot_);
+    ++stats_.items;
+    return a;
+  }
   // The next item is accepted no earlier than c (counted as II stall): the
   // filtering A2 issues its n requests on n cycles, so it takes the next
   // fragment n cycles after this one.
   void next_not_before(Cycle c) { not_before_ = std::max(not_before_, c); }
-  void arrived(Cycle done);
+  void arrived(Cycle done) {
+    if (!credits_ && next_accept_) estimate_pop(done);
+    // In the exact mode every earlier pop is known by now, so the arrival is
+    // counted at once; loosely timed it may wait for its batch to return.
+    if (pending_arrivals_.empty() && popped_ >= counted_) {
+      count_arrival(done);
+    } else {
+      pending_arrivals_.push_back(done);
+      count_arrivals();
+    }
+  }
   // Loosely timed: the next stage's accept of an item it could take from
   // `earliest` on, where that is a function of this stage's arrivals alone;
   // the FIFO term then uses it.
   void bound_pops_by(std::function<Cycle(Cycle)> next_accept) {
     next_accept_ = std::move(next_accept);
   }
-  void popped(Cycle p);
+  void popped(Cycle p) {
+    pops_[pop_slot_] = p;
+    pop_slot_ = next_slot(pop_slot_);
+    ++popped_;
+    later_pops_.push_back(p);
+    if (!pending_arrivals_.empty()) count_arrivals();
+  }
 
   Cycle done(Cycle accepted) const { return accepted + timing_.latency; }
   const StageStats& stats() const { return stats_; }
   const model::StageTiming& timing() const { return timing_; }
 
  private:
+  // Occupancy (TIMING.md section 3) counts item k on the cycles done[k] <=
+  // c <= p[k], so it peaks on a cycle an item arrives: that item and every
+  // earlier one not popped before it. An item popped on this very cycle is
+  // still in the FIFO; only pops strictly before `done` have left. Item n's
+  // count needs the pops of items 0..n-1: in the exact mode they are known
+  // when it arrives, loosely timed they come back with the batch.
+  void count_arrival(Cycle done) {
+    while (gone_ < counted_ && later_pops_.front() < done) {
+      later_pops_.pop_front();
+      ++gone_;
+    }
+    stats_.peak_occupancy = std::max(stats_.peak_occupancy, static_cast<int>(counted_ - gone_) + 1);
+    ++counted_;
+  }
   // Counts the pending arrivals whose earlier items' pops are all known.
   void count_arrivals();
+  // Loosely timed with bound_pops_by: the pop of the item arriving at `done`.
+  void estimate_pop(Cycle done);
+  [[noreturn]] static void throw_unpopped();
   // The rings' next index: item numbers modulo the FIFO depth, counted up
   // instead of divided (a division per item costs more than the rest).
   std::size_t next_slot(std::size_t slot) const {
