@@ -1,8 +1,11 @@
 // Speed of the Verilated RTL pipeline beside the cycle-accurate TLM model on
 // one workload (sphere 256 x 256, bricks, default parameters), in one run:
 // fragments per second (items_per_second) and simulated cycles per second
-// (cycles_per_second). The goal is the TLM model at least 10x faster than
-// the RTL.
+// (cycles_per_second). The goal is the exact TLM model (tlm_exact) at least
+// 20x faster than the RTL (rtl_pipeline), as the ratio of their
+// items_per_second in one run:
+//   rtl_bench --benchmark_filter='tlm_exact|rtl_pipeline'
+// (--benchmark_repetitions=5 and the medians where the machine is shared).
 //
 //   tlm_exact        bm::tlm::simulate, exact mode, on the prepared host stream
 //   tlm_loose        the same, loosely timed (approximate cycles; for scale)

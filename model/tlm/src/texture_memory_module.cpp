@@ -87,8 +87,16 @@ void TextureMemoryModule::b_transport(::tlm::tlm_generic_payload& payload,
     return;
   }
   const std::size_t available = std::min<std::size_t>(length, bytes_.size() - address);
-  std::memset(payload.get_data_ptr(), 0, length);
-  std::memcpy(payload.get_data_ptr(), bytes_.data() + address, available);
+  unsigned char* data = payload.get_data_ptr();
+  const unsigned char* from = bytes_.data() + address;
+  if (length <= 8) {
+    // A texel (the nearest A2's every request): bytes by hand, no library
+    // calls for two of them.
+    for (std::size_t b = 0; b < length; ++b) data[b] = b < available ? from[b] : 0;
+  } else {
+    std::memcpy(data, from, available);
+    std::memset(data + available, 0, length - available);
+  }
 
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   const Cycle issue = context_.clock.cycle_of(now + delay);
