@@ -136,6 +136,8 @@ const std::vector<std::string>& figure_names() {
                                                  "area_cells",
                                                  "area_ffs",
                                                  "area_levels",
+                                                 "sram_bytes",
+                                                 "area_total_cells",
                                                  "error_mean_lsb",
                                                  "error_max_lsb",
                                                  "psnr_db",

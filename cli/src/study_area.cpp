@@ -8,6 +8,14 @@
 
 namespace bm::cli {
 
+double texel_cache_bytes(const model::Params& p) {
+  const model::MicroArchParams& m = p.microarchitecture;
+  if (m.memory_system.kind == model::MemorySystemKind::kPrivate) {
+    return static_cast<double>(m.cache_bytes) * m.pipes;
+  }
+  return static_cast<double>(m.memory_system.l1.bytes) * m.pipes + m.memory_system.l2.bytes;
+}
+
 const std::vector<std::string>& area_modes() {
   static const std::vector<std::string> modes = {"model", "synth", "off"};
   return modes;
@@ -54,6 +62,11 @@ void add_area_figures(const std::vector<StudyPoint>& points, std::vector<PointRe
     r.figures["area_cells"] = static_cast<std::int64_t>(f.cells + 0.5);
     r.figures["area_ffs"] = static_cast<std::int64_t>(f.ffs + 0.5);
     r.figures["area_levels"] = static_cast<std::int64_t>(f.levels + 0.5);
+    // The texel caches are SRAM, which synthesis to gates does not see.
+    const double sram = texel_cache_bytes(p);
+    r.figures["sram_bytes"] = static_cast<std::int64_t>(sram);
+    r.figures["area_total_cells"] =
+        static_cast<std::int64_t>(f.cells + 8.0 * sram * kCellsPerSramBit + 0.5);
   }
   if (o.mode == "synth" && synthesis.synthesized() + synthesis.cached() > 0) {
     log << "  area: " << synthesis.synthesized() << " configuration(s) synthesized, "

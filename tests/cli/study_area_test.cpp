@@ -89,6 +89,9 @@ TEST_F(StudyAreaTest, SynthesizesEachHardwareOnceAndThenReadsTheCache) {
     EXPECT_EQ(x.figures["area_cells"], 1000 * pipes);
     EXPECT_EQ(x.figures["area_ffs"], 10 * pipes);
     EXPECT_EQ(x.figures["area_levels"], 44);
+    // No texel cache in these points: the total is the cells.
+    EXPECT_EQ(x.figures["sram_bytes"], 0);
+    EXPECT_EQ(x.figures["area_total_cells"], 1000 * pipes);
   }
   EXPECT_NE(log.str().find("2 configuration(s) synthesized, 0 from the cache"), std::string::npos)
       << log.str();
@@ -150,6 +153,21 @@ TEST(AreaSynthesis, HashFollowsTheHardwareOnly) {
   EXPECT_EQ(hardware_hash(a), hardware_hash(b));
   EXPECT_NE(hardware_hash(a), hardware_hash(c));
   EXPECT_EQ(hardware_hash(a).size(), 16u);
+}
+
+// The SRAM the texel caches hold: 2 pipes x 4 KiB of private cache; 3 pipes
+// x 16 KiB of shared L1 plus a 64 KiB L2.
+TEST(TexelCacheBytes, PrivateAndShared) {
+  model::Params p;
+  p.microarchitecture.pipes = 2;
+  p.microarchitecture.cache_bytes = 4096;
+  EXPECT_DOUBLE_EQ(texel_cache_bytes(p), 8192.0);
+  p.microarchitecture.cache_bytes = 0;
+  p.microarchitecture.pipes = 3;
+  p.microarchitecture.memory_system.kind = model::MemorySystemKind::kShared;
+  p.microarchitecture.memory_system.l1.bytes = 16384;
+  p.microarchitecture.memory_system.l2.bytes = 65536;
+  EXPECT_DOUBLE_EQ(texel_cache_bytes(p), 3 * 16384.0 + 65536.0);
 }
 
 }  // namespace
