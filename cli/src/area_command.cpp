@@ -1,5 +1,7 @@
 #include "bm/cli/area_command.hpp"
 
+#include "bm/cli/number_text.hpp"
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +13,7 @@
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/image_io.hpp"
+#include "bm/cli/number_text.hpp"
 #include "bm/cli/option_values.hpp"
 #include "bm/cli/params_file.hpp"
 #include "bm/model/area_fit.hpp"
@@ -53,11 +56,6 @@ std::vector<model::AreaSample> read_samples(const std::string& option, const std
   return out;
 }
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 std::string error_table(const std::vector<model::AreaError>& errors) {
   std::ostringstream s;

@@ -424,7 +424,8 @@ void export_and_report(const SweepOptions& o, StudyDb& db, std::ostream& out) {
     std::sort(all.points.begin(), all.points.end());
     for (std::size_t i : front) {
       best.points.push_back({cost[i], figure[i]});
-      out << "    " << x << " " << cost[i] << ", " << y << " " << figure[i] << ": point "
+      out << "    " << x << " " << significant(cost[i], 6) << ", " << y << " "
+          << significant(figure[i], 6) << ": point "
           << rows[i]["idx"].get<std::int64_t>() << " (" << rows[i]["label"].get<std::string>()
           << ")\n";
     }
