@@ -399,8 +399,9 @@ void print_report(std::ostream& out, const SimulationReport& r) {
       << "  " << s.fragments << " fragments, " << s.triangles << " triangle set-ups, " << s.cycles
       << " cycles\n"
       << "  " << fixed(s.fragments_per_cycle, 3) << " fragments/cycle ("
-      << fixed(s.fragments_per_cycle / m.pipes, 3) << " per pipe), " << si(s.pixels_per_second, 1)
-      << "pixels/s\n";
+      << fixed(s.fragments_per_cycle / m.pipes, 3) << " per pipe), "
+      // Enough digits to compare runs near a target (1.083 against 1.137 G).
+      << si(s.pixels_per_second, 3) << "pixels/s\n";
 
   // Stall sums grow with queues, to billions on a long frame: wide columns.
   constexpr int kStall = 12;
@@ -412,8 +413,9 @@ void print_report(std::ostream& out, const SimulationReport& r) {
       << "\n";
   for (const StageReport& st : s.stages) {
     const bool is_sink = st.name == "sink";
+    // At least one space between cells, even past 11 digits.
     const auto cell = [&](bool applies, Cycle v) {
-      out << std::setw(kStall) << (applies ? std::to_string(v) : std::string("-"));
+      out << ' ' << std::setw(kStall - 1) << (applies ? std::to_string(v) : std::string("-"));
     };
     out << "  " << std::left << std::setw(6) << st.name << std::right << std::setw(10) << st.items
         << std::setw(7) << fixed(100.0 * st.utilization, 1) << std::setw(13) << "";
