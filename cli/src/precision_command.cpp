@@ -15,6 +15,7 @@
 #include "bm/cli/error_maps.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/input_output_paths.hpp"
+#include "bm/cli/number_text.hpp"
 #include "bm/cli/option_values.hpp"
 #include "bm/cli/output_set.hpp"
 #include "bm/cli/parallel.hpp"
@@ -286,20 +287,6 @@ std::vector<std::string> split_commas(const std::string& text) {
   return parts;
 }
 
-double number_of(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) {
-    throw UsageError(option + ": '" + text + "' is not a number");
-  }
-  return v;
-}
-
 // The study scenes: the standard ones named, in the order given, with the
 // material of the options.
 std::vector<model::SceneSetup> chosen_scenes(const PrecisionOptions& o, const Size& size) {
@@ -332,11 +319,9 @@ std::vector<model::SceneSetup> chosen_scenes(const PrecisionOptions& o, const Si
 
 std::vector<double> chosen_weights(const PrecisionOptions& o, std::size_t scenes) {
   if (o.weights.empty()) return {};
-  std::vector<double> w;
-  for (const std::string& part : split_commas(o.weights)) {
-    const double v = number_of("--weights", part);
-    if (v < 0.0) throw UsageError("--weights: " + part + " is negative");
-    w.push_back(v);
+  const std::vector<double> w = parse_number_list("--weights", o.weights);
+  for (const double v : w) {
+    if (v < 0.0) throw UsageError("--weights: " + significant(v, 6) + " is negative");
   }
   if (w.size() != scenes) {
     throw UsageError("--weights: " + std::to_string(w.size()) + " weights for " +
@@ -356,7 +341,7 @@ model::Targets chosen_targets(const PrecisionOptions& o) {
       throw UsageError("--target: '" + spec + "' is not NAME=VALUE (within1, psnr or bytes)");
     }
     const std::string name = spec.substr(0, eq);
-    const double v = number_of("--target " + name, spec.substr(eq + 1));
+    const double v = parse_number("--target " + name, spec.substr(eq + 1));
     if (name == "within1") {
       if (v < 0.0 || v > 100.0) throw UsageError("--target within1: " + spec.substr(eq + 1) + " is outside [0, 100] percent");
       t.within_one_percent = v;
