@@ -38,7 +38,8 @@ add_library(bm_cli_lib STATIC
     src/sweep_command.cpp
     src/tables_command.cpp
     src/text_hash.cpp
-    src/view_options.cpp)
+    src/view_options.cpp
+    src/what_if.cpp)
 target_include_directories(bm_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The area cache's default synthesis command is the source tree's scripts/synth.
 set_property(SOURCE src/area_synthesis.cpp APPEND PROPERTY COMPILE_DEFINITIONS

@@ -76,7 +76,8 @@ std::int64_t texel_requests(const tlm::SimulationResult& s, const model::Params&
   return p.microarchitecture.cache_bytes > 0 ? s.cache_hits + s.cache_misses : s.memory_requests;
 }
 
-BoundVerdict bound_verdict(const tlm::SimulationResult& s, const model::Params& p) {
+BoundVerdict bound_verdict(const tlm::SimulationResult& s, const model::Params& p,
+                          const tlm::Bottleneck* limit) {
   BoundVerdict v;
   const double cycles = static_cast<double>(s.cycles);
   const int pipes = p.microarchitecture.pipes;
@@ -97,10 +98,34 @@ BoundVerdict bound_verdict(const tlm::SimulationResult& s, const model::Params& 
   const double top = std::max({v.memory_share, v.fetch_share, v.compute_share});
   if (top < kBoundShare) {
     v.verdict = "latency-bound";
+    std::string waits_for = "the frame waits more than it works";
+    if (limit != nullptr) {
+      const std::string held = " on " + percent(limit->share) + " of the cycles";
+      switch (limit->use) {
+        case tlm::CycleUse::kBlocked:
+          v.verdict = "sink-bound";
+          waits_for = "the sink's ready pattern held the fragments" + held;
+          break;
+        case tlm::CycleUse::kIi:
+          v.verdict = "interval-bound";
+          waits_for = limit->stage + "'s initiation interval held its items" + held;
+          break;
+        case tlm::CycleUse::kSetup:
+          v.verdict = "set-up-bound";
+          waits_for = "L2 waited for L1's triangle set-ups" + held;
+          break;
+        case tlm::CycleUse::kMemory:
+          waits_for = "A3 waited for texels" + held + "; memory latency the A2 FIFO does not hide";
+          break;
+        default:
+          v.verdict = "source-bound";
+          waits_for = "no stage loses cycles; the rasterizer's rate sets the frame's";
+      }
+    }
     v.explanation = "no unit is busy on " + percent(kBoundShare) + " of the cycles (memory bus " +
                     percent(v.memory_share) + ", texel port " + percent(v.fetch_share) +
                     ", busiest stage " + v.busiest_stage + " " + percent(v.compute_share) +
-                    "): the frame waits more than it works";
+                    "): " + waits_for;
   } else if (top == v.memory_share) {
     v.verdict = "memory-bound";
     v.explanation = "the memory's data bus is busy on " + percent(v.memory_share) +

@@ -365,7 +365,8 @@ ordered_json report_json(const SimulationReport& r) {
   }
   j["cycle_accounting"] = cycle_accounting_json(r.accounting);
   j["memory_system"] = memory_system_json(s);
-  j["bound"] = verdict_json(bound_verdict(s, r.params));
+  j["bound"] = verdict_json(bound_verdict(s, r.params, &r.accounting.bottleneck));
+  if (!r.what_if.empty()) j["what_if"] = what_if_json(r.what_if);
   j["datapath_counters"] = counters_json(s.counters);
   // The state changes between draws (TIMING.md section 10), summed over pipes.
   j["state_changes"] = {{"changes", s.state_port.changes},
@@ -443,7 +444,8 @@ void print_report(std::ostream& out, const SimulationReport& r) {
         << "% (" << s.cache_hits << " hits, " << s.cache_misses << " misses)\n";
   }
   print_memory_system(out, s);
-  print_verdict(out, bound_verdict(s, r.params));
+  print_verdict(out, bound_verdict(s, r.params, &r.accounting.bottleneck));
+  if (!r.what_if.empty()) print_what_if(out, r.what_if, s.mode);
   if (s.state_port.changes > 0) {
     out << "  state changes: " << s.state_port.changes << " over the pipes, " << s.state_port.writes
         << " writes; the configuration port waited " << s.state_port.wait_cycles << " cycles for "
@@ -543,6 +545,10 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
                   "Cycles per interval of --intervals, a multiple of 16 (default: about 200 "
                   "intervals)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--what-if", o.what_if,
+                "Rerun the frame with each single change an architect would try (one more pipe, "
+                "FIFOs 50% deeper, twice the memory bandwidth, twice the cache, half the memory "
+                "latency, a stage fully pipelined, an always-ready sink) and rank them by speed-up");
   cmd->add_flag("--allow-long-run", o.allow_long_run,
                 "Run even when the expected sink cycles (fragments / sink_ready_probability) "
                 "exceed 1e10, about a minute of simulation; without it such a run is refused");
@@ -599,6 +605,10 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   RenderJob job = prepare_render(o.render);
   const std::vector<golden::Camera> cameras = frame_cameras(job.scene, o.render.view);
   const int frames = static_cast<int>(cameras.size());
+  if (frames > 1 && o.what_if) {
+    throw UsageError("--what-if: reruns one frame; it cannot be combined with --frames " +
+                     std::to_string(frames));
+  }
   if (frames > 1 && !o.trace.empty()) {
     throw UsageError("--trace: traces one frame; it cannot be combined with --frames " +
                      std::to_string(frames));
@@ -708,6 +718,16 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
         const SimulationResult& loose = mode == TimingMode::kExact ? second : report.result;
         report.comparison =
             ModeComparison{exact.cycles, loose.cycles, exact.wall_seconds, loose.wall_seconds};
+      }
+      if (o.what_if) {
+        report.what_if = run_what_if(
+            p, report.result.cycles, [&](const model::Params& q, const std::string& name) {
+              model::StreamedHost again(job.scene, texture, job.texture.edge, job.settings, q,
+                                        mips ? &*mips : nullptr);
+              return run_mode(again, q, mode, err, "simulate" + label + " (what if: " + name + ")",
+                              long_run, nullptr)
+                  .cycles;
+            });
       }
       if (!o.image.empty()) {
         write_code_image(files, "--image", frame_path(o.image, k, frames), report.result.codes,

@@ -272,6 +272,15 @@ fi
 expect_ok "render fixed pfm for simulate" render --impl fixed --scene torus --bump noise --size 40x30 \
   --params "$in/sim_squeezed.json" --ambient 0.05 --specular 0.3 --out "$out/r.pfm"
 cmp -s "$out/s.pfm" "$out/r.pfm" || fail "simulate --image .pfm differs from render --impl fixed"
+printf '{"microarchitecture": {"pipes": 4, "memory_latency": 200}}\n' >"$in/sim_latency.json"
+if expect_ok "simulate what-if" simulate --size 48x48 --config "$in/sim_latency.json" --what-if \
+  --report "$out/w.json"; then
+  grep -A1 "what if" "$work/stdout" | grep -q "half the memory latency" ||
+    fail "simulate --what-if does not rank half the latency first on a latency-bound frame"
+  grep -q '"what_if"' "$out/w.json" || fail "simulate --what-if report lacks what_if"
+fi
+expect_error "what-if of a path" 2 "--what-if: reruns one frame" -- \
+  simulate --scene sphere --size 16x16 --frames 2 --what-if --report "$out/w.json"
 expect_ok "simulate help" simulate --help
 grep -q -- "--trace-window" "$work/stdout" || fail "simulate --help does not list --trace-window"
 

@@ -54,13 +54,23 @@ TEST(MemoryReport, AnUnstalledPipeIsComputeBound) {
   EXPECT_EQ(out.str().rfind("  verdict: " + v.verdict + ": ", 0), 0u) << out.str();
 }
 
-// A slow sink: nothing is busy, everything waits.
-TEST(MemoryReport, ASlowSinkIsLatencyBound) {
+// A slow sink: nothing is busy, everything waits; the cycle accounting's
+// bottleneck says for what.
+TEST(MemoryReport, ASlowSinkIsLatencyBoundAndWithItsBottleneckSinkBound) {
   model::Params p;
   p.microarchitecture.sink_ready_probability = 0.3;
-  const tlm::SimulationResult r = run(p);
+  const auto w = testing::bricks_workload(p, golden::SceneKind::kSphere, 48);
+  tlm::SimulationOptions options;
+  options.records = true;
+  const tlm::SimulationResult r = tlm::simulate(w->host, p, options);
   const BoundVerdict v = bound_verdict(r, p);
   EXPECT_EQ(v.verdict, "latency-bound") << v.explanation;
+  const tlm::CycleAccounting a = tlm::cycle_accounting(r, p);
+  const BoundVerdict held = bound_verdict(r, p, &a.bottleneck);
+  EXPECT_EQ(held.verdict, "sink-bound") << held.explanation;
+  EXPECT_NE(held.explanation.find("the sink's ready pattern held the fragments"),
+            std::string::npos)
+      << held.explanation;
 }
 
 TEST(MemoryReport, TheSharedSystemsJsonHasEveryLevel) {

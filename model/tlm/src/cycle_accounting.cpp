@@ -122,15 +122,21 @@ CycleAccounting CycleAccountant::finish(Cycle frame) const {
       to.total += frame;
     }
   }
-  // The limit: the largest share of a cause that is not a symptom.
+  // The limit: the largest share of a cause that is not a symptom. From A1
+  // on, a wait explains lost cycles only as far as the stage before had work
+  // to give (was not starved): A3 waiting for texels while A2 starves is the
+  // memory's latency in a pipe with nothing else to do, not its limit.
   Bottleneck& b = out.bottleneck;
-  for (const StageAccounting& s : out.stages) {
+  for (std::size_t k = 0; k < out.stages.size(); ++k) {
+    const StageAccounting& s = out.stages[k];
+    const double had_work = k >= 2 ? 1.0 - out.stages[k - 1].share(CycleUse::kStarved) : 1.0;
     for (CycleUse u : {CycleUse::kIi, CycleUse::kSetup, CycleUse::kMemory, CycleUse::kBlocked}) {
       if (u == CycleUse::kBlocked && s.stage != "sink") continue;
-      if (s.share(u) > b.share) {
+      const double explained = std::min(s.share(u), had_work);
+      if (explained > b.share) {
         b.stage = s.stage;
         b.use = u;
-        b.share = s.share(u);
+        b.share = explained;
       }
     }
   }

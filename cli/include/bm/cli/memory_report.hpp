@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bm/model/params.hpp"
+#include "bm/tlm/cycle_accounting.hpp"
 #include "bm/tlm/simulator.hpp"
 
 namespace bm::cli {
@@ -17,10 +18,15 @@ namespace bm::cli {
 //   fetch-bound    A2's texel port, one request a cycle per pipe (filters
 //                  send 4 or 8 per fragment)
 //   compute-bound  the busiest stage (items x II), or the source's rate
-// and latency-bound when none is busy on 75% of the cycles: the frame waits
-// (for memory latency, set-ups or the sink) more than it works.
+// and, when none is busy on 75% of the cycles, the frame waits more than it
+// works, for what the cycle accounting's bottleneck names when it is given:
+//   sink-bound      the sink's ready pattern held the fragments
+//   interval-bound  a stage's initiation interval
+//   set-up-bound    L2 waiting for L1's triangle set-ups
+//   latency-bound   A3 waiting for texels (or, without the bottleneck, any wait)
+//   source-bound    no stage loses cycles: the rasterizer's rate
 struct BoundVerdict {
-  std::string verdict;  // memory-bound, fetch-bound, compute-bound, latency-bound
+  std::string verdict;  // memory-bound, fetch-bound, compute-bound, or one of the waits
   double memory_share = 0.0;
   double fetch_share = 0.0;
   double compute_share = 0.0;
@@ -29,7 +35,8 @@ struct BoundVerdict {
 };
 inline constexpr double kBoundShare = 0.75;
 
-BoundVerdict bound_verdict(const tlm::SimulationResult& s, const model::Params& p);
+BoundVerdict bound_verdict(const tlm::SimulationResult& s, const model::Params& p,
+                          const tlm::Bottleneck* limit = nullptr);
 
 // Of all memory ports, the share of cycles that moved data.
 double memory_busy_share(const tlm::SimulationResult& s, const model::Params& p);

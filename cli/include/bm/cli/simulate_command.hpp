@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bm/cli/render_command.hpp"
+#include "bm/cli/what_if.hpp"
 #include "bm/model/params.hpp"
 #include "bm/tlm/cycle_accounting.hpp"
 #include "bm/tlm/simulator.hpp"
@@ -42,6 +43,7 @@ struct SimulateOptions {
   std::string mode = "exact";
   bool compare_modes = false;
   bool allow_long_run = false;  // --allow-long-run: no limit on the expected sink cycles
+  bool what_if = false;         // --what-if: rerun with each single change (what_if.hpp)
 };
 
 // The sink polls its seeded ready pattern once per cycle until it is high:
@@ -84,6 +86,7 @@ struct SimulationReport {
   bm::tlm::SimulationResult result;
   bm::tlm::CycleAccounting accounting;  // of result
   std::optional<ModeComparison> comparison;
+  std::vector<WhatIfOutcome> what_if;  // --what-if, ranked; empty without
 };
 
 // "A:B", cycles, A < B, B - A at most bm::tlm::kMaxTraceWindowCycles;
