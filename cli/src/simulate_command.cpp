@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bm/cli/atomic_file.hpp"
+#include "bm/cli/heat_map.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
 #include "bm/cli/memory_context.hpp"
@@ -123,17 +124,19 @@ class SimulationProgress {
 // interval series and the trace window.
 struct RunReaders {
   RunReaders(const model::Params& p, TimingMode mode, bool intervals, Cycle interval,
-             std::optional<bm::tlm::TraceWindow> trace)
-      : accounting(p) {
+             std::optional<bm::tlm::TraceWindow> trace, int width, int height, bool heat_map)
+      : accounting(p), latency(width, height, heat_map) {
     if (intervals) series.emplace(p, interval);
     if (trace) replay.emplace(p, mode, *trace);
   }
-  void add(int pipe, const bm::tlm::StageStamps& s) {
+  void add(int pipe, const bm::tlm::StageStamps& s, const model::HostFragment& f) {
     accounting.add(pipe, s);
+    latency.add(s, f.x, f.y);
     if (series) series->add(s);
     if (replay) replay->add(pipe, s);
   }
   bm::tlm::CycleAccountant accounting;
+  bm::tlm::LatencyProfiler latency;
   std::optional<bm::tlm::IntervalAccumulator> series;
   std::optional<bm::tlm::WaveformReplay> replay;
 };
@@ -146,9 +149,8 @@ SimulationResult run_mode(model::FragmentFeed& feed, const model::Params& p, Tim
   options.mode = mode;
   options.progress = [&](std::int64_t done, std::int64_t total) { progress.update(done, total); };
   if (readers != nullptr) {
-    options.on_fragment = [readers](int pipe, const bm::tlm::StageStamps& s) {
-      readers->add(pipe, s);
-    };
+    options.on_fragment = [readers](int pipe, const bm::tlm::StageStamps& s,
+                                    const model::HostFragment& f) { readers->add(pipe, s, f); };
   }
   SimulationResult r = bm::tlm::simulate(feed, p, options);
   progress.finish();
@@ -334,6 +336,20 @@ void print_cycle_accounting(std::ostream& out, const bm::tlm::CycleAccounting& a
   out << "  bottleneck: " << a.bottleneck.explanation << "\n";
 }
 
+ordered_json latency_json(const bm::tlm::LatencyProfile& l) {
+  ordered_json bins = ordered_json::array();
+  for (const bm::tlm::LatencyBin& b : l.histogram) {
+    bins.push_back({{"from", b.from}, {"to", b.to}, {"fragments", b.fragments}});
+  }
+  return {{"mean", l.mean}, {"min", l.min},       {"median", l.p50},
+          {"p99", l.p99},   {"max", l.max},       {"histogram", bins}};
+}
+
+void print_latency(std::ostream& out, const bm::tlm::LatencyProfile& l) {
+  out << "  latency in the pipe, L2 to sink (cycles): mean " << fixed(l.mean, 1) << ", median " << l.p50
+      << ", 99th percentile " << l.p99 << ", min " << l.min << ", max " << l.max << "\n";
+}
+
 ordered_json report_json(const SimulationReport& r) {
   const SimulationResult& s = r.result;
   const model::MicroArchParams& m = r.params.microarchitecture;
@@ -364,6 +380,7 @@ ordered_json report_json(const SimulationReport& r) {
     j["cache"] = nullptr;
   }
   j["cycle_accounting"] = cycle_accounting_json(r.accounting);
+  j["latency"] = latency_json(r.latency);
   j["memory_system"] = memory_system_json(s);
   j["bound"] = verdict_json(bound_verdict(s, r.params, &r.accounting.bottleneck));
   if (!r.what_if.empty()) j["what_if"] = what_if_json(r.what_if);
@@ -433,6 +450,7 @@ void print_report(std::ostream& out, const SimulationReport& r) {
 
   out << "  (the stall columns are summed over items, in fragment-cycles)\n";
   print_cycle_accounting(out, r.accounting);
+  print_latency(out, r.latency);
 
   out << "  memory: " << s.memory_bytes << " bytes in " << s.memory_requests << " requests, "
       << fixed(ratio(static_cast<double>(s.memory_bytes), s.fragments), 2)
@@ -541,6 +559,9 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
   cmd->add_option("--intervals-svg", o.intervals_svg,
                   "Plot the interval series (.svg): throughput, memory busy and FIFO fill over "
                   "the frame");
+  cmd->add_option("--heat-map", o.heat_map,
+                  "Write the frame coloured by each pixel's latency, L2 to sink (.png; frames "
+                  "up to 4096x4096): dark at the smallest, yellow at the 99th percentile");
   cmd->add_option("--interval", o.interval,
                   "Cycles per interval of --intervals, a multiple of 16 (default: about 200 "
                   "intervals)")
@@ -576,10 +597,12 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       {"--image", o.image},
       {"--trace", o.trace},
       {"--intervals", o.intervals},
-      {"--intervals-svg", o.intervals_svg}};
+      {"--intervals-svg", o.intervals_svg},
+      {"--heat-map", o.heat_map}};
   for (const auto& [option, path, extension] :
        {std::tuple{"--intervals", o.intervals, ".csv"},
-        std::tuple{"--intervals-svg", o.intervals_svg, ".svg"}}) {
+        std::tuple{"--intervals-svg", o.intervals_svg, ".svg"},
+        std::tuple{"--heat-map", o.heat_map, ".png"}}) {
     if (!path.empty() && lower_extension(path) != extension) {
       throw UsageError(std::string(option) + ": '" + path + "' must end in " + extension);
     }
@@ -614,18 +637,21 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                      std::to_string(frames));
   }
   for (const auto& [option, path] :
-       {std::pair{"--intervals", o.intervals}, std::pair{"--intervals-svg", o.intervals_svg}}) {
+       {std::pair{"--intervals", o.intervals}, std::pair{"--intervals-svg", o.intervals_svg},
+        std::pair{"--heat-map", o.heat_map}}) {
     if (frames > 1 && !path.empty()) {
       throw UsageError(std::string(option) +
-                       ": a series of one frame; it cannot be combined with --frames " +
+                       ": describes one frame; it cannot be combined with --frames " +
                        std::to_string(frames));
     }
   }
+  if (!o.heat_map.empty()) check_heat_map_size(job.settings.width, job.settings.height);
   for (const auto& [option, path] : outputs) require_writable_directory(option, path);
   std::vector<NamedPath> files_written = {{"--report", o.report},
                                           {"--trace", o.trace},
                                           {"--intervals", o.intervals},
-                                          {"--intervals-svg", o.intervals_svg}};
+                                          {"--intervals-svg", o.intervals_svg},
+                                          {"--heat-map", o.heat_map}};
   if (!o.image.empty()) {
     for (int k = 0; k < frames; ++k)
       files_written.push_back({"--image", frame_path(o.image, k, frames)});
@@ -690,9 +716,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                     std::to_string(p.microarchitecture.pipes) + " pipe(s)");
       const bool series_wanted = !o.intervals.empty() || !o.intervals_svg.empty();
       RunReaders readers(p, mode, series_wanted, static_cast<Cycle>(o.interval),
-                         o.trace.empty() ? std::nullopt : std::optional{window});
+                         o.trace.empty() ? std::nullopt : std::optional{window},
+                         job.settings.width, job.settings.height, !o.heat_map.empty());
       report.result = run_mode(*host, p, mode, err, "simulate" + label, long_run, &readers);
       report.accounting = readers.accounting.finish(report.result.cycles);
+      report.latency = readers.latency.finish();
       report.stream_seconds = host->raster_seconds();
       const golden::RasterStats v = host->host().raster;
       host.reset();
@@ -742,6 +770,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
         readers.replay->finish();
         write_trace(files, o.trace, *readers.replay, p, window);
       }
+      if (!o.heat_map.empty()) {
+        write_png(files, o.heat_map,
+                  heat_map_image(*report.latency.pixel_max, report.latency.min, report.latency.p99));
+        report.latency.pixel_max.reset();
+      }
       if (series_wanted) {
         const bm::tlm::IntervalSeries series = readers.series->finish(report.result);
         if (!o.intervals.empty()) write_text(files, o.intervals, bm::tlm::interval_csv(series));
@@ -761,6 +794,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
                 << report.result.cycles - 1 << ")";
           }
           out << "\n";
+        }
+        if (!o.heat_map.empty()) {
+          out << "  heat map: latency " << report.latency.min << " cycles (dark) to "
+              << report.latency.p99 << " (the 99th percentile, yellow; above it full scale); "
+              << "grey: no fragment\n";
         }
       } else {
         const SimulationResult& r = report.result;

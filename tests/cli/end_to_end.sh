@@ -279,6 +279,17 @@ if expect_ok "simulate what-if" simulate --size 48x48 --config "$in/sim_latency.
     fail "simulate --what-if does not rank half the latency first on a latency-bound frame"
   grep -q '"what_if"' "$out/w.json" || fail "simulate --what-if report lacks what_if"
 fi
+if expect_ok "simulate heat map" simulate --size 48x48 --config "$in/sim_latency.json" \
+  --heat-map "$out/h.png" --report "$out/h.json"; then
+  grep -q "heat map: latency" "$work/stdout" || fail "simulate --heat-map prints no scale"
+  grep -q '"p99"' "$out/h.json" || fail "simulate report lacks the latency percentiles"
+  [[ $(head -c 8 "$out/h.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
+    fail "simulate --heat-map wrote no PNG"
+fi
+expect_error "heat map too large" 2 "--heat-map: the frame is 4097x4097" -- \
+  simulate --size 4097x4097 --heat-map "$out/h.png" --report "$out/h.json"
+expect_error "heat map not png" 2 "--heat-map: '$out/h.jpg' must end in .png" -- \
+  simulate --size 16x16 --heat-map "$out/h.jpg"
 expect_error "what-if of a path" 2 "--what-if: reruns one frame" -- \
   simulate --scene sphere --size 16x16 --frames 2 --what-if --report "$out/w.json"
 expect_ok "simulate help" simulate --help

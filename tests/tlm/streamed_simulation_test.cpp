@@ -14,6 +14,7 @@
 #include "bm/model/host_stream.hpp"
 #include "bm/model/streamed_host.hpp"
 #include "bm/tlm/cycle_accounting.hpp"
+#include "bm/tlm/latency_profile.hpp"
 #include "bm/tlm/interval_series.hpp"
 #include "bm/tlm/simulator.hpp"
 #include "bm/tlm/trace.hpp"
@@ -180,11 +181,13 @@ TEST_P(StreamedSimulation, EqualsTheCompleteStream) {
   SimulationOptions streamed;
   streamed.mode = c.mode;
   streamed.records = c.records;
-  streamed.on_fragment = [&](int pipe, const StageStamps& s) {
+  LatencyProfiler latency(w->settings.width, w->settings.height, true);
+  streamed.on_fragment = [&](int pipe, const StageStamps& s, const model::HostFragment& f) {
     accountant.add(pipe, s);
     series.add(s);
     series_48.add(s);
     replay.add(pipe, s);
+    latency.add(s, f.x, f.y);
   };
   // Small chunks and a short queue, so that the window turns over often.
   model::StreamedHost feed(w->scene, *w->texture, w->bump.edge, w->settings, p, w->mips.get(),
@@ -214,6 +217,22 @@ TEST_P(StreamedSimulation, EqualsTheCompleteStream) {
   expect_same_series(interval_series(a, p, 48), series_48.finish(b));
   WaveformReplay recorded(a, p, window);
   expect_same_waves(recorded, replay, window);
+
+  // The latency profile, streamed with each fragment's pixel, against one
+  // built from the complete stream's records and fragments.
+  LatencyProfiler from_records(w->settings.width, w->settings.height, true);
+  ASSERT_EQ(a.records.stamps.size(), w->host.fragments.size());
+  for (std::size_t k = 0; k < a.records.stamps.size(); ++k) {
+    from_records.add(a.records.stamps[k], w->host.fragments[k].x, w->host.fragments[k].y);
+  }
+  const LatencyProfile want = from_records.finish();
+  const LatencyProfile got = latency.finish();
+  EXPECT_EQ(got.fragments, a.fragments);
+  EXPECT_DOUBLE_EQ(got.mean, want.mean);
+  EXPECT_EQ(got.p99, want.p99);
+  EXPECT_EQ(got.max, want.max);
+  ASSERT_TRUE(got.pixel_max && want.pixel_max);
+  EXPECT_EQ(got.pixel_max->data, want.pixel_max->data);
 }
 
 INSTANTIATE_TEST_SUITE_P(

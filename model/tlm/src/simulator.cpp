@@ -105,7 +105,7 @@ SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
       r.records.codes[static_cast<std::size_t>(t.index)] = t.code;
       r.records.stamps[static_cast<std::size_t>(t.index)] = t.stamps;
     }
-    if (options.on_fragment) options.on_fragment(t.pipe, t.stamps);
+    if (options.on_fragment) options.on_fragment(t.pipe, t.stamps, *t.fragment);
   };
   std::vector<std::int64_t> done(static_cast<std::size_t>(m.pipes), 0);
   // TIMING.md section 11: one memory system for all pipes, whose pipes then

@@ -14,6 +14,7 @@
 #include "bm/cli/what_if.hpp"
 #include "bm/model/params.hpp"
 #include "bm/tlm/cycle_accounting.hpp"
+#include "bm/tlm/latency_profile.hpp"
 #include "bm/tlm/simulator.hpp"
 #include "bm/tlm/trace.hpp"
 
@@ -39,6 +40,7 @@ struct SimulateOptions {
   std::string trace_window;
   std::string intervals;      // CSV of the interval series
   std::string intervals_svg;  // its plot
+  std::string heat_map;       // .png of each pixel's latency
   long long interval = 0;     // cycles per interval; 0: about 200 intervals
   std::string mode = "exact";
   bool compare_modes = false;
@@ -85,6 +87,7 @@ struct SimulationReport {
   double stream_seconds = 0.0;
   bm::tlm::SimulationResult result;
   bm::tlm::CycleAccounting accounting;  // of result
+  bm::tlm::LatencyProfile latency;      // of result (the pixel grid with --heat-map)
   std::optional<ModeComparison> comparison;
   std::vector<WhatIfOutcome> what_if;  // --what-if, ranked; empty without
 };

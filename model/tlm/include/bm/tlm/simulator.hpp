@@ -39,10 +39,11 @@ struct SimulationOptions {
   // memory does not grow with the fragments: the window of fragments in
   // flight, the frame and the memories' busy timeline.
   bool records = false;
-  // Called at the sink with each fragment's pipe and stamps, in each pipe's
-  // order (the pipes' calls interleave): where the cycle accounting, the
-  // interval series and the trace read a run without records.
-  std::function<void(int, const StageStamps&)> on_fragment;
+  // Called at the sink with each fragment's pipe, stamps and host fragment
+  // (its pixel), in each pipe's order (the pipes' calls interleave): where
+  // the cycle accounting, the interval series, the latency profile and the
+  // trace read a run without records.
+  std::function<void(int, const StageStamps&, const model::HostFragment&)> on_fragment;
 };
 
 struct StageReport {
