@@ -10,6 +10,7 @@ add_library(bm_cli_lib STATIC
     src/error_maps.cpp
     src/file_scene.cpp
     src/heat_map.cpp
+    src/html_report.cpp
     src/image_io.cpp
     src/input_output_paths.cpp
     src/intensity_image.cpp

@@ -71,6 +71,10 @@ add_test(NAME cli.end_to_end
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
 # COST: started among the first (seconds; see synth.units in rtl/).
 set_tests_properties(cli.end_to_end PROPERTIES LABELS cli COST 50)
+# simulate --html rendered by headless chromium (scripts/setup --tests).
+add_test(NAME cli.html_report_browser
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/html_report_test.sh $<TARGET_FILE:bumpsim>)
+set_tests_properties(cli.html_report_browser PROPERTIES LABELS "cli;browser")
 # A real single-node Slurm cluster on this machine runs a sweep, whose
 # database must equal the same sweep run by the local engine (root, and
 # Debian's slurm-wlm and munge, which scripts/setup installs).

@@ -43,9 +43,9 @@ Rgb8Image heat_map_image(const golden::Grid<std::int32_t>& pixel_max, tlm::Cycle
   return image;
 }
 
-void check_heat_map_size(int width, int height) {
+void check_heat_map_size(const std::string& option, int width, int height) {
   if (static_cast<std::int64_t>(width) * height > kMaxHeatMapPixels) {
-    throw UsageError("--heat-map: the frame is " + std::to_string(width) + "x" +
+    throw UsageError(option + ": the frame is " + std::to_string(width) + "x" +
                      std::to_string(height) +
                      "; a heat map is kept for frames of at most 4096x4096 pixels");
   }

@@ -637,6 +637,8 @@ class OutputFile {
     file_ = std::fopen(temp_path.c_str(), "wb");
     if (file_ == nullptr) fail_errno(path_, "cannot write", errno);
   }
+  // Into memory (encode_png): every write appends to *bytes.
+  explicit OutputFile(std::string* bytes) : path_("(memory)"), bytes_(bytes) {}
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
   ~OutputFile() {
@@ -645,6 +647,10 @@ class OutputFile {
 
   bool write(const void* data, std::size_t size) {
     if (error_ != 0) return false;
+    if (bytes_ != nullptr) {
+      bytes_->append(static_cast<const char*>(data), size);
+      return true;
+    }
     errno = 0;
     if (std::fwrite(data, 1, size, file_) != size) {
       error_ = errno != 0 ? errno : EIO;
@@ -669,6 +675,7 @@ class OutputFile {
  private:
   std::string path_;
   std::FILE* file_ = nullptr;
+  std::string* bytes_ = nullptr;
   int error_ = 0;
 };
 
@@ -746,11 +753,9 @@ class PngWriteStruct {
 };
 
 template <typename T>
-void write_png_image(OutputSet& outputs, const std::string& path, const golden::Grid<T>& image,
-                     int color_type, std::size_t channels,
-                     void (*pack_row)(const void*, int, png_bytep)) {
-  check_writable(path, image);
-  write_file(outputs, path, [&](OutputFile& out) {
+void encode_png_image(OutputFile& out, const std::string& path, const golden::Grid<T>& image,
+                      int color_type, std::size_t channels,
+                      void (*pack_row)(const void*, int, png_bytep)) {
     PngErrorSink sink;
     PngWriteStruct writer(&sink);
     if (writer.info() == nullptr) fail(path, "cannot write: out of memory");
@@ -766,6 +771,15 @@ void write_png_image(OutputSet& outputs, const std::string& path, const golden::
       if (out.error() != 0) fail_errno(path, "cannot write", out.error());
       fail(path, std::string("cannot encode PNG (") + sink.message + ")");
     }
+}
+
+template <typename T>
+void write_png_image(OutputSet& outputs, const std::string& path, const golden::Grid<T>& image,
+                     int color_type, std::size_t channels,
+                     void (*pack_row)(const void*, int, png_bytep)) {
+  check_writable(path, image);
+  write_file(outputs, path, [&](OutputFile& out) {
+    encode_png_image(out, path, image, color_type, channels, pack_row);
   });
 }
 
@@ -906,6 +920,22 @@ void write_pfm(OutputSet& outputs, const std::string& path, const golden::Image&
       out.write_or_throw(row.data(), row.size());
     }
   });
+}
+
+std::string encode_png(const Gray8Image& image) {
+  check_writable("(memory)", image);
+  std::string bytes;
+  OutputFile out(&bytes);
+  encode_png_image(out, "(memory)", image, PNG_COLOR_TYPE_GRAY, 1, pack_gray_row);
+  return bytes;
+}
+
+std::string encode_png(const Rgb8Image& image) {
+  check_writable("(memory)", image);
+  std::string bytes;
+  OutputFile out(&bytes);
+  encode_png_image(out, "(memory)", image, PNG_COLOR_TYPE_RGB, 3, pack_rgb_row);
+  return bytes;
 }
 
 }  // namespace bm::cli

@@ -56,11 +56,16 @@ void write_code_image(OutputSet& outputs, const std::string& option, const std::
     throw UsageError(option + ": an 8-bit PNG cannot hold " + std::to_string(bits) +
                      "-bit output codes; write .pfm");
   }
+  write_png(outputs, path, code_image_gray(codes, bits));
+}
+
+Gray8Image code_image_gray(const golden::Grid<std::uint16_t>& codes, int bits) {
+  const double max_code = std::ldexp(1.0, bits) - 1.0;
   Gray8Image gray(codes.width, codes.height);
   for (std::size_t k = 0; k < codes.data.size(); ++k) {
     gray.data[k] = static_cast<std::uint8_t>(std::lround(codes.data[k] * 255.0 / max_code));
   }
-  write_png(outputs, path, gray);
+  return gray;
 }
 
 std::string tagged_path(const std::string& path, const std::string& tag) {

@@ -17,6 +17,7 @@
 
 #include "bm/cli/atomic_file.hpp"
 #include "bm/cli/heat_map.hpp"
+#include "bm/cli/html_report.hpp"
 #include "bm/cli/image_io.hpp"
 #include "bm/cli/intensity_image.hpp"
 #include "bm/cli/memory_context.hpp"
@@ -562,6 +563,10 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateOptions& o) {
   cmd->add_option("--heat-map", o.heat_map,
                   "Write the frame coloured by each pixel's latency, L2 to sink (.png; frames "
                   "up to 4096x4096): dark at the smallest, yellow at the 99th percentile");
+  cmd->add_option("--html", o.html,
+                  "Write the report as one self-contained HTML page (.html; frames up to "
+                  "4096x4096): the pipeline, cycle accounting, interval series, latency "
+                  "histogram, heat map, frame and parameters");
   cmd->add_option("--interval", o.interval,
                   "Cycles per interval of --intervals, a multiple of 16 (default: about 200 "
                   "intervals)")
@@ -598,11 +603,13 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       {"--trace", o.trace},
       {"--intervals", o.intervals},
       {"--intervals-svg", o.intervals_svg},
-      {"--heat-map", o.heat_map}};
+      {"--heat-map", o.heat_map},
+      {"--html", o.html}};
   for (const auto& [option, path, extension] :
        {std::tuple{"--intervals", o.intervals, ".csv"},
         std::tuple{"--intervals-svg", o.intervals_svg, ".svg"},
-        std::tuple{"--heat-map", o.heat_map, ".png"}}) {
+        std::tuple{"--heat-map", o.heat_map, ".png"},
+        std::tuple{"--html", o.html, ".html"}}) {
     if (!path.empty() && lower_extension(path) != extension) {
       throw UsageError(std::string(option) + ": '" + path + "' must end in " + extension);
     }
@@ -638,20 +645,22 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   }
   for (const auto& [option, path] :
        {std::pair{"--intervals", o.intervals}, std::pair{"--intervals-svg", o.intervals_svg},
-        std::pair{"--heat-map", o.heat_map}}) {
+        std::pair{"--heat-map", o.heat_map}, std::pair{"--html", o.html}}) {
     if (frames > 1 && !path.empty()) {
       throw UsageError(std::string(option) +
                        ": describes one frame; it cannot be combined with --frames " +
                        std::to_string(frames));
     }
   }
-  if (!o.heat_map.empty()) check_heat_map_size(job.settings.width, job.settings.height);
+  if (!o.heat_map.empty()) check_heat_map_size("--heat-map", job.settings.width, job.settings.height);
+  if (!o.html.empty()) check_heat_map_size("--html", job.settings.width, job.settings.height);
   for (const auto& [option, path] : outputs) require_writable_directory(option, path);
   std::vector<NamedPath> files_written = {{"--report", o.report},
                                           {"--trace", o.trace},
                                           {"--intervals", o.intervals},
                                           {"--intervals-svg", o.intervals_svg},
-                                          {"--heat-map", o.heat_map}};
+                                          {"--heat-map", o.heat_map},
+                                          {"--html", o.html}};
   if (!o.image.empty()) {
     for (int k = 0; k < frames; ++k)
       files_written.push_back({"--image", frame_path(o.image, k, frames)});
@@ -714,10 +723,12 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
       report.params = p;
       phase.emplace("simulating " + std::to_string(fragments) + " fragments on " +
                     std::to_string(p.microarchitecture.pipes) + " pipe(s)");
-      const bool series_wanted = !o.intervals.empty() || !o.intervals_svg.empty();
+      const bool series_wanted =
+          !o.intervals.empty() || !o.intervals_svg.empty() || !o.html.empty();
       RunReaders readers(p, mode, series_wanted, static_cast<Cycle>(o.interval),
                          o.trace.empty() ? std::nullopt : std::optional{window},
-                         job.settings.width, job.settings.height, !o.heat_map.empty());
+                         job.settings.width, job.settings.height,
+                         !o.heat_map.empty() || !o.html.empty());
       report.result = run_mode(*host, p, mode, err, "simulate" + label, long_run, &readers);
       report.accounting = readers.accounting.finish(report.result.cycles);
       report.latency = readers.latency.finish();
@@ -770,16 +781,24 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
         readers.replay->finish();
         write_trace(files, o.trace, *readers.replay, p, window);
       }
-      if (!o.heat_map.empty()) {
-        write_png(files, o.heat_map,
-                  heat_map_image(*report.latency.pixel_max, report.latency.min, report.latency.p99));
+      std::optional<Rgb8Image> heat;
+      if (report.latency.pixel_max) {
+        heat = heat_map_image(*report.latency.pixel_max, report.latency.min, report.latency.p99);
         report.latency.pixel_max.reset();
+        if (!o.heat_map.empty()) write_png(files, o.heat_map, *heat);
       }
       if (series_wanted) {
         const bm::tlm::IntervalSeries series = readers.series->finish(report.result);
         if (!o.intervals.empty()) write_text(files, o.intervals, bm::tlm::interval_csv(series));
         if (!o.intervals_svg.empty()) {
           write_svg(files, o.intervals_svg, interval_plot(series, p, o.render.scene));
+        }
+        if (!o.html.empty()) {
+          HtmlFigures figures;
+          figures.interval_svg = render_svg(interval_plot(series, p, o.render.scene));
+          figures.frame = code_image_gray(report.result.codes, bits);
+          figures.heat_map = std::move(heat);
+          write_text(files, o.html, html_report(report, figures));
         }
       }
       if (k == 0) print_import_summary(out, "bumpsim simulate", job);

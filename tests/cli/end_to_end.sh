@@ -290,6 +290,10 @@ expect_error "heat map too large" 2 "--heat-map: the frame is 4097x4097" -- \
   simulate --size 4097x4097 --heat-map "$out/h.png" --report "$out/h.json"
 expect_error "heat map not png" 2 "--heat-map: '$out/h.jpg' must end in .png" -- \
   simulate --size 16x16 --heat-map "$out/h.jpg"
+expect_error "html not .html" 2 "--html: '$out/r.htm' must end in .html" -- \
+  simulate --size 16x16 --html "$out/r.htm"
+expect_error "html into a missing folder" 1 "cannot write (--html): No such file or directory" -- \
+  simulate --size 16x16 --report "$out/r.json" --html "$out/missing/r.html"
 expect_error "what-if of a path" 2 "--what-if: reruns one frame" -- \
   simulate --scene sphere --size 16x16 --frames 2 --what-if --report "$out/w.json"
 expect_ok "simulate help" simulate --help

@@ -26,8 +26,8 @@ inline constexpr Rgb8 kNoFragment{128, 128, 128};
 Rgb8Image heat_map_image(const golden::Grid<std::int32_t>& pixel_max, tlm::Cycle low,
                          tlm::Cycle high);
 
-// Throws UsageError naming --heat-map when a width x height frame exceeds
-// kMaxHeatMapPixels.
-void check_heat_map_size(int width, int height);
+// Throws UsageError naming the option (--heat-map, --html) when a width x
+// height frame exceeds kMaxHeatMapPixels.
+void check_heat_map_size(const std::string& option, int width, int height);
 
 }  // namespace bm::cli

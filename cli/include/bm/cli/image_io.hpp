@@ -55,6 +55,9 @@ void write_png(const std::string& path, const Gray8Image& image);
 void write_png(const std::string& path, const Rgb8Image& image);
 void write_png(OutputSet& outputs, const std::string& path, const Gray8Image& image);
 void write_png(OutputSet& outputs, const std::string& path, const Rgb8Image& image);
+// The bytes write_png would write, in memory (to embed an image in a page).
+std::string encode_png(const Gray8Image& image);
+std::string encode_png(const Rgb8Image& image);
 
 // Grayscale little-endian PFM: "Pf\n<w> <h>\n-1.0\n" and float32 samples,
 // bottom row first as the format requires (row height-1 of the grid is written

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "bm/cli/image_io.hpp"
 #include "bm/golden/grid.hpp"
 
 namespace bm::cli {
@@ -29,6 +30,9 @@ long long write_intensity_image(OutputSet& outputs, const std::string& path,
 // The datapath's output codes of `bits` bits: PFM as code / (2^bits - 1);
 // PNG as 8-bit, which holds codes of up to 8 bits exactly (UsageError
 // naming `option` for wider codes).
+// The codes of `bits` bits as 8-bit grey levels, code * 255 / (2^bits - 1)
+// rounded (the PNG write_code_image writes).
+Gray8Image code_image_gray(const golden::Grid<std::uint16_t>& codes, int bits);
 void write_code_image(OutputSet& outputs, const std::string& option, const std::string& path,
                       const golden::Grid<std::uint16_t>& codes, int bits);
 

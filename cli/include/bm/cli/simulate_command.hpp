@@ -41,6 +41,7 @@ struct SimulateOptions {
   std::string intervals;      // CSV of the interval series
   std::string intervals_svg;  // its plot
   std::string heat_map;       // .png of each pixel's latency
+  std::string html;           // the report as one self-contained page
   long long interval = 0;     // cycles per interval; 0: about 200 intervals
   std::string mode = "exact";
   bool compare_modes = false;

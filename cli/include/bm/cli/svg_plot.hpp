@@ -38,6 +38,10 @@ struct PlotSpec {
 // a non-finite reference line.
 std::string render_svg(const PlotSpec& spec);
 
+// Text made safe inside XML (and HTML) elements and attribute values: the five
+// special characters as entities, the control characters XML forbids left out.
+std::string xml_escape(const std::string& text);
+
 // render_svg() written to path through write_atomically(): nothing is written
 // if rendering fails. The overload with an OutputSet writes into the set
 // (output_set.hpp).
