@@ -278,15 +278,6 @@ CLI::App* add_precision_command(CLI::App& app, PrecisionOptions& o) {
 
 namespace {
 
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream s(text);
-  std::string part;
-  while (std::getline(s, part, ',')) parts.push_back(part);
-  if (!text.empty() && text.back() == ',') parts.push_back("");
-  return parts;
-}
-
 // The study scenes: the standard ones named, in the order given, with the
 // material of the options.
 std::vector<model::SceneSetup> chosen_scenes(const PrecisionOptions& o, const Size& size) {
@@ -294,7 +285,7 @@ std::vector<model::SceneSetup> chosen_scenes(const PrecisionOptions& o, const Si
   std::vector<model::SceneSetup> chosen;
   std::string known;
   for (const model::SceneSetup& s : all) known += (known.empty() ? "" : ", ") + s.name.substr(0, s.name.find('/'));
-  for (const std::string& name : split_commas(o.scenes)) {
+  for (const std::string& name : split(o.scenes, ',')) {
     auto it = std::find_if(all.begin(), all.end(), [&](const model::SceneSetup& s) {
       return s.name.substr(0, s.name.find('/')) == name;
     });

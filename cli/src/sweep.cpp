@@ -25,21 +25,6 @@ std::string trimmed(const std::string& s) {
   return s.substr(first, last - first + 1);
 }
 
-// Unlike a stream-based split, keeps empty pieces at either end, so that
-// "a." and "1,2," are caught as empty components.
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> parts;
-  std::size_t begin = 0;
-  for (;;) {
-    const std::size_t end = text.find(sep, begin);
-    if (end == std::string::npos) {
-      parts.push_back(text.substr(begin));
-      return parts;
-    }
-    parts.push_back(text.substr(begin, end - begin));
-    begin = end + 1;
-  }
-}
 
 bool parse_int64(const std::string& text, std::int64_t& out) {
   const std::size_t digits = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;

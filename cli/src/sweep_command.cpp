@@ -41,12 +41,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-std::vector<std::string> split(const std::string& s, char by) {
+// The non-empty parts of s between the separators.
+std::vector<std::string> non_empty_parts(const std::string& s, char by) {
   std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(s);
-  while (std::getline(in, item, by)) {
-    if (!item.empty()) out.push_back(item);
+  for (std::string& item : split(s, by)) {
+    if (!item.empty()) out.push_back(std::move(item));
   }
   return out;
 }
@@ -214,7 +213,7 @@ std::optional<double> number_of(const ordered_json& row, const std::string& key)
 
 std::pair<std::string, std::string> parse_xy(const std::string& option, const std::string& spec) {
   std::string x, y;
-  for (const std::string& part : split(spec, ',')) {
+  for (const std::string& part : non_empty_parts(spec, ',')) {
     if (part.rfind("x=", 0) == 0) x = part.substr(2);
     if (part.rfind("y=", 0) == 0) y = part.substr(2);
   }
@@ -465,7 +464,7 @@ void run_sweep(const SweepCommands& c, const SweepOptions& o, std::ostream& out,
   const bool resume = fs::exists(spec_path(o.study));
   spec.base = model::to_json(load_params(o.config));
   for (const std::string& s : o.sweeps) spec.axes.push_back(parse_sweep(s));
-  spec.scenes = split(o.scenes, ',');
+  spec.scenes = non_empty_parts(o.scenes, ',');
   if (spec.scenes.empty()) throw UsageError("--scenes: no scene");
   spec.size = o.size;
   (void)parse_size("--size", o.size, kMaxImageDimension);

@@ -23,6 +23,10 @@ struct Size {
 double parse_number(const std::string& option, const std::string& text);
 // Three finite numbers separated by commas.
 golden::Vec3 parse_vec3(const std::string& option, const std::string& text);
+// The parts of text between the separators, empty ones kept at either end
+// (so that "a." and "1,2," are caught as empty components): "a,,b" gives a,
+// "", b; "" gives one empty part.
+std::vector<std::string> split(const std::string& text, char sep);
 // Finite numbers separated by commas, at least one.
 std::vector<double> parse_number_list(const std::string& option, const std::string& text);
 // "WxH", both in [1, max_dimension].
