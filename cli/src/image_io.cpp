@@ -798,6 +798,16 @@ void pack_rgb_row(const void* image, int j, png_bytep row) {
   }
 }
 
+template <typename T>
+std::string encode_png_bytes(const golden::Grid<T>& image, int color_type, std::size_t channels,
+                             void (*pack_row)(const void*, int, png_bytep)) {
+  check_writable("(memory)", image);
+  std::string bytes;
+  OutputFile out(&bytes);
+  encode_png_image(out, "(memory)", image, color_type, channels, pack_row);
+  return bytes;
+}
+
 }  // namespace
 
 golden::HeightMap load_height_map(const std::string& path) {
@@ -923,19 +933,11 @@ void write_pfm(OutputSet& outputs, const std::string& path, const golden::Image&
 }
 
 std::string encode_png(const Gray8Image& image) {
-  check_writable("(memory)", image);
-  std::string bytes;
-  OutputFile out(&bytes);
-  encode_png_image(out, "(memory)", image, PNG_COLOR_TYPE_GRAY, 1, pack_gray_row);
-  return bytes;
+  return encode_png_bytes(image, PNG_COLOR_TYPE_GRAY, 1, pack_gray_row);
 }
 
 std::string encode_png(const Rgb8Image& image) {
-  check_writable("(memory)", image);
-  std::string bytes;
-  OutputFile out(&bytes);
-  encode_png_image(out, "(memory)", image, PNG_COLOR_TYPE_RGB, 3, pack_rgb_row);
-  return bytes;
+  return encode_png_bytes(image, PNG_COLOR_TYPE_RGB, 3, pack_rgb_row);
 }
 
 }  // namespace bm::cli
