@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "bm/golden/error.hpp"
+#include "bm/golden/gradient_source.hpp"
 
 namespace bm::golden {
 
@@ -50,69 +51,120 @@ double value_noise(double x, double y, int period, std::uint32_t seed) {
   return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy;
 }
 
-}  // namespace
-
-HeightMap bricks(int width, int height) {
-  require_size(width, height);
-  constexpr int kCourses = 8, kBricksPerCourse = 4;
-  const double course_h = static_cast<double>(height) / kCourses;
-  const double brick_w = static_cast<double>(width) / kBricksPerCourse;
-  const double mortar = 0.08 * course_h, bevel = 0.12 * course_h;
-  HeightMap h(width, height);
-  for (int j = 0; j < height; ++j) {
+// Running-bond brickwork, a row at a time.
+class BrickRows : public HeightRows {
+ public:
+  BrickRows(int width, int height)
+      : width_(width),
+        height_(height),
+        course_h_(static_cast<double>(height) / kCourses),
+        brick_w_(static_cast<double>(width) / kBricksPerCourse),
+        mortar_(0.08 * course_h_),
+        bevel_(0.12 * course_h_) {}
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  void row(int j, double* out) const override {
     const double y = j + 0.5;
-    const int course = static_cast<int>(y / course_h);
-    const double y_in = y - course * course_h;
-    const double offset = (course % 2) * 0.5 * brick_w;
-    for (int i = 0; i < width; ++i) {
-      const double x = std::fmod(i + 0.5 + offset, static_cast<double>(width));
-      const double x_in = std::fmod(x, brick_w);
-      const double edge = std::min({y_in, course_h - y_in, x_in, brick_w - x_in});
-      h.at(i, j) = brick_profile(edge, 0.5 * mortar, bevel);
+    const int course = static_cast<int>(y / course_h_);
+    const double y_in = y - course * course_h_;
+    const double offset = (course % 2) * 0.5 * brick_w_;
+    for (int i = 0; i < width_; ++i) {
+      const double x = std::fmod(i + 0.5 + offset, static_cast<double>(width_));
+      const double x_in = std::fmod(x, brick_w_);
+      const double edge = std::min({y_in, course_h_ - y_in, x_in, brick_w_ - x_in});
+      out[i] = brick_profile(edge, 0.5 * mortar_, bevel_);
     }
   }
-  return h;
-}
 
-HeightMap ripples(int width, int height) {
-  require_size(width, height);
-  const double wavelength = std::max(width, height) / 8.0;
-  HeightMap h(width, height);
-  for (int j = 0; j < height; ++j) {
-    for (int i = 0; i < width; ++i) {
-      const double r = std::hypot(i + 0.5 - 0.5 * width, j + 0.5 - 0.5 * height);
-      h.at(i, j) = 0.5 + 0.5 * std::cos(2.0 * kPi * r / wavelength);
+ private:
+  static constexpr int kCourses = 8, kBricksPerCourse = 4;
+  int width_, height_;
+  double course_h_, brick_w_, mortar_, bevel_;
+};
+
+class RippleRows : public HeightRows {
+ public:
+  RippleRows(int width, int height)
+      : width_(width), height_(height), wavelength_(std::max(width, height) / 8.0) {}
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  void row(int j, double* out) const override {
+    for (int i = 0; i < width_; ++i) {
+      const double r = std::hypot(i + 0.5 - 0.5 * width_, j + 0.5 - 0.5 * height_);
+      out[i] = 0.5 + 0.5 * std::cos(2.0 * kPi * r / wavelength_);
     }
   }
-  return h;
-}
 
-HeightMap noise(int width, int height, std::uint32_t seed) {
-  require_size(width, height);
-  constexpr int kOctaves = 5;
-  HeightMap h(width, height);
-  double total_weight = 0.0;
-  for (int o = 0; o < kOctaves; ++o) total_weight += std::ldexp(1.0, -o);
-  for (int j = 0; j < height; ++j) {
-    for (int i = 0; i < width; ++i) {
+ private:
+  int width_, height_;
+  double wavelength_;
+};
+
+class NoiseRows : public HeightRows {
+ public:
+  NoiseRows(int width, int height, std::uint32_t seed)
+      : width_(width), height_(height), seed_(seed) {
+    for (int o = 0; o < kOctaves; ++o) total_weight_ += std::ldexp(1.0, -o);
+  }
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+  void row(int j, double* out) const override {
+    for (int i = 0; i < width_; ++i) {
       double sum = 0.0;
       for (int o = 0; o < kOctaves; ++o) {
         const int cells = 4 << o;  // lattice cells across the map at this octave
-        const double x = (i + 0.5) * cells / width;
-        const double y = (j + 0.5) * cells / height;
-        sum += std::ldexp(1.0, -o) * value_noise(x, y, cells, seed + static_cast<std::uint32_t>(o));
+        const double x = (i + 0.5) * cells / width_;
+        const double y = (j + 0.5) * cells / height_;
+        sum +=
+            std::ldexp(1.0, -o) * value_noise(x, y, cells, seed_ + static_cast<std::uint32_t>(o));
       }
-      h.at(i, j) = sum / total_weight;
+      out[i] = sum / total_weight_;
     }
   }
-  return h;
+
+ private:
+  static constexpr int kOctaves = 5;
+  int width_, height_;
+  std::uint32_t seed_;
+  double total_weight_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<HeightRows> brick_rows(int width, int height) {
+  require_size(width, height);
+  return std::make_unique<BrickRows>(width, height);
+}
+
+std::unique_ptr<HeightRows> ripple_rows(int width, int height) {
+  require_size(width, height);
+  return std::make_unique<RippleRows>(width, height);
+}
+
+std::unique_ptr<HeightRows> noise_rows(int width, int height, std::uint32_t seed) {
+  require_size(width, height);
+  return std::make_unique<NoiseRows>(width, height, seed);
+}
+
+HeightMap bricks(int width, int height) { return height_map(*brick_rows(width, height)); }
+
+HeightMap ripples(int width, int height) { return height_map(*ripple_rows(width, height)); }
+
+HeightMap noise(int width, int height, std::uint32_t seed) {
+  return height_map(*noise_rows(width, height, seed));
+}
+
+std::unique_ptr<HeightRows> builtin_height_rows(const std::string& name, int width, int height) {
+  if (name == "bricks") return brick_rows(width, height);
+  if (name == "ripples") return ripple_rows(width, height);
+  if (name == "noise") return noise_rows(width, height, 1);
+  return nullptr;
 }
 
 std::optional<HeightMap> builtin_height_map(const std::string& name, int width, int height) {
-  if (name == "bricks") return bricks(width, height);
-  if (name == "ripples") return ripples(width, height);
-  if (name == "noise") return noise(width, height, 1);
-  return std::nullopt;
+  const std::unique_ptr<HeightRows> rows = builtin_height_rows(name, width, height);
+  if (!rows) return std::nullopt;
+  return height_map(*rows);
 }
 
 std::vector<std::string> builtin_height_map_names() { return {"bricks", "ripples", "noise"}; }
