@@ -40,10 +40,13 @@ void run_angular_map(const AngularMapOptions& o, std::ostream& out) {
   const golden::NormalMap normals = golden::normal_map_from_gradients(bump.gradients);
   const model::AngularTexture texture = model::quantize_texture(bump.gradients, p);
   const int tb = p.host.texel_theta_bits, pb = p.host.texel_phi_bits;
-  std::vector<std::int64_t> words(texture.data.size());
-  for (std::size_t k = 0; k < words.size(); ++k) {
-    const model::Texel& t = texture.data[k];
-    words[k] = (t.theta << pb) | (t.phi & ((std::int64_t{1} << pb) - 1));
+  std::vector<std::int64_t> words;
+  words.reserve(texture.texels());
+  for (int j = 0; j < texture.height; ++j) {
+    for (int i = 0; i < texture.width; ++i) {
+      words.push_back(
+          static_cast<std::int64_t>(model::pack_texel(texture.at(i, j), texture.format())));
+    }
   }
   const std::string text =
       model::readmemh(words, tb + pb,

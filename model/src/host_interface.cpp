@@ -1,6 +1,7 @@
 #include "bm/model/host_interface.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "bm/golden/parallel_for.hpp"
 #include "bm/golden/perturb.hpp"
@@ -70,15 +71,46 @@ Texel quantize_texel(golden::Vec3 n, const Params& p) {
           radians_to_angle(std::atan2(n.y, n.x), p.host.texel_phi_bits)};
 }
 
-AngularTexture quantize_texture(const golden::GradientMap& gradients, const Params& p) {
-  AngularTexture t(gradients.width, gradients.height);
-  golden::parallel_rows(gradients.height, [&](int first, int end) {
-    for (int j = first; j < end; ++j) {
-      for (int i = 0; i < gradients.width; ++i) {
-        t.at(i, j) = quantize_texel(golden::tangent_space_normal(gradients.at(i, j)), p);
-      }
+namespace {
+
+// Rows of gradients per block: a block's gradients are 16 bytes a texel, so
+// an 8192-texel row block holds 4 MB, and a source's block makes two rows of
+// heights beyond its own (3% more at 64 rows).
+constexpr int kQuantizeBlockRows = 64;
+
+// Texels of rows [first, end) from their gradients, row-major from `g`.
+void quantize_rows(AngularTexture& t, int first, int end, const golden::Gradient* g,
+                   const Params& p) {
+  for (int j = first; j < end; ++j) {
+    for (int i = 0; i < t.width; ++i, ++g) {
+      t.set(i, j, quantize_texel(golden::tangent_space_normal(*g), p));
     }
+  }
+}
+
+}  // namespace
+
+AngularTexture quantize_texture(const golden::GradientMap& gradients, const Params& p) {
+  AngularTexture t(gradients.width, gradients.height, texel_word_format(p));
+  const auto width = static_cast<std::size_t>(gradients.width);
+  golden::parallel_rows(gradients.height, [&](int first, int end) {
+    quantize_rows(t, first, end, gradients.data.data() + static_cast<std::size_t>(first) * width,
+                  p);
   });
+  return t;
+}
+
+AngularTexture quantize_texture(const golden::GradientSource& gradients, const Params& p) {
+  AngularTexture t(gradients.width(), gradients.height(), texel_word_format(p));
+  const auto width = static_cast<std::size_t>(gradients.width());
+  golden::parallel_rows(
+      gradients.height(),
+      [&](int first, int end) {
+        std::vector<golden::Gradient> block(static_cast<std::size_t>(end - first) * width);
+        gradients.rows(first, end, block.data());
+        quantize_rows(t, first, end, block.data(), p);
+      },
+      kQuantizeBlockRows);
   return t;
 }
 

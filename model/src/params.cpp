@@ -135,16 +135,27 @@ void validate_microarchitecture(const MicroArchParams& m, const Params& p) {
 
 }  // namespace
 
-int texel_bytes(const Params& p) {
-  // Words are stored at a power-of-two stride so that no texel straddles a
-  // cache line (lines are powers of two too).
-  const int bits = p.angular_unit.sampler == golden::SamplerMode::kNearest
-                       ? p.host.texel_theta_bits + p.host.texel_phi_bits
-                       : 3 * p.host.texel_vector_bits;  // DATAPATH.md 5a
+namespace {
+
+// Words are stored at a power-of-two stride so that no texel straddles a
+// cache line (lines are powers of two too).
+int word_stride(int bits) {
   const int bytes = (bits + 7) / 8;
   int stride = 1;
   while (stride < bytes) stride *= 2;
   return stride;
+}
+
+}  // namespace
+
+int texel_bytes(const Params& p) {
+  return p.angular_unit.sampler == golden::SamplerMode::kNearest
+             ? angular_texel_bytes(p)
+             : word_stride(3 * p.host.texel_vector_bits);  // DATAPATH.md 5a
+}
+
+int angular_texel_bytes(const Params& p) {
+  return word_stride(p.host.texel_theta_bits + p.host.texel_phi_bits);
 }
 
 void validate_filter_widths(int texel_vector_bits, int uv_frac_bits, int lod_frac_bits) {

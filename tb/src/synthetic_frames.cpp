@@ -90,7 +90,7 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
   const std::int64_t phi_min = min_signed(pb);
   const std::int64_t phi_max = max_signed(pb);
   const std::int64_t phi_quarter = std::int64_t{1} << (pb - 2);
-  f->texture = model::AngularTexture(4, 3, model::Texel{});
+  f->texture = model::AngularTexture(4, 3, model::texel_word_format(p));
   const model::Texel texels[12] = {{0, 0},
                                    {theta_full, 0},
                                    {0, phi_min},
@@ -103,7 +103,7 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
                                    {theta_full, -phi_quarter},
                                    {theta_full - theta_full / 8, phi_quarter},
                                    {theta_full - theta_full / 8, -phi_quarter}};
-  for (int k = 0; k < 12; ++k) f->texture.at(k % 4, k / 4) = texels[k];
+  for (int k = 0; k < 12; ++k) f->texture.set(k % 4, k / 4, texels[k]);
   const int vmax_texel = (1 << (p.host.texel_vector_bits - 1)) - 1;
   const int U = p.host.uv_frac_bits;
   const int L = p.host.lod_frac_bits;
@@ -182,10 +182,14 @@ std::unique_ptr<SyntheticFrame> random_frame(const model::Params& p, double shin
   auto vector_value = [&] { return uniform(min_signed(vb), max_signed(vb)); };
   constexpr int kTexWidth = 61;
   constexpr int kTexHeight = 47;
-  f->texture = model::AngularTexture(kTexWidth, kTexHeight, model::Texel{});
-  for (model::Texel& t : f->texture.data) {
-    t.theta = uniform(0, (std::int64_t{1} << p.host.texel_theta_bits) - 1);
-    t.phi = uniform(min_signed(p.host.texel_phi_bits), max_signed(p.host.texel_phi_bits));
+  f->texture = model::AngularTexture(kTexWidth, kTexHeight, model::texel_word_format(p));
+  for (int j = 0; j < kTexHeight; ++j) {
+    for (int i = 0; i < kTexWidth; ++i) {
+      model::Texel t;
+      t.theta = uniform(0, (std::int64_t{1} << p.host.texel_theta_bits) - 1);
+      t.phi = uniform(min_signed(p.host.texel_phi_bits), max_signed(p.host.texel_phi_bits));
+      f->texture.set(i, j, t);
+    }
   }
   const std::int64_t vmax_texel = max_signed(p.host.texel_vector_bits);
   const std::int64_t uv_one = std::int64_t{1} << p.host.uv_frac_bits;

@@ -7,16 +7,19 @@ namespace bm::tlm {
 
 std::vector<unsigned char> texture_bytes(const model::AngularTexture& texture,
                                          const model::Params& p) {
-  const int bytes = model::texel_bytes(p);
-  const int pb = p.host.texel_phi_bits;
-  std::vector<unsigned char> out(texture.data.size() * static_cast<std::size_t>(bytes));
-  for (std::size_t k = 0; k < texture.data.size(); ++k) {
-    const model::Texel& t = texture.data[k];
-    const std::uint64_t word = (static_cast<std::uint64_t>(t.theta) << pb) |
-                               (static_cast<std::uint64_t>(t.phi) & ((std::uint64_t{1} << pb) - 1));
-    for (int b = 0; b < bytes; ++b) {
-      out[k * static_cast<std::size_t>(bytes) + static_cast<std::size_t>(b)] =
-          static_cast<unsigned char>(word >> (8 * b));
+  const model::TexelWordFormat format = model::texel_word_format(p);
+  if (texture.format() == format) {
+    return std::vector<unsigned char>(texture.bytes(), texture.bytes() + texture.byte_count());
+  }
+  const auto bytes = static_cast<std::size_t>(format.bytes);
+  std::vector<unsigned char> out(texture.texels() * bytes);
+  std::size_t k = 0;
+  for (int j = 0; j < texture.height; ++j) {
+    for (int i = 0; i < texture.width; ++i, ++k) {
+      const std::uint64_t word = model::pack_texel(texture.at(i, j), format);
+      for (std::size_t b = 0; b < bytes; ++b) {
+        out[k * bytes + b] = static_cast<unsigned char>(word >> (8 * b));
+      }
     }
   }
   return out;
@@ -45,21 +48,22 @@ std::vector<unsigned char> texture_bytes(const model::VectorMipChain& chain,
   return out;
 }
 
-namespace {
-
-std::vector<unsigned char> memory_image(const model::HostStream& host, const model::Params& p) {
-  return host.mips != nullptr ? texture_bytes(*host.mips, p) : texture_bytes(*host.texture, p);
-}
-
-}  // namespace
-
 TextureMemoryModule::TextureMemoryModule(sc_core::sc_module_name name, const PipeContext& context)
     : sc_core::sc_module(name),
       socket("socket"),
       context_(context),
-      bytes_(memory_image(*context.host, *context.params)),
       port_(context.params->microarchitecture.memory_latency,
             context.params->microarchitecture.memory_bytes_per_cycle) {
+  const model::HostStream& host = *context.host;
+  const model::Params& p = *context.params;
+  if (host.mips == nullptr && host.texture->format() == model::texel_word_format(p)) {
+    bytes_ = host.texture->bytes();
+    size_ = host.texture->byte_count();
+  } else {
+    own_ = host.mips != nullptr ? texture_bytes(*host.mips, p) : texture_bytes(*host.texture, p);
+    bytes_ = own_.data();
+    size_ = own_.size();
+  }
   socket.register_b_transport(this, &TextureMemoryModule::b_transport);
   port_.record_busy(context.memory_busy);
 }
@@ -82,13 +86,13 @@ void TextureMemoryModule::b_transport(::tlm::tlm_generic_payload& payload,
     return;
   }
   // A cache line read may run past the last texel: those bytes read as zero.
-  if (address >= bytes_.size()) {
+  if (address >= size_) {
     payload.set_response_status(::tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return;
   }
-  const std::size_t available = std::min<std::size_t>(length, bytes_.size() - address);
+  const std::size_t available = std::min<std::size_t>(length, size_ - address);
   unsigned char* data = payload.get_data_ptr();
-  const unsigned char* from = bytes_.data() + address;
+  const unsigned char* from = bytes_ + address;
   if (length <= 8) {
     // A texel (the nearest A2's every request): bytes by hand, no library
     // calls for two of them.

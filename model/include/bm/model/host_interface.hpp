@@ -9,8 +9,10 @@
 #include <cstdint>
 
 #include "bm/golden/fragment_stream.hpp"
+#include "bm/golden/gradient_source.hpp"
 #include "bm/golden/light.hpp"
 #include "bm/golden/normal_map.hpp"
+#include "bm/model/angular_texture.hpp"
 #include "bm/model/angular_unit.hpp"
 #include "bm/model/fx_vec.hpp"
 #include "bm/model/params.hpp"
@@ -39,8 +41,6 @@ struct FragmentWord {
   FilterCoords filter;  // bilinear and trilinear
 };
 
-using AngularTexture = golden::Grid<Texel>;
-
 // round(value * scale) to the nearest integer, ties to even, clamped to
 // [lo, hi]: every host quantization. The host quantizes every vertex and two
 // weights per fragment, so this skips the general from_double: scaling by
@@ -58,8 +58,13 @@ FragmentWord quantize_fragment(const std::array<double, 3>& weights, int texel_i
 Texel quantize_texel(golden::Vec3 normal, const Params& p);
 // Every texel's code, from the tangent-space normal of its gradient (eq. 2),
 // on one thread per core (row blocks; a 4096x4096 map is 16.8 million
-// texels). The result does not depend on the number of threads.
+// texels), as words of texel_word_format(p). The result does not depend on
+// the number of threads.
 AngularTexture quantize_texture(const golden::GradientMap& gradients, const Params& p);
+// The same texels from a source's rows, a block of rows per thread at a
+// time: beside the texture, only those blocks' gradients are held. The first
+// failing block (in row order) is the one whose exception is rethrown.
+AngularTexture quantize_texture(const golden::GradientSource& gradients, const Params& p);
 ShadeCoefficients quantize_material(const golden::Material& m, const Params& p);
 
 // The value a code stands for, for error metrics.

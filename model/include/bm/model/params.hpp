@@ -143,6 +143,9 @@ struct Params {
 // Bytes of one texel word in texture memory: the word's bytes rounded up to
 // a power of two (an angular texel for nearest, a vector texel for a filter).
 int texel_bytes(const Params& p);
+// Bytes of an angular texel's word (T + P bits, rounded so), whatever the
+// sampler: texel_bytes(p) for nearest.
+int angular_texel_bytes(const Params& p);
 
 // Throws ParamError naming the first offending key.
 void validate(const Params& p);

@@ -29,12 +29,18 @@ class TextureMemoryModule : public sc_core::sc_module {
   void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
 
   const PipeContext& context_;
-  std::vector<unsigned char> bytes_;
+  // The memory's image: the angular texture's own words when they are in
+  // the parameters' format (every pipe's memory then reads the one copy),
+  // else a copy made for this memory in `own_`.
+  std::vector<unsigned char> own_;
+  const unsigned char* bytes_ = nullptr;
+  std::size_t size_ = 0;
   MemoryPort port_;
 };
 
 // The texture as texture-memory bytes: one little-endian word per texel,
-// row 0 first, theta code above phi code.
+// row 0 first, theta code above phi code, in the parameters' word format
+// (a copy of texture.bytes() when the texture already is in it).
 std::vector<unsigned char> texture_bytes(const model::AngularTexture& texture,
                                          const model::Params& p);
 // A filtering sampler's texture: the vector texels' mip chain, level 0
