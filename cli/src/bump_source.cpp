@@ -2,10 +2,14 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
+#include <memory>
+#include <utility>
 #include <sstream>
 
 #include "bm/cli/image_io.hpp"
 #include "bm/golden/error.hpp"
+#include "bm/golden/gradient_source.hpp"
 #include "bm/golden/normal_map.hpp"
 #include "bm/golden/parallel_for.hpp"
 #include "bm/golden/procedural.hpp"
@@ -177,9 +181,51 @@ BumpSource bump_source_from_map(const scene::BumpMap& map, const std::string& ma
   return b;
 }
 
-BumpSource load_bump_source(const BumpSourceOptions& o, Size default_size) {
-  BumpSource b;
-  b.edge = *golden::parse_edge(o.edge);
+namespace {
+
+// A source that notes whether any gradient it hands out is not 0, for the
+// flat warning: the warning needs every gradient, which a streamed map never
+// holds at once.
+class ReliefWatch : public golden::GradientSource {
+ public:
+  explicit ReliefWatch(std::unique_ptr<golden::GradientSource> inner) : inner_(std::move(inner)) {}
+  int width() const override { return inner_->width(); }
+  int height() const override { return inner_->height(); }
+  void rows(int first, int end, golden::Gradient* out) const override {
+    inner_->rows(first, end, out);
+    if (relief_.load(std::memory_order_relaxed)) return;
+    const std::size_t n =
+        static_cast<std::size_t>(end - first) * static_cast<std::size_t>(inner_->width());
+    if (std::any_of(out, out + n,
+                    [](const golden::Gradient& g) { return g.fu != 0.0 || g.fv != 0.0; })) {
+      relief_.store(true, std::memory_order_relaxed);
+    }
+  }
+  bool relief() const { return relief_.load(std::memory_order_relaxed); }
+
+ private:
+  std::unique_ptr<golden::GradientSource> inner_;
+  mutable std::atomic<bool> relief_{false};
+};
+
+}  // namespace
+
+BumpPlan::BumpPlan(std::unique_ptr<golden::GradientSource> gradients, golden::Edge edge,
+                   std::string description, std::string flat_warning)
+    : watch_(std::make_shared<ReliefWatch>(std::move(gradients))),
+      edge_(edge),
+      description_(std::move(description)),
+      flat_warning_(std::move(flat_warning)) {}
+
+const golden::GradientSource& BumpPlan::gradients() const { return *watch_; }
+
+std::string BumpPlan::description() const {
+  const auto& watch = static_cast<const ReliefWatch&>(*watch_);
+  return watch.relief() ? description_ : description_ + flat_warning_;
+}
+
+BumpPlan plan_bump_source(const BumpSourceOptions& o, Size default_size) {
+  const golden::Edge edge = *golden::parse_edge(o.edge);
   const golden::Filter filter = *golden::parse_filter(o.filter);
   const bool normal_map = !o.normal_map.empty();
   double scale = normal_map ? 1.0 : 4.0;
@@ -190,47 +236,60 @@ BumpSource load_bump_source(const BumpSourceOptions& o, Size default_size) {
   if (!o.map_size.empty() && bump_source_is_file(o)) {
     throw UsageError("--map-size applies to built-in maps; a file has its own size");
   }
+  std::unique_ptr<golden::GradientSource> gradients;
+  std::string description;
   if (normal_map) {
     const Rgb8Image rgb = load_rgb8_png(o.normal_map);
     golden::Grid<golden::Rgb8> texels(rgb.width, rgb.height);
     for (std::size_t k = 0; k < rgb.data.size(); ++k) {
       texels.data[k] = {rgb.data[k].r, rgb.data[k].g, rgb.data[k].b};
     }
+    golden::GradientMap map;
     try {
-      b.gradients = golden::gradients_from_rgb8(texels);
+      map = golden::gradients_from_rgb8(texels);
     } catch (const golden::InputError& e) {
       throw FileError("'" + o.normal_map + "': " + e.what());
     }
-    for (auto& g : b.gradients.data) g = {scale * g.fu, scale * g.fv};
-    b.description = "normal map " + o.normal_map;
+    for (auto& g : map.data) g = {scale * g.fu, scale * g.fv};
+    gradients = std::make_unique<golden::GradientMapSource>(std::move(map));
+    description = "normal map " + o.normal_map;
   } else {
-    golden::HeightMap h;
+    std::shared_ptr<const golden::HeightRows> heights;
     if (!o.height_map.empty()) {
-      h = load_height_map(o.height_map);
-      b.description = "height map " + o.height_map;
+      heights = std::make_shared<golden::HeightMapRows>(load_height_map(o.height_map));
+      description = "height map " + o.height_map;
     } else {
       const Size size = o.map_size.empty()
                             ? default_size
                             : parse_size("--map-size", o.map_size, kMaxImageDimension);
-      h = *golden::builtin_height_map(o.builtin, size.width, size.height);
-      b.description = o.builtin;
+      heights = golden::builtin_height_rows(o.builtin, size.width, size.height);
+      if (!heights) throw UsageError("--bump: no built-in map named '" + o.builtin + "'");
+      description = o.builtin;
     }
-    b.gradients = golden::gradients(h, filter, b.edge, scale);
-    b.description += ", " + o.filter;
+    gradients = std::make_unique<golden::HeightGradientSource>(std::move(heights), filter, edge,
+                                                               scale);
+    description += ", " + o.filter;
   }
-  b.description += " " + std::to_string(b.gradients.width) + "x" +
-                   std::to_string(b.gradients.height) + ", scale " + format_scale(scale) + ", " +
-                   o.edge;
+  description += " " + std::to_string(gradients->width()) + "x" +
+                 std::to_string(gradients->height()) + ", scale " + format_scale(scale) + ", " +
+                 o.edge;
   // A built-in pattern smaller than its features comes out without relief
   // (bricks at 8x8: all mortar); the summaries say so.
-  const bool flat =
-      std::all_of(b.gradients.data.begin(), b.gradients.data.end(),
-                  [](const golden::Gradient& g) { return g.fu == 0.0 && g.fv == 0.0; });
-  if (flat && scale != 0.0) {
-    b.description += " (warning: flat, every gradient is 0";
-    if (!bump_source_is_file(o)) b.description += "; a larger --map-size gives the pattern relief";
-    b.description += ")";
+  std::string warning;
+  if (scale != 0.0) {
+    warning = " (warning: flat, every gradient is 0";
+    if (!bump_source_is_file(o)) warning += "; a larger --map-size gives the pattern relief";
+    warning += ")";
   }
+  return BumpPlan(std::move(gradients), edge, std::move(description), std::move(warning));
+}
+
+BumpSource load_bump_source(const BumpSourceOptions& o, Size default_size) {
+  const BumpPlan plan = plan_bump_source(o, default_size);
+  BumpSource b;
+  b.gradients = golden::gradient_map(plan.gradients());
+  b.edge = plan.edge();
+  b.description = plan.description();
   return b;
 }
 

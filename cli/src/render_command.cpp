@@ -226,7 +226,7 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
   return cmd;
 }
 
-RenderJob prepare_render(const RenderOptions& o) {
+RenderJob prepare_render(const RenderOptions& o, BumpMaking making) {
   if (is_scene_file(o.scene)) return prepare_file_render(o);
   // Everything that can be checked before the work starts is checked first.
   RenderJob job;
@@ -236,14 +236,22 @@ RenderJob prepare_render(const RenderOptions& o) {
   parse_shading(o, s);
   if (!o.size.empty()) parse_size("--size", o.size, kMaxImageDimension);
 
-  BumpSource bump = load_bump_source(o.bump, default_map_size(o, job.kind));
-  job.bump_description = bump.description;
-  const Size image = resolve_image_size(o, job.kind, {bump.gradients.width, bump.gradients.height});
+  BumpPlan plan = plan_bump_source(o.bump, default_map_size(o, job.kind));
+  const golden::GradientSource& source = plan.gradients();
+  const Size image = resolve_image_size(o, job.kind, {source.width(), source.height()});
   s.width = image.width;
   s.height = image.height;
   job.scene = golden::make_scene(job.kind, image.width, image.height);
   s.light = resolve_light(o, job.scene);
-  job.texture = golden::make_bump_texture(std::move(bump.gradients), bump.edge);
+  if (making == BumpMaking::kPlanned) {
+    job.texture.edge = plan.edge();
+    job.bump_description = plan.description();  // without the flat warning until it is made
+    job.bump_plan.emplace(std::move(plan));
+  } else {
+    golden::GradientMap gradients = golden::gradient_map(source);
+    job.bump_description = plan.description();
+    job.texture = golden::make_bump_texture(std::move(gradients), plan.edge());
+  }
   return job;
 }
 

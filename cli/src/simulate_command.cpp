@@ -596,7 +596,11 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   const auto import_start = std::chrono::steady_clock::now();
   std::optional<MemoryContext> phase;
   phase.emplace("importing the scene and its bump map (" + o.render.scene + ")");
-  RenderJob job = prepare_render(o.render);
+  // A nearest sampler reads nothing of the bump map but its texels, so the
+  // map is converted as its rows are made (on flat it is the frame's size);
+  // a filtering sampler's mip chain is made from the whole map.
+  const bool nearest = p.angular_unit.sampler == golden::SamplerMode::kNearest;
+  RenderJob job = prepare_render(o.render, nearest ? BumpMaking::kPlanned : BumpMaking::kWhole);
   const std::vector<golden::Camera> cameras = frame_cameras(job.scene, o.render.view);
   const int frames = static_cast<int>(cameras.size());
   if (frames > 1 && !o.trace.empty()) {
@@ -623,16 +627,26 @@ void run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err
   refuse_overwriting_inputs(files_written, render_inputs(o.render, "--config", o.config));
 
   // The stream refers to the texture, which therefore outlives it.
-  phase.emplace("converting the " + std::to_string(job.texture.gradients.width) + "x" +
-                std::to_string(job.texture.gradients.height) + " bump map to texels");
-  const model::AngularTexture texture = model::quantize_texture(job.texture.gradients, p);
+  const int map_width =
+      job.bump_plan ? job.bump_plan->gradients().width() : job.texture.gradients.width;
+  const int map_height =
+      job.bump_plan ? job.bump_plan->gradients().height() : job.texture.gradients.height;
+  phase.emplace("converting the " + std::to_string(map_width) + "x" + std::to_string(map_height) +
+                " bump map to texels");
+  const model::AngularTexture texture =
+      job.bump_plan ? model::quantize_texture(job.bump_plan->gradients(), p)
+                    : model::quantize_texture(job.texture.gradients, p);
+  if (job.bump_plan) {
+    job.bump_description = job.bump_plan->description();  // now that every row is made
+    job.bump_plan.reset();
+  }
   // A filtering sampler reads the texel vectors' mip chain instead.
   std::optional<model::VectorMipChain> mips;
   if (p.angular_unit.sampler != golden::SamplerMode::kNearest) {
     mips = model::texel_mip_chain(job.texture, p);
   }
   // The texels (and the chain) are all the frames read of the bump map: its
-  // gradients, 16 bytes a texel, go (on flat the map is the frame's size).
+  // gradients, if made whole, go.
   job.texture.gradients = golden::GradientMap();
   const double import_seconds = seconds_since(import_start);  // with the texture's conversion
   // All outputs or none: they appear together once the last one is written.

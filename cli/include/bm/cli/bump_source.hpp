@@ -1,11 +1,13 @@
 #pragma once
 // Where a command's bump map comes from: a height-map file, a normal-map file
 // or a built-in procedural map, and the options that turn it into gradients.
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "bm/cli/option_values.hpp"
 #include "bm/golden/gradient.hpp"
+#include "bm/golden/gradient_source.hpp"
 #include "bm/scene/imported_scene.hpp"
 
 namespace CLI {
@@ -36,8 +38,33 @@ struct BumpSource {
   std::string description;  // for summaries, e.g. "bricks 256x256, central, scale 4"
 };
 
-// Loads or generates the map. default_size applies to built-in maps when
+// A bump map read or described but not made: its gradients come a band of
+// rows at a time (a built-in map's heights too), so that a consumer that
+// converts them as they come holds neither heights nor gradients whole.
+class BumpPlan {
+ public:
+  BumpPlan(std::unique_ptr<golden::GradientSource> gradients, golden::Edge edge,
+           std::string description, std::string flat_warning);
+
+  const golden::GradientSource& gradients() const;
+  golden::Edge edge() const { return edge_; }
+  // E.g. "bricks 256x256, central, scale 4, wrap"; once every row has been
+  // made, with the warning that the map is flat if every gradient was 0.
+  std::string description() const;
+
+ private:
+  std::shared_ptr<const golden::GradientSource> watch_;
+  golden::Edge edge_;
+  std::string description_;
+  std::string flat_warning_;
+};
+
+// Loads or describes the map (a file is read now; a built-in map is made as
+// its rows are asked for). default_size applies to built-in maps when
 // --map-size is not given.
+BumpPlan plan_bump_source(const BumpSourceOptions& options, Size default_size);
+
+// The plan's gradients made whole.
 BumpSource load_bump_source(const BumpSourceOptions& options, Size default_size);
 
 // True when the options name a file rather than a built-in map.

@@ -42,11 +42,18 @@ struct RenderOptions {
   std::string params;           // parameter file for --impl fixed
 };
 
+// How prepare_render makes the bump map: whole (the golden renderers and the
+// mip chain read its gradients), or as a plan whose rows the caller converts
+// as they come (a built-in scene's map; a scene file's is made whole).
+enum class BumpMaking { kWhole, kPlanned };
+
 // A validated render: the scene, the bump texture and the settings.
 struct RenderJob {
   golden::SceneKind kind = golden::SceneKind::kFlat;
   golden::Scene scene;
+  // Its gradients are empty when the map is planned: `bump_plan` has them.
   golden::BumpTexture texture;
+  std::optional<BumpPlan> bump_plan;
   golden::RenderSettings settings;
   std::string bump_description;
   // A scene file's one-line import summary; empty for a built-in scene.
@@ -72,7 +79,8 @@ CLI::Option* add_scene_option(CLI::App& command, std::string& scene,
 // bump map that replaces the file's.
 RenderJob prepare_file_render(const RenderOptions& options);
 
-RenderJob prepare_render(const RenderOptions& options);
+RenderJob prepare_render(const RenderOptions& options,
+                         BumpMaking making = BumpMaking::kWhole);
 // One line: scene, size, bump map and light.
 std::string describe(const RenderJob& job, const RenderOptions& options);
 // For a scene file, "<command>: <import summary>\n"; nothing otherwise.
