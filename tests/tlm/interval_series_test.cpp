@@ -27,16 +27,35 @@ TEST(BusyTimeline, SpreadsARequestOverTheBinsItCovers) {
   t.add(10, 10);  // cycles 10..19: 6 in bin 0, 4 in bin 1
   t.add(40, 0);
   t.add(47, 3);  // 47 in bin 2, 48..49 in bin 3
-  ASSERT_EQ(t.bins().size(), 4u);
-  EXPECT_EQ(t.bins()[0], 6);
-  EXPECT_EQ(t.bins()[1], 4);
-  EXPECT_EQ(t.bins()[2], 1);
-  EXPECT_EQ(t.bins()[3], 2);
+  EXPECT_EQ(t.busy(0, 16), 6);
+  EXPECT_EQ(t.busy(16, 32), 4);
+  EXPECT_EQ(t.busy(32, 48), 1);
+  EXPECT_EQ(t.busy(48, 64), 2);
+  EXPECT_EQ(t.end(), 50);
+  EXPECT_EQ(t.total(), 13);
   EXPECT_EQ(t.busy(0, 64), 13);
   EXPECT_EQ(t.busy(16, 48), 5);
   EXPECT_EQ(t.busy(64, 128), 0);
   EXPECT_THROW(t.busy(3, 16), std::invalid_argument);
   EXPECT_THROW(t.add(-1, 2), std::invalid_argument);
+}
+
+TEST(BusyTimeline, ARequestAcrossABlockOfBinsAndAFarOneAddUp) {
+  // Bins are kept in blocks of 2^16 (2^20 cycles): a request over the first
+  // block's end, and one 10^9 cycles on, far past every block before it.
+  BusyTimeline t;
+  const Cycle block = Cycle{1} << 20;
+  t.add(block - 20, 40);  // 4 in the block's last bin but one, 16 in its last, 20 beyond
+  t.add(1'000'000'000, 5);
+  t.add(1'000'000'000, 5);  // a second memory on the same cycles
+  EXPECT_EQ(t.busy(block - 32, block - 16), 4);
+  EXPECT_EQ(t.busy(block - 16, block), 16);
+  EXPECT_EQ(t.busy(block, block + 32), 20);
+  EXPECT_EQ(t.busy(1'000'000'000, 1'000'000'016), 10);
+  EXPECT_EQ(t.busy(0, 1'000'000'016), 50);
+  EXPECT_EQ(t.busy(block + 32, 999'999'984), 0);
+  EXPECT_EQ(t.total(), 50);
+  EXPECT_EQ(t.end(), 1'000'000'005);
 }
 
 TEST(IntervalSeries, AddsUpToTheFrame) {

@@ -12,11 +12,10 @@ void BusyTimeline::add(Cycle start, Cycle cycles) {
   total_ += cycles;
   if (cycles > 0) end_ = std::max(end_, end);
   while (c < end) {
-    const auto bin = static_cast<std::size_t>(c / kBusyGrain);
+    const auto bin_index = static_cast<std::size_t>(c / kBusyGrain);
     const Cycle bin_end = (c / kBusyGrain + 1) * kBusyGrain;
     const Cycle take = std::min(end, bin_end) - c;
-    if (bins_.size() <= bin) bins_.resize(bin + 1, 0);
-    bins_[bin] += take;
+    bin(bin_index) += static_cast<std::uint32_t>(take);
     c += take;
   }
 }
@@ -28,9 +27,28 @@ Cycle BusyTimeline::busy(Cycle from, Cycle to) const {
   }
   Cycle sum = 0;
   for (Cycle b = from / kBusyGrain; b < to / kBusyGrain; ++b) {
-    if (static_cast<std::size_t>(b) < bins_.size()) sum += bins_[static_cast<std::size_t>(b)];
+    sum += bin_value(static_cast<std::size_t>(b));
   }
   return sum;
+}
+
+std::vector<Cycle> BusyTimeline::bins() const {
+  std::vector<Cycle> out(static_cast<std::size_t>((end_ + kBusyGrain - 1) / kBusyGrain), 0);
+  for (std::size_t b = 0; b < out.size(); ++b) out[b] = bin_value(b);
+  return out;
+}
+
+Cycle BusyTimeline::bin_value(std::size_t b) const {
+  const std::size_t block = b >> kBlockBits;
+  if (block >= blocks_.size() || !blocks_[block]) return 0;  // never busy
+  return (*blocks_[block])[b & ((std::size_t{1} << kBlockBits) - 1)];
+}
+
+std::uint32_t& BusyTimeline::bin(std::size_t b) {
+  const std::size_t block = b >> kBlockBits;
+  if (blocks_.size() <= block) blocks_.resize(block + 1);
+  if (!blocks_[block]) blocks_[block] = std::make_unique<Block>();  // zeroed
+  return (*blocks_[block])[b & ((std::size_t{1} << kBlockBits) - 1)];
 }
 
 }  // namespace bm::tlm
