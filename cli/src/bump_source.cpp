@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <atomic>
 #include <memory>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include "bm/cli/image_io.hpp"
 #include "bm/golden/error.hpp"
@@ -266,8 +266,8 @@ BumpPlan plan_bump_source(const BumpSourceOptions& o, Size default_size) {
       if (!heights) throw UsageError("--bump: no built-in map named '" + o.builtin + "'");
       description = o.builtin;
     }
-    gradients = std::make_unique<golden::HeightGradientSource>(std::move(heights), filter, edge,
-                                                               scale);
+    gradients =
+        std::make_unique<golden::HeightGradientSource>(std::move(heights), filter, edge, scale);
     description += ", " + o.filter;
   }
   description += " " + std::to_string(gradients->width()) + "x" +

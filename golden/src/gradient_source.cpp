@@ -37,8 +37,8 @@ void GradientMapSource::rows(int first, int end, Gradient* out) const {
             out);
 }
 
-HeightGradientSource::HeightGradientSource(std::shared_ptr<const HeightRows> heights,
-                                           Filter filter, Edge edge, double bump_scale)
+HeightGradientSource::HeightGradientSource(std::shared_ptr<const HeightRows> heights, Filter filter,
+                                           Edge edge, double bump_scale)
     : heights_(std::move(heights)), filter_(filter), edge_(edge), bump_scale_(bump_scale) {
   if (heights_->width() < 1 || heights_->height() < 1) {
     throw InputError("height map is empty");

@@ -21,13 +21,15 @@ constexpr Edge kAllEdges[] = {Edge::kClamp, Edge::kWrap};
 HeightMap irregular(int width, int height) {
   HeightMap h(width, height);
   for (int j = 0; j < height; ++j) {
-    for (int i = 0; i < width; ++i) h.at(i, j) = std::fmod(0.37 * i * i + 0.61 * j + 0.13 * i * j, 1.0);
+    for (int i = 0; i < width; ++i)
+      h.at(i, j) = std::fmod(0.37 * i * i + 0.61 * j + 0.13 * i * j, 1.0);
   }
   return h;
 }
 
 std::vector<Gradient> band(const GradientSource& s, int first, int end) {
-  std::vector<Gradient> out(static_cast<std::size_t>(end - first) * static_cast<std::size_t>(s.width()));
+  std::vector<Gradient> out(static_cast<std::size_t>(end - first) *
+                            static_cast<std::size_t>(s.width()));
   s.rows(first, end, out.data());
   return out;
 }
@@ -57,8 +59,8 @@ TEST(HeightGradientSource, EveryBandEqualsTheWholeMapsGradientsValueForValue) {
 
 TEST(HeightGradientSource, OneRowAndOneColumnMapsHaveNoSlope) {
   for (Edge e : kAllEdges) {
-    const HeightGradientSource row(std::make_shared<HeightMapRows>(irregular(5, 1)),
-                                   Filter::kSobel, e, 1.0);
+    const HeightGradientSource row(std::make_shared<HeightMapRows>(irregular(5, 1)), Filter::kSobel,
+                                   e, 1.0);
     for (const Gradient& g : band(row, 0, 1)) EXPECT_EQ(g.fv, 0.0);
     const HeightGradientSource column(std::make_shared<HeightMapRows>(irregular(1, 5)),
                                       Filter::kSobel, e, 1.0);
@@ -104,10 +106,10 @@ TEST(HeightGradientSource, RefusesAnEmptyMapAndANonFiniteScale) {
   EXPECT_THROW(HeightGradientSource(std::make_shared<HeightMapRows>(HeightMap()), Filter::kCentral,
                                     Edge::kWrap, 1.0),
                InputError);
-  EXPECT_THROW(HeightGradientSource(std::make_shared<HeightMapRows>(irregular(2, 2)),
-                                    Filter::kCentral, Edge::kWrap,
-                                    std::numeric_limits<double>::infinity()),
-               InputError);
+  EXPECT_THROW(
+      HeightGradientSource(std::make_shared<HeightMapRows>(irregular(2, 2)), Filter::kCentral,
+                           Edge::kWrap, std::numeric_limits<double>::infinity()),
+      InputError);
 }
 
 TEST(GradientMap, OfABuiltInMapsRowsEqualsTheGradientsOfItsWholeHeights) {

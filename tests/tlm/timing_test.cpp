@@ -62,13 +62,12 @@ SyntheticStream synthetic_stream(const model::Params& p, int tex_w, int tex_h,
   h.edge = golden::Edge::kWrap;
   const std::int64_t theta_codes = std::int64_t{1} << p.host.texel_theta_bits;
   const std::int64_t phi_codes = std::int64_t{1} << p.host.texel_phi_bits;
-  auto texture =
-      std::make_shared<model::AngularTexture>(tex_w, tex_h, model::texel_word_format(p));
+  auto texture = std::make_shared<model::AngularTexture>(tex_w, tex_h, model::texel_word_format(p));
   for (int j = 0; j < tex_h; ++j) {
     for (int i = 0; i < tex_w; ++i) {
       // phi codes are signed, [-2^(P-1), 2^(P-1)).
-      texture->set(i, j,
-                   {(37 * i + 101 * j) % theta_codes, (53 * i + 17 * j) % phi_codes - phi_codes / 2});
+      texture->set(
+          i, j, {(37 * i + 101 * j) % theta_codes, (53 * i + 17 * j) % phi_codes - phi_codes / 2});
     }
   }
   h.texture = texture.get();
