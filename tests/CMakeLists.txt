@@ -71,6 +71,27 @@ add_test(NAME cli.end_to_end
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
 # COST: started among the first (seconds; see synth.units in rtl/).
 set_tests_properties(cli.end_to_end PROPERTIES LABELS cli COST 50)
+# Peak memory of `simulate` on flat, whose bump map is the frame's size: the
+# README's per-pixel figure (the code image 2 bytes, the covered mask 1, the
+# early depth test's nearest-triangle grid 1, the texel words 4 and the busy
+# timeline 0.25 a cycle, one cycle a fragment here) times the pixels, plus
+# 48 MiB for the program and its libraries (about 12 MB) and the first
+# pass's bands of depths (32 MiB each), which are gone before the code image
+# and the mask are made. Measured: 71 MB of 85 at 2048x2048; the map's
+# gradients held whole with 16-byte texels, as before, took 146 MB there.
+add_executable(bm_peak_rss memory/peak_rss_main.cpp)
+target_link_libraries(bm_peak_rss PRIVATE bm_warnings)
+set(bm_flat_bytes_per_pixel_x4 33)  # 8.25 bytes a pixel
+set(bm_peak_rss_fixed_mib 48)
+foreach(side 2048 4096)
+  math(EXPR limit "${side} * ${side} * ${bm_flat_bytes_per_pixel_x4} / 4 + ${bm_peak_rss_fixed_mib} * 1048576")
+  add_test(NAME memory.flat_${side}
+           COMMAND bm_peak_rss ${limit} $<TARGET_FILE:bumpsim> simulate --scene flat
+                   --size ${side}x${side})
+endforeach()
+set_tests_properties(memory.flat_2048 PROPERTIES LABELS cli TIMEOUT 300)
+# Tens of seconds: 16.8 million fragments.
+set_tests_properties(memory.flat_4096 PROPERTIES LABELS "cli;long" TIMEOUT 900)
 # A real single-node Slurm cluster on this machine runs a sweep, whose
 # database must equal the same sweep run by the local engine (root, and
 # Debian's slurm-wlm and munge, which scripts/setup installs).
