@@ -89,9 +89,8 @@ foreach(side 2048 4096)
            COMMAND bm_peak_rss ${limit} $<TARGET_FILE:bumpsim> simulate --scene flat
                    --size ${side}x${side})
 endforeach()
-set_tests_properties(memory.flat_2048 PROPERTIES LABELS cli TIMEOUT 300)
-# Tens of seconds: 16.8 million fragments.
-set_tests_properties(memory.flat_4096 PROPERTIES LABELS "cli;long" TIMEOUT 900)
+# About 5 and 11 seconds (4.2 and 16.8 million fragments).
+set_tests_properties(memory.flat_2048 memory.flat_4096 PROPERTIES LABELS cli TIMEOUT 300)
 # A real single-node Slurm cluster on this machine runs a sweep, whose
 # database must equal the same sweep run by the local engine (root, and
 # Debian's slurm-wlm and munge, which scripts/setup installs).
