@@ -38,6 +38,8 @@ add_subdirectory(scene)
 # Formal proofs of the RTL's FIFO, credit and port units (label formal); they
 # read rtl/*.sv directly, so they do not depend on BM_BUILD_RTL.
 add_subdirectory(formal)
+# scripts/mutate's catalogue (label mutate) and a short mutation run (long).
+add_subdirectory(mutate)
 # RTL against the datapath, one executable per parameter set (label rtl).
 if(BM_BUILD_RTL)
   add_subdirectory(rtl)

@@ -10,6 +10,10 @@
 # generator (bm_rtl_build); this project verilates bm_top with the files that
 # generator writes, as tb/CMakeLists.txt does for tb/configs, and compiles only
 # tb/src/regression.cpp and regress_main.cpp besides.
+#
+# -DBM_RTL_SOURCE_DIR=<dir> verilates the RTL of another folder (a copy of
+# rtl/ with its CMakeLists.txt) instead of the repository's: scripts/mutate
+# builds each mutant so, in a folder named by the hash of the mutated copy.
 cmake_minimum_required(VERSION 3.25)
 project(bumpsim_hardware LANGUAGES CXX)
 
@@ -41,7 +45,12 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(verilator REQUIRED)
 include(${BM_MAIN_BUILD}/bumpsim-libraries.cmake)
 
-add_subdirectory(${repo}/rtl rtl)
+set(BM_RTL_SOURCE_DIR ${repo}/rtl CACHE PATH "the RTL folder to verilate (a copy of rtl/)")
+if(NOT EXISTS ${BM_RTL_SOURCE_DIR}/CMakeLists.txt)
+  message(FATAL_ERROR "tb/hardware: BM_RTL_SOURCE_DIR ${BM_RTL_SOURCE_DIR} holds no RTL "
+                      "(no CMakeLists.txt)")
+endif()
+add_subdirectory(${BM_RTL_SOURCE_DIR} rtl)
 set(BM_RTL_BUILD_PREBUILT ${BM_MAIN_BUILD}/bm_rtl_build)
 include(${repo}/tb/cmake/bm_rtl_pipelines.cmake)
 bm_rtl_pipelines(bm_rtl_pipelines SHININESS 32 CONFIGS ${BM_HARDWARE_NAME}=${BM_HARDWARE})
