@@ -54,6 +54,13 @@ add_subdirectory(${BM_RTL_SOURCE_DIR} rtl)
 set(BM_RTL_BUILD_PREBUILT ${BM_MAIN_BUILD}/bm_rtl_build)
 include(${repo}/tb/cmake/bm_rtl_pipelines.cmake)
 bm_rtl_pipelines(bm_rtl_pipelines SHININESS 32 CONFIGS ${BM_HARDWARE_NAME}=${BM_HARDWARE})
+# The Verilated code is built with -O3 (cmake/bm_verilated.cmake); a build
+# that is run briefly and once, as a mutant's, may trade simulation speed for
+# compile time with a lower level here (e.g. -O1; it comes after the -O3).
+set(BM_VERILATED_OPTIMIZATION "" CACHE STRING "an optimization flag for the Verilated pipeline, after -O3")
+if(BM_VERILATED_OPTIMIZATION)
+  target_compile_options(bm_rtl_pipelines PRIVATE ${BM_VERILATED_OPTIMIZATION})
+endif()
 
 add_library(bm_regress STATIC ${repo}/tb/src/regression.cpp)
 target_link_libraries(bm_regress PUBLIC bm_regress_support bm_rtl_pipelines PRIVATE bm_warnings)
