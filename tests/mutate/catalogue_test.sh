@@ -24,8 +24,8 @@ listed=$(scripts/mutate --list)
 for id in credits_pop_free l1_fifo_shallow a1_phi_saturates a1_zero_xy_phi_pi a3_knot_beyond_last; do
   grep -q "^$id " <<< "$listed" || fail "the catalogue lacks the escape $id"
 done
-grep -q "^credits_pop_free  *bm_credits.sv  *- " <<< "$listed" || fail "credits_pop_free is not listed as a non-equivalent mutant of bm_credits.sv"
-grep -q "^a1_gain_signed  *bm_a1_to_angles.sv  *equivalent " <<< "$listed" || fail "a1_gain_signed is not listed as equivalent"
+grep -q "^credits_pop_free  *bm_credits.sv  *default  *- " <<< "$listed" || fail "credits_pop_free is not listed as a non-equivalent mutant of bm_credits.sv"
+grep -q "^a1_gain_signed  *bm_a1_to_angles.sv  *default  *equivalent " <<< "$listed" || fail "a1_gain_signed is not listed as equivalent"
 
 # refused: ARGS... EXPECTED-MESSAGE-PART
 refused() {
