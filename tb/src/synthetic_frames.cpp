@@ -62,7 +62,12 @@ std::unique_ptr<SyntheticFrame> corner_frame(const model::Params& p, double shin
   const std::int64_t fmax = max_signed(fb);
   const std::int64_t fmin = min_signed(fb);
   const model::FxFrame saturating{V{fmax, fmax, fmax}, V{fmin, fmin, fmin}, V{fmax, fmin, fmax}};
-  const std::vector<model::FxFrame> frames = {identity, rotated, saturating};
+  // Rows of 1/2: L1's dot product of the smallest vectors (one LSB) is a tie
+  // at half an LSB, which the vertex rounding decides (convergent: 0, half
+  // up or ties to odd: 1 LSB), and a zero l' or h' against a one-LSB one
+  // reaches the output code (theta 0 against pi/2 or pi).
+  const model::FxFrame halved{V{f1 / 2, 0, 0}, V{0, f1 / 2, 0}, V{0, 0, f1 / 2}};
+  const std::vector<model::FxFrame> frames = {identity, rotated, saturating, halved};
   const std::int64_t vmax = max_signed(vb);
   const std::int64_t vmin = min_signed(vb);
   const std::vector<V> vectors = {

@@ -582,7 +582,7 @@ if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
     regress --scene corners --report "$work/missing/r.json"
   if expect_ok "regress corners" regress --scene corners --seeds 2 --backpressure 0.3 \
     --report "$out/regress.json"; then
-    grep -q '^PASS: 1170 fragments compared under 2 X seed(s), 0 value mismatches, 0 cycle mismatches' \
+    grep -q '^PASS: 1560 fragments compared under 2 X seed(s), 0 value mismatches, 0 cycle mismatches' \
       "$work/stdout" ||
       fail "regress corners: $(tail -1 "$work/stdout")"
     grep -q '"clean": true' "$out/regress.json" || fail "regress --report does not say clean"
@@ -593,7 +593,7 @@ if [[ ${BM_EXPECT_REGRESS:-0} == 1 ]]; then
     "a1_fifo_depth": 3}}' >"$in/regress_angle_build.json"
   if expect_ok "regress angle build" regress --scene corners --seeds 1 --backpressure 0.3 \
     --params "$in/regress_angle_build.json"; then
-    grep -q '^PASS: 1170 fragments compared under 1 X seed(s), 0 value mismatches, 0 cycle mismatches' \
+    grep -q '^PASS: 1560 fragments compared under 1 X seed(s), 0 value mismatches, 0 cycle mismatches' \
       "$work/stdout" ||
       fail "regress angle build: $(tail -1 "$work/stdout")"
   fi

@@ -25,7 +25,8 @@ struct SyntheticFrame {
 // h on the poles (theta 0 and pi, and zero x, y with the smallest z either
 // side) and across the phi wrap (-x, with y just either side of 0, and just
 // below +pi), frames whose rows add up past full scale (L1 and L2
-// saturate), corner barycentrics (each vertex, w1 + w2 = 2, which clamps
+// saturate) and frames of rows 1/2 (L1's dot products of the smallest
+// vectors are ties, decided by the vertex rounding), corner barycentrics (each vertex, w1 + w2 = 2, which clamps
 // w0), the extreme texels (theta 0 and full, phi most negative and most
 // positive, and normals near the tangent plane at phi = +-pi/2, where a
 // one-LSB error of a light's phi near +-pi moves the code), and the full
