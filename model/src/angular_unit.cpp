@@ -38,11 +38,14 @@ std::int64_t angular_dot(FxAngles n, FxAngles v, const Params& p, const Tables& 
   const std::int64_t twice = (one + c_dphi) * c_minus + (one - c_dphi) * c_plus;
   const std::int64_t rounded =
       align_fraction(twice, 2 * a.cos_entry_bits + 1, a.shade_frac_bits, a.shade_rounding);
-  bool over = false;
-  const std::int64_t out =
-      fit(rounded, Format{a.shade_frac_bits + 2, 2, true}, Overflow::kSaturate, &over);
-  if (over && saturated) *saturated = true;
-  return out;
+  // Saturated to s2.(shade_frac_bits): fit() on that format without its
+  // format check (the widths are validated with the parameter set; A3 runs
+  // this twice per fragment).
+  const std::int64_t hi = (std::int64_t{1} << (a.shade_frac_bits + 1)) - 1;
+  const std::int64_t lo = -hi - 1;
+  if (rounded >= lo && rounded <= hi) return rounded;
+  if (saturated) *saturated = true;
+  return rounded < lo ? lo : hi;
 }
 
 std::int64_t specular_power(std::int64_t c, const Params& p, const Tables& t) {
@@ -71,11 +74,10 @@ std::int64_t shade(FxAngles n, FxAngles l, FxAngles h, ShadeCoefficients k, cons
   }
   const std::int64_t max_code = (std::int64_t{1} << a.output_bits) - 1;
   const std::int64_t code = shift_right_rounded(intensity * max_code, s, a.output_rounding);
-  bool over = false;
-  const std::int64_t out =
-      fit(code, Format{a.output_bits, a.output_bits, false}, Overflow::kSaturate, &over);
-  if (over && clipped) *clipped = true;
-  return out;
+  // Saturated to u(output_bits).0, as fit() on that (validated) format.
+  if (code >= 0 && code <= max_code) return code;
+  if (clipped) *clipped = true;
+  return code < 0 ? 0 : max_code;
 }
 
 }  // namespace bm::model

@@ -7,26 +7,6 @@ namespace bm::model {
 
 namespace {
 
-// Narrowing of an exact intermediate with `from_frac` fraction bits to the
-// signed format s2.(bits-2): rounded right shift, then saturation.
-// (fit() with Overflow::kSaturate on Format{bits, 2, true}, without its
-// format check: the widths are validated with the parameter set, and this is
-// the light unit's hot path.)
-std::int64_t narrow(std::int64_t raw, int from_frac, int bits, Rounding r, bool* saturated) {
-  const int to_frac = bits - 2;
-  const std::int64_t shifted = align_fraction(raw, from_frac, to_frac, r);
-  const std::int64_t hi = (std::int64_t{1} << (bits - 1)) - 1;
-  const std::int64_t lo = -hi - 1;
-  if (shifted >= lo && shifted <= hi) return shifted;
-  if (saturated) *saturated = true;
-  return shifted < lo ? lo : hi;
-}
-
-FxVec3 narrow(FxVec3 v, int from_frac, int bits, Rounding r, bool* saturated) {
-  return {narrow(v.x, from_frac, bits, r, saturated), narrow(v.y, from_frac, bits, r, saturated),
-          narrow(v.z, from_frac, bits, r, saturated)};
-}
-
 std::int64_t dot(FxVec3 a, FxVec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 int bit_length(std::uint64_t v) {
@@ -47,25 +27,14 @@ std::int64_t shift_left_or_right(std::int64_t v, int left) {
 FxVec3 rotate_into_frame(const FxFrame& m, FxVec3 v, const Params& p, bool* saturated) {
   const FxVec3 exact{dot(m.t, v), dot(m.b, v), dot(m.n, v)};
   const int frac = (p.host.frame_bits - 2) + (p.host.vector_bits - 2);
-  return narrow(exact, frac, p.light_unit.vertex_bits, p.light_unit.vertex_rounding, saturated);
+  return detail::narrow(exact, frac, p.light_unit.vertex_bits, p.light_unit.vertex_rounding,
+                        saturated);
 }
 
 std::int64_t first_weight(std::int64_t w1, std::int64_t w2, const Params& p) {
   const std::int64_t one = std::int64_t{1} << p.host.bary_frac_bits;
   const std::int64_t w0 = one - w1 - w2;
   return w0 < 0 ? 0 : w0;
-}
-
-FxVec3 interpolate(const std::array<FxVec3, 3>& v, const std::array<std::int64_t, 3>& w,
-                   const Params& p, bool* saturated) {
-  FxVec3 acc;
-  for (int k = 0; k < 3; ++k) {
-    acc.x += w[k] * v[k].x;
-    acc.y += w[k] * v[k].y;
-    acc.z += w[k] * v[k].z;
-  }
-  const int frac = p.host.bary_frac_bits + (p.light_unit.vertex_bits - 2);
-  return narrow(acc, frac, p.light_unit.interp_bits, p.light_unit.interp_rounding, saturated);
 }
 
 FxVec3 renormalize(FxVec3 v, const Params& p, const Tables& t, bool* saturated) {
@@ -93,7 +62,7 @@ FxVec3 renormalize(FxVec3 v, const Params& p, const Tables& t, bool* saturated) 
   // v / |v| = v r 2^s: the product has in_frac + ef fraction bits, and the
   // factor 2^s moves the binary point.
   const FxVec3 prod{v.x * r, v.y * r, v.z * r};
-  return narrow(prod, in_frac + ef - s, l.interp_bits, l.renorm_rounding, saturated);
+  return detail::narrow(prod, in_frac + ef - s, l.interp_bits, l.renorm_rounding, saturated);
 }
 
 FxAngles interpolate_angles(const std::array<FxAngles, 3>& a, const std::array<std::int64_t, 3>& w,

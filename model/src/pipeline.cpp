@@ -1,5 +1,7 @@
 #include "bm/model/pipeline.hpp"
 
+#include <algorithm>
+
 #include "bm/model/cordic.hpp"
 #include "bm/model/light_unit.hpp"
 
@@ -24,26 +26,34 @@ TriangleState setup_triangle(const std::array<VertexWord, 3>& v, const Params& p
   return s;
 }
 
-LightVectors l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
-                         const Tables& t, DatapathCounters& c) {
+void l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
+                 const Tables& t, DatapathCounters& c, LightVectors& out) {
   const std::array<std::int64_t, 3> w{first_weight(f.w1, f.w2, p), f.w1, f.w2};
   ++c.fragments;
-  LightVectors out;
   if (p.light_unit.domain == Domain::kAngle) {
-    out.l_angles = interpolate_angles(tri.l_angles, w, p);
-    out.h_angles = interpolate_angles(tri.h_angles, w, p);
-    return out;
+    out = {{}, {}, {}, interpolate_angles(tri.l_angles, w, p),
+           interpolate_angles(tri.h_angles, w, p)};
+    return;
   }
   bool sat = false;
-  out.l = interpolate(tri.l, w, p, &sat);
-  out.h = interpolate(tri.h, w, p, &sat);
+  const FxVec3 l = interpolate(tri.l, w, p, &sat);
+  const FxVec3 h = interpolate(tri.h, w, p, &sat);
   c.l2_saturated += sat;
-  out.l_interpolated = out.l;
-  if (p.light_unit.renormalize == Renormalize::kOff) return out;  // the common case, no calls
+  if (p.light_unit.renormalize == Renormalize::kOff) {  // the common case
+    out = {l, h, l, {}, {}};
+    return;
+  }
   bool renorm_sat = false;
-  out.l = renormalize(out.l, p, t, &renorm_sat);
-  out.h = renormalize(out.h, p, t, &renorm_sat);
+  const FxVec3 l_unit = renormalize(l, p, t, &renorm_sat);
+  const FxVec3 h_unit = renormalize(h, p, t, &renorm_sat);
   c.renorm_saturated += renorm_sat;
+  out = {l_unit, h_unit, l, {}, {}};
+}
+
+LightVectors l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
+                         const Tables& t, DatapathCounters& c) {
+  LightVectors out;
+  l2_fragment(tri, f, p, t, c, out);
   return out;
 }
 
@@ -60,6 +70,31 @@ LightAngles a1_fragment(const LightVectors& v, const Params& p, const Tables& t)
   out.h = lh[1];
   out.l_vector = v.l_interpolated;
   return out;
+}
+
+void a1_fragments(const LightVectors* const* v, std::size_t n, const Params& p, const Tables& t,
+                  LightAngles* const* out) {
+  if (p.light_unit.domain == Domain::kAngle) {
+    for (std::size_t k = 0; k < n; ++k) *out[k] = a1_fragment(*v[k], p, t);
+    return;
+  }
+  const int frac = p.light_unit.interp_bits - 2;
+  constexpr std::size_t kFragments = kVectorGroup / 2;  // l' and h' each
+  for (std::size_t first = 0; first < n; first += kFragments) {
+    const std::size_t count = std::min(kFragments, n - first);
+    std::array<const FxVec3*, kVectorGroup> vectors;
+    std::array<FxAngles*, kVectorGroup> angles;
+    for (std::size_t k = 0; k < count; ++k) {
+      const LightVectors& in = *v[first + k];
+      LightAngles& o = *out[first + k];
+      vectors[2 * k] = &in.l;
+      vectors[2 * k + 1] = &in.h;
+      angles[2 * k] = &o.l;
+      angles[2 * k + 1] = &o.h;
+      o.l_vector = in.l_interpolated;
+    }
+    vectors_to_angles(vectors.data(), 2 * count, frac, p, t, angles.data());
+  }
 }
 
 LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -322,6 +323,60 @@ TEST(VectorPairToAngles, EqualsTwoSingleConversions) {
       const FxAngles alone_b = vector_to_angles(b, s.in_frac, p, t);
       ASSERT_EQ(pair[0], alone_a) << show(a) << " beside " << show(b);
       ASSERT_EQ(pair[1], alone_b) << show(b) << " beside " << show(a);
+    }
+  }
+}
+
+TEST(VectorsToAngles, EqualsSingleConversions) {
+  // The batch runs kVectorGroup CORDICs side by side in 32-bit SIMD lanes
+  // when every value fits them, else in 64-bit lanes; either way each vector
+  // must get what vector_to_angles gives it alone: zero vectors, poles,
+  // negative x or z, batches that fill no whole group, and operands too
+  // large for 32-bit lanes (30 CORDIC fraction bits, or vectors beyond the
+  // s2 range) beside ones that fit.
+  struct Set {
+    int iterations, frac_bits, in_frac;
+    Rounding rounding;
+  };
+  for (const Set& s : {Set{12, 16, 16, Rounding::kRoundHalfUp}, Set{8, 12, 16, Rounding::kTruncate},
+                       Set{16, 20, 14, Rounding::kConvergent},
+                       Set{30, 30, 16, Rounding::kRoundHalfUp},
+                       Set{24, 27, 25, Rounding::kConvergent}}) {
+    SCOPED_TRACE(::testing::Message() << "n " << s.iterations << " C " << s.frac_bits);
+    Params p;
+    p.angular_unit.cordic_iterations = s.iterations;
+    p.angular_unit.cordic_frac_bits = s.frac_bits;
+    p.angular_unit.cordic_rounding = s.rounding;
+    validate(p);
+    const Tables t = make_tables(p, 32.0);
+    const std::int64_t one = std::int64_t{1} << s.in_frac;
+    std::vector<FxVec3> vs = {{0, 0, 0},    {0, 0, one},  {0, 0, -one}, {one, 0, 0},
+                              {-one, 0, 0}, {0, -one, 0}, {-1, 1, -1},  {1, 0, 0}};
+    std::mt19937_64 rng(23);
+    std::uniform_int_distribution<std::int64_t> c(-2 * one, 2 * one);
+    std::uniform_int_distribution<std::int64_t> small(-2, 2);
+    // As large as keeps z times the gain inside 64 bits.
+    const int large_bits =
+        std::min(40, 60 - s.frac_bits - std::max(0, s.frac_bits - s.in_frac));
+    std::uniform_int_distribution<std::int64_t> large(-(std::int64_t{1} << large_bits),
+                                                      std::int64_t{1} << large_bits);
+    for (int k = 0; k < 3000; ++k) vs.push_back({c(rng), c(rng), c(rng)});
+    for (int k = 0; k < 200; ++k) vs.push_back({small(rng), small(rng), small(rng)});
+    for (int k = 0; k < 100; ++k) vs.push_back({large(rng), c(rng), large(rng)});
+    std::vector<const FxVec3*> in;
+    for (const FxVec3& v : vs) in.push_back(&v);
+    std::vector<FxAngles> got(vs.size());
+    std::vector<FxAngles*> out;
+    for (FxAngles& a : got) out.push_back(&a);
+    // Batches of 1 to 2 kVectorGroup + 1 vectors, one after another.
+    std::size_t first = 0;
+    for (std::size_t n = 1; first < vs.size(); n = n % (2 * kVectorGroup + 1) + 1) {
+      const std::size_t count = std::min(n, vs.size() - first);
+      vectors_to_angles(in.data() + first, count, s.in_frac, p, t, out.data() + first);
+      first += count;
+    }
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      ASSERT_EQ(got[i], vector_to_angles(vs[i], s.in_frac, p, t)) << show(vs[i]) << " at " << i;
     }
   }
 }

@@ -227,5 +227,52 @@ TEST(StageTimer, ExactRefusesAnAcceptBeforeThePreviousPop) {
   EXPECT_THROW(t.accept(1), std::logic_error);
 }
 
+TEST(StageTimer, ExactBatchesAcceptUpToTheirSizeBeforeThePops) {
+  // L = 1, II = 1, D = 2, batches of 2, items in[k] = k. Items 0 and 1 are
+  // accepted on 0 and 1 before either pop is known; their pops (5 and 6) come
+  // back later (ExactBatchesGiveTheStampsOfOneItemAtATime); a third item
+  // before them is refused.
+  StageTimer batched({1, 1, 2}, true, 2);
+  EXPECT_EQ(batched.accept(0), 0);
+  batched.arrived(1);
+  EXPECT_EQ(batched.accept(1), 1);
+  batched.arrived(2);
+  EXPECT_THROW(batched.accept(2), std::logic_error);
+}
+
+TEST(StageTimer, ExactBatchesGiveTheStampsOfOneItemAtATime) {
+  // The same items with pops 5, 6, 9, 10, in batches of 2 and one at a time:
+  // a[2] = max(2, 2, p[0] + 1 = 6) = 6 and a[3] = max(3, 7, p[1] + 1 = 7) = 7
+  // both ways. Cycle 2 holds items 0 and 1: peak 2.
+  StageTimer batched({1, 1, 2}, true, 2);
+  StageTimer single({1, 1, 2}, true);
+  const Cycle pops[] = {5, 6, 9, 10};
+  Cycle a[4];
+  for (int k = 0; k < 4; ++k) {
+    a[k] = single.accept(k);
+    single.arrived(single.done(a[k]));
+    single.popped(pops[k]);
+  }
+  EXPECT_EQ(a[2], 6);
+  EXPECT_EQ(a[3], 7);
+  for (int first = 0; first < 4; first += 2) {
+    for (int k = first; k < first + 2; ++k) {
+      EXPECT_EQ(batched.accept(k), a[k]) << k;
+      batched.arrived(batched.done(a[k]));
+    }
+    for (int k = first; k < first + 2; ++k) batched.popped(pops[k]);
+  }
+  EXPECT_EQ(batched.stats().credit_stall, single.stats().credit_stall);
+  EXPECT_EQ(batched.stats().ii_stall, single.stats().ii_stall);
+  EXPECT_EQ(batched.stats().peak_occupancy, 2);
+  EXPECT_EQ(single.stats().peak_occupancy, 2);
+}
+
+TEST(StageTimer, AnExactBatchDeeperThanTheFifoIsRefused) {
+  EXPECT_THROW(StageTimer({3, 1, 4}, true, 5), std::invalid_argument);
+  EXPECT_THROW(StageTimer({3, 1, 4}, true, 0), std::invalid_argument);
+  EXPECT_NO_THROW(StageTimer({3, 1, 4}, false, 256));  // loosely timed: no credits
+}
+
 }  // namespace
 }  // namespace bm::tlm

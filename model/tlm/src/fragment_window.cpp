@@ -11,12 +11,8 @@ FragmentWindow::FragmentWindow(model::FragmentFeed& feed, int pipes, int width, 
       codes_(width, height, 0),
       covered_(width, height, 0) {}
 
-FragmentWindow::Chunk* FragmentWindow::find(std::int64_t index) {
+FragmentWindow::Chunk* FragmentWindow::search(std::int64_t index) {
   if (index < 0 || chunks_.empty() || index < chunks_.front().first) return nullptr;
-  if (last_found_ < chunks_.size()) {
-    Chunk& c = chunks_[last_found_];
-    if (index >= c.first && index < c.end()) return &c;
-  }
   for (std::size_t k = 0; k < chunks_.size(); ++k) {
     Chunk& c = chunks_[k];
     if (index >= c.first && index < c.end()) {

@@ -7,7 +7,11 @@ namespace bm::tlm {
 LightUnitModule::LightUnitModule(sc_core::sc_module_name name, PipeContext& context)
     : StageModule(name, context),
       l1_(context.params->microarchitecture.l1, context.credits),
-      l2_(context.params->microarchitecture.l2, context.credits) {}
+      l2_(context.params->microarchitecture.l2, context.credits, context.batch) {}
+
+void LightUnitModule::process_batch(FragmentToken* tokens, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) LightUnitModule::process(tokens[k]);
+}
 
 void LightUnitModule::process(FragmentToken& t) {
   const model::Params& p = *context_.params;
@@ -28,9 +32,13 @@ void LightUnitModule::process(FragmentToken& t) {
   l2_.arrived(l2_.done(a));
   t.stamps.l2 = a;
   last_l2_accept_ = a;
-  t.vectors =
-      model::l2_fragment(setup_, t.fragment->word, p, context_.host->tables, context_.counters);
+  model::l2_fragment(setup_, t.fragment->word, p, context_.host->tables, context_.counters,
+                     t.vectors);
   t.ready = l2_.done(a);
+}
+
+void LightUnitModule::returned_batch(const FragmentToken* tokens, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) l2_.popped(tokens[k].stamps.a1);
 }
 
 void LightUnitModule::returned(const FragmentToken& t) { l2_.popped(t.stamps.a1); }

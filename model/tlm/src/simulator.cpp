@@ -2,6 +2,7 @@
 
 #include <tlm_utils/tlm_quantumkeeper.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -71,6 +72,11 @@ void require_simulated(const model::Params& p, const model::HostStream& host) {
   }
 }
 
+std::size_t exact_batch_limit(const model::MicroArchParams& m) {
+  const int depth = std::min({m.l2.fifo_depth, m.a1.fifo_depth, m.a2_fifo_depth, m.a3.fifo_depth});
+  return static_cast<std::size_t>(std::max(depth, 1));
+}
+
 std::string to_string(TimingMode m) { return m == TimingMode::kExact ? "exact" : "loose"; }
 
 SimulationResult simulate(const model::HostStream& host, const model::Params& p,
@@ -107,6 +113,10 @@ SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
     }
     if (options.on_fragment) options.on_fragment(t.pipe, t.stamps);
   };
+  const std::size_t batch =
+      exact ? (options.exact_batch == 0 ? exact_batch_limit(m)
+                                        : std::min(options.exact_batch, exact_batch_limit(m)))
+            : options.loose_batch;
   std::vector<std::int64_t> done(static_cast<std::size_t>(m.pipes), 0);
   // TIMING.md section 11: one memory system for all pipes, whose pipes then
   // run as threads (SharedMemoryModule waits for the others' requests).
@@ -122,7 +132,8 @@ SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
   std::vector<std::unique_ptr<Pipe>> pipes;
   for (int i = 0; i < m.pipes; ++i) {
     auto pipe = std::make_unique<Pipe>();
-    pipe->context = {&p, &host, clock, i, exact, {}, &r.memory_busy};
+    pipe->context = {&p, &host, clock, i, exact, exact ? static_cast<std::int64_t>(batch) : 1, {},
+                     &r.memory_busy};
     PipeContext& c = pipe->context;
     const std::string n = "pipe" + std::to_string(i) + "_";
     auto progress = [&, i](std::int64_t sent) {
@@ -133,7 +144,7 @@ SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
       options.progress(all, r.fragments);
     };
     pipe->source = std::make_unique<SourceModule>(
-        (n + "source").c_str(), c, window, m.pipes, exact ? 1 : options.loose_batch, progress, shared, [&shared_memory, i] {
+        (n + "source").c_str(), c, window, m.pipes, batch, progress, shared, [&shared_memory, i] {
           if (shared_memory) shared_memory->finished(i);
         });
     pipe->light = std::make_unique<LightUnitModule>((n + "light_unit").c_str(), c);

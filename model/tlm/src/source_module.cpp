@@ -52,9 +52,9 @@ SourceModule::SourceModule(sc_core::sc_module_name name, PipeContext& context,
   }
 }
 
-void SourceModule::transport(std::vector<FragmentToken>& batch) {
-  extension_.tokens = batch.data();
-  extension_.count = batch.size();
+void SourceModule::transport(FragmentToken* tokens, std::size_t count) {
+  extension_.tokens = tokens;
+  extension_.count = count;
   payload_.set_command(::tlm::TLM_IGNORE_COMMAND);
   payload_.set_data_length(0);
   payload_.set_response_status(::tlm::TLM_INCOMPLETE_RESPONSE);
@@ -72,10 +72,13 @@ void SourceModule::transport(std::vector<FragmentToken>& batch) {
 }
 
 void SourceModule::flush() {
-  if (batch_.empty()) return;
-  transport(batch_);
-  for (const FragmentToken& t : batch_) state_port_.fragment(t.draw, t.stamps.l2, t.stamps.a3);
-  batch_.clear();
+  if (batch_count_ == 0) return;
+  transport(batch_.data(), batch_count_);
+  for (std::size_t k = 0; k < batch_count_; ++k) {
+    const FragmentToken& t = batch_[k];
+    state_port_.fragment(t.draw, t.stamps.l2, t.stamps.a3);
+  }
+  batch_count_ = 0;
   window_.passed(context_.pipe, next_index_);
 }
 
@@ -116,7 +119,7 @@ bool SourceModule::send_until_sync(sc_core::sc_time& sync) {
   if (!started_) {
     next_index_ = context_.pipe;
     next_fragment_ = window_.fragment(next_index_);
-    batch_.reserve(batch_size_);
+    batch_.resize(batch_size_);
     started_ = true;
   }
   keeper_.reset();
@@ -124,7 +127,12 @@ bool SourceModule::send_until_sync(sc_core::sc_time& sync) {
     const std::int64_t index = next_index_;
     const model::HostFragment* fragment = next_fragment_;
     state_changes_before(index);
-    FragmentToken& t = batch_.emplace_back();
+    // The tokens are reused from batch to batch (a fresh one is hundreds of
+    // bytes to clear): the fields the source sets, the stamps and the
+    // filtered flag start afresh; the stages set the rest.
+    FragmentToken& t = batch_[batch_count_++];
+    t.stamps = StageStamps{};
+    t.filtered = false;
     t.index = index;
     t.pipe = context_.pipe;
     t.fragment = fragment;
@@ -143,7 +151,7 @@ bool SourceModule::send_until_sync(sc_core::sc_time& sync) {
     next_index_ += pipes_;
     next_fragment_ = window_.fragment(next_index_);
     if (progress_ && next_ % 4096 == 0) progress_(next_);
-    if (batch_.size() == batch_size_ || next_fragment_ == nullptr) {
+    if (batch_count_ == batch_size_ || next_fragment_ == nullptr) {
       flush();
       // Temporal decoupling: run ahead of SystemC time up to a quantum. (A
       // memory that waited for the other pipes may have let SystemC time

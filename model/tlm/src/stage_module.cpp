@@ -33,10 +33,18 @@ unsigned int StageModule::transport_dbg(::tlm::tlm_generic_payload& /*payload*/)
 
 void StageModule::b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay) {
   TokenExtension& batch = tokens_of(payload);
-  for (std::size_t k = 0; k < batch.count; ++k) process(batch.tokens[k]);
+  process_batch(batch.tokens, batch.count);
   send(out, payload, delay, name());
-  for (std::size_t k = 0; k < batch.count; ++k) returned(batch.tokens[k]);
+  returned_batch(batch.tokens, batch.count);
   payload.set_response_status(::tlm::TLM_OK_RESPONSE);
+}
+
+void StageModule::process_batch(FragmentToken* tokens, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) process(tokens[k]);
+}
+
+void StageModule::returned_batch(const FragmentToken* tokens, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) returned(tokens[k]);
 }
 
 void check_response(const ::tlm::tlm_generic_payload& payload, const char* who) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace bm::tlm {
 
@@ -12,14 +13,20 @@ void CycleQueue::grow() {
   head_ = 0;
 }
 
-StageTimer::StageTimer(model::StageTiming timing, bool credits)
+StageTimer::StageTimer(model::StageTiming timing, bool credits, std::int64_t batch)
     : timing_(timing),
       credits_(credits),
+      batch_(batch),
       pops_(static_cast<std::size_t>(timing.fifo_depth)),
-      estimated_pops_(credits ? 0 : static_cast<std::size_t>(timing.fifo_depth)) {}
+      estimated_pops_(credits ? 0 : static_cast<std::size_t>(timing.fifo_depth)) {
+  if (credits && (batch < 1 || batch > timing.fifo_depth)) {
+    throw std::invalid_argument("StageTimer: a batch of " + std::to_string(batch) +
+                                " items with a FIFO of " + std::to_string(timing.fifo_depth));
+  }
+}
 
 void StageTimer::throw_unpopped() {
-  throw std::logic_error("StageTimer: item accepted before the previous was popped");
+  throw std::logic_error("StageTimer: item accepted before the pops its batch needs");
 }
 
 void StageTimer::estimate_pop(Cycle done) {
@@ -29,13 +36,6 @@ void StageTimer::estimate_pop(Cycle done) {
   estimated_pops_[arrival_slot_] = estimate;
   arrival_slot_ = next_slot(arrival_slot_);
   last_estimated_pop_ = estimate;
-}
-
-void StageTimer::count_arrivals() {
-  while (!pending_arrivals_.empty() && popped_ >= counted_) {
-    count_arrival(pending_arrivals_.front());
-    pending_arrivals_.pop_front();
-  }
 }
 
 }  // namespace bm::tlm

@@ -30,7 +30,8 @@ model::Texel decode_texel_word(const unsigned char* bytes, int texel_bytes,
 TexelFetchModule::TexelFetchModule(sc_core::sc_module_name name, PipeContext& context)
     : StageModule(name, context),
       memory("memory"),
-      timer_({1, 1, context.params->microarchitecture.a2_fifo_depth}, context.credits),
+      timer_({1, 1, context.params->microarchitecture.a2_fifo_depth}, context.credits,
+             context.batch),
       texel_bytes_(model::texel_bytes(*context.params)) {
   const model::MicroArchParams& m = context.params->microarchitecture;
   if (m.memory_system.kind == model::MemorySystemKind::kShared) {
@@ -91,6 +92,10 @@ Cycle TexelFetchModule::read(Cycle issue, std::uint64_t address, int bytes, unsi
   return last_response_;
 }
 
+void TexelFetchModule::process_batch(FragmentToken* tokens, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) TexelFetchModule::process(tokens[k]);
+}
+
 void TexelFetchModule::process(FragmentToken& t) {
   const model::Params& p = *context_.params;
   const model::HostStream& host = *context_.host;
@@ -145,6 +150,10 @@ void TexelFetchModule::process(FragmentToken& t) {
   t.stamps.a2_last_request = last_issue;
   t.stamps.a2_response = r;
   t.ready = r;
+}
+
+void TexelFetchModule::returned_batch(const FragmentToken* tokens, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) timer_.popped(tokens[k].stamps.a3);
 }
 
 void TexelFetchModule::returned(const FragmentToken& t) { timer_.popped(t.stamps.a3); }

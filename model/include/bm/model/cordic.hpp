@@ -5,6 +5,7 @@
 // theta. Scaling z by the CORDIC gain K keeps both operands of the second
 // CORDIC equally scaled, so no vector is ever normalized.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "bm/model/fx_vec.hpp"
@@ -32,5 +33,13 @@ FxAngles vector_to_angles(FxVec3 v, int in_frac, const Params& p, const Tables& 
 // dependent steps.
 std::array<FxAngles, 2> vector_pair_to_angles(FxVec3 a, FxVec3 b, int in_frac, const Params& p,
                                               const Tables& t);
+
+// vector_to_angles of *v[0], ..., *v[n-1] into *out[0], ..., *out[n-1], bit
+// for bit, kVectorGroup at a time side by side in 32-bit SIMD lanes where
+// every CORDIC value fits them (else in 64-bit lanes): A1 on a batch of
+// fragments, wherever each fragment keeps its vectors.
+constexpr std::size_t kVectorGroup = 8;
+void vectors_to_angles(const FxVec3* const* v, std::size_t n, int in_frac, const Params& p,
+                       const Tables& t, FxAngles* const* out);
 
 }  // namespace bm::model

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 
+#include "bm/model/fixed.hpp"
 #include "bm/model/fx_vec.hpp"
 #include "bm/model/params.hpp"
 #include "bm/model/tables.hpp"
@@ -21,10 +22,44 @@ FxVec3 rotate_into_frame(const FxFrame& m, FxVec3 v, const Params& p, bool* satu
 // exactly whatever the host rounded.
 std::int64_t first_weight(std::int64_t w1, std::int64_t w2, const Params& p);
 
+namespace detail {
+// Narrowing of an exact intermediate with `from_frac` fraction bits to the
+// signed format s2.(bits-2): rounded right shift, then saturation.
+// (fit() with Overflow::kSaturate on Format{bits, 2, true}, without its
+// format check: the widths are validated with the parameter set, and this is
+// the light unit's hot path.)
+inline std::int64_t narrow(std::int64_t raw, int from_frac, int bits, Rounding r,
+                           bool* saturated) {
+  const int to_frac = bits - 2;
+  const std::int64_t shifted = align_fraction(raw, from_frac, to_frac, r);
+  const std::int64_t hi = (std::int64_t{1} << (bits - 1)) - 1;
+  const std::int64_t lo = -hi - 1;
+  if (shifted >= lo && shifted <= hi) return shifted;
+  if (saturated) *saturated = true;
+  return shifted < lo ? lo : hi;
+}
+
+inline FxVec3 narrow(FxVec3 v, int from_frac, int bits, Rounding r, bool* saturated) {
+  return {narrow(v.x, from_frac, bits, r, saturated), narrow(v.y, from_frac, bits, r, saturated),
+          narrow(v.z, from_frac, bits, r, saturated)};
+}
+}  // namespace detail
+
 // L2: sum_k w_k v_k. In: s2.(vertex_bits-2) vectors, u1.(bary_frac_bits)
-// weights. Out: s2.(interp_bits-2), interp_rounding, saturated.
-FxVec3 interpolate(const std::array<FxVec3, 3>& v, const std::array<std::int64_t, 3>& w,
-                   const Params& p, bool* saturated);
+// weights. Out: s2.(interp_bits-2), interp_rounding, saturated. Inline: L2
+// calls it twice per fragment, and a call returns the vector through memory.
+inline FxVec3 interpolate(const std::array<FxVec3, 3>& v, const std::array<std::int64_t, 3>& w,
+                          const Params& p, bool* saturated) {
+  FxVec3 acc;
+  for (int k = 0; k < 3; ++k) {
+    acc.x += w[k] * v[k].x;
+    acc.y += w[k] * v[k].y;
+    acc.z += w[k] * v[k].z;
+  }
+  const int frac = p.host.bary_frac_bits + (p.light_unit.vertex_bits - 2);
+  return detail::narrow(acc, frac, p.light_unit.interp_bits, p.light_unit.interp_rounding,
+                        saturated);
+}
 
 // Renormalization of an interpolated vector (s2.(interp_bits-2) in and out):
 // off returns v; table multiplies by a table 1/sqrt; newton refines the table

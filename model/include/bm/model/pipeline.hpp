@@ -5,6 +5,7 @@
 //   vector domain: L1 (per vertex) -> L2 -> renormalize -> A1 -> A3
 //   angle domain:  L1 -> A1 (per vertex) -> L2 on angles -> A3
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "bm/model/angular_unit.hpp"
@@ -49,6 +50,10 @@ struct LightVectors {
 };
 LightVectors l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
                          const Tables& t, DatapathCounters& c);
+// The same into `out`: a caller that keeps the vectors in place (the TLM's
+// token) does not copy them out of a temporary just written.
+void l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
+                 const Tables& t, DatapathCounters& c, LightVectors& out);
 
 // A1 for one fragment: the angles of l' and h' (a pass-through in the angle
 // domain, where A1 ran per vertex).
@@ -58,6 +63,10 @@ struct LightAngles {
   FxVec3 l_vector;  // l' after L2, before renormalization (vector domain only)
 };
 LightAngles a1_fragment(const LightVectors& v, const Params& p, const Tables& t);
+// a1_fragment of *v[0], ..., *v[n-1] into *out[0], ..., *out[n-1], bit for
+// bit, the CORDICs of several fragments side by side (vectors_to_angles).
+void a1_fragments(const LightVectors* const* v, std::size_t n, const Params& p, const Tables& t,
+                  LightAngles* const* out);
 
 // L2 then A1.
 LightAngles light_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,

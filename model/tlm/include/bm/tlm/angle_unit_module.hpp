@@ -1,5 +1,6 @@
 #pragma once
-// A1 of one pipe: l' and h' to angles (two CORDICs each).
+// A1 of one pipe: l' and h' to angles (two CORDICs each), a batch's
+// fragments side by side (model::a1_fragments).
 #include "bm/tlm/fixed_stage_module.hpp"
 
 namespace bm::tlm {
@@ -10,6 +11,7 @@ class AngleUnitModule : public FixedStageModule {
 
  private:
   void compute(FragmentToken& token) override;
+  void compute_batch(FragmentToken* tokens, std::size_t count) override;
 };
 
 }  // namespace bm::tlm

@@ -19,11 +19,17 @@ class FixedStageModule : public StageModule {
   void bound_pops_by(std::function<Cycle(Cycle)> next_accept) {
     timer_.bound_pops_by(std::move(next_accept));
   }
-  // The stage's datapath work on one fragment.
+  // The stage's datapath work on one fragment, and on a batch (by default
+  // compute on each; a stage whose datapath takes several fragments side by
+  // side does them together). The datapath does not depend on the cycles,
+  // so a batch is timed first and computed after.
   virtual void compute(FragmentToken& token) = 0;
+  virtual void compute_batch(FragmentToken* tokens, std::size_t count);
 
  private:
+  void process_batch(FragmentToken* tokens, std::size_t count) final;
   void process(FragmentToken& token) final;
+  void returned_batch(const FragmentToken* tokens, std::size_t count) final;
   void returned(const FragmentToken& token) final;
 
   StageTimer timer_;

@@ -48,7 +48,16 @@ class FragmentWindow {
     std::vector<std::uint16_t> codes;
     std::int64_t end() const { return first + static_cast<std::int64_t>(fragments.count); }
   };
-  Chunk* find(std::int64_t index);
+  // The chunk holding fragment `index`, nullptr if none: the last one found
+  // inline (every fragment asks twice), else the search.
+  Chunk* find(std::int64_t index) {
+    if (last_found_ < chunks_.size()) {
+      Chunk& c = chunks_[last_found_];
+      if (index >= c.first && index < c.end()) return &c;
+    }
+    return search(index);
+  }
+  Chunk* search(std::int64_t index);
   void release_front();
 
   model::FragmentFeed& feed_;

@@ -16,7 +16,9 @@ class LightUnitModule : public StageModule {
   Cycle setup_stall() const { return setup_stall_; }
 
  private:
+  void process_batch(FragmentToken* tokens, std::size_t count) override;
   void process(FragmentToken& token) override;
+  void returned_batch(const FragmentToken* tokens, std::size_t count) override;
   void returned(const FragmentToken& token) override;
 
   StageTimer l1_;

@@ -15,6 +15,9 @@ struct PipeContext {
   Clock clock;
   int pipe = 0;
   bool credits = true;  // false in the loosely-timed mode
+  // The exact mode's fragments per transaction, which L2, A1, A2 and A3
+  // accept before their pops come back (StageTimer's batch).
+  std::int64_t batch = 1;
   model::DatapathCounters counters;
   BusyTimeline* memory_busy = nullptr;  // the memories' bus cycles, all pipes
 };

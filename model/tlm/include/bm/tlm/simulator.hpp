@@ -27,9 +27,14 @@ enum class TimingMode { kExact, kLoose };
 struct SimulationOptions {
   TimingMode mode = TimingMode::kExact;
   std::size_t loose_batch = 256;  // fragments per transaction, loosely-timed
+  // Fragments per transaction in the exact mode: 0 for as many as the FIFO
+  // depths allow (exact_batch_limit), else at most this many (1: one
+  // fragment at a time through every stage). Every size gives the same
+  // stamps, codes and figures; larger batches cost fewer transactions.
+  std::size_t exact_batch = 0;
   // How far the source runs ahead of SystemC time before it synchronizes, in
-  // both modes. The exact mode sends one fragment per transaction and every
-  // stamp follows from the recurrences, not from SystemC time, so the
+  // both modes. In the exact mode every stamp follows from the recurrences
+  // over earlier fragments, not from SystemC time, so the
   // quantum changes no cycle; it only saves process activations.
   std::int64_t quantum_cycles = 10000;
   // Called with (fragments done, fragments in all) from time to time.
@@ -92,6 +97,13 @@ struct SimulationResult {
   std::size_t peak_window_fragments = 0;  // the most fragments held at once
   double wall_seconds = 0.0;
 };
+
+// The largest exact-mode batch: a stage takes a whole batch before any of it
+// is popped, and the credit term of its item k needs the pop of item k - D
+// (TIMING.md section 3), so a batch holds at most the smallest FIFO depth of
+// the stages whose pops come from the next stage (L2, A1, A2 and A3; L1's
+// pops are L2's accepts, made in the same module before L1's next accept).
+std::size_t exact_batch_limit(const model::MicroArchParams& m);
 
 // Throws ParamError naming the key when the stream does not carry what the
 // parameter set's A2 reads: a filtering sampler needs the mip chain.

@@ -49,7 +49,7 @@ class SourceModule : public sc_core::sc_module {
   // Sends fragments until the quantum keeper asks for a synchronization
   // (true, with the local time to wait in `sync`) or the last is sent.
   bool send_until_sync(sc_core::sc_time& sync);
-  void transport(std::vector<FragmentToken>& batch);
+  void transport(FragmentToken* tokens, std::size_t count);
   // Sends the batch, then tells the state port when its fragments entered
   // L2 and A3.
   void flush();
@@ -68,7 +68,8 @@ class SourceModule : public sc_core::sc_module {
   // Where run() resumes after a synchronization.
   bool started_ = false;
   Cycle last_offer_ = 0;
-  std::vector<FragmentToken> batch_;
+  std::vector<FragmentToken> batch_;  // batch_size_ tokens, the first batch_count_ in use
+  std::size_t batch_count_ = 0;
   std::int64_t next_ = 0;  // of this pipe's fragments
   std::int64_t next_index_ = 0;  // its frame index
   const model::HostFragment* next_fragment_ = nullptr;

@@ -36,8 +36,14 @@ class StageModule : public sc_core::sc_module, public ::tlm::tlm_fw_transport_if
 
  protected:
   // Called for each token before the batch goes downstream, and after it
-  // returned (when the next stage's accept cycles are known).
+  // returned (when the next stage's accept cycles are known). process_batch
+  // is the whole batch's work before it goes downstream: process on each
+  // token, in order, unless a stage does it differently.
+  virtual void process_batch(FragmentToken* tokens, std::size_t count);
   virtual void process(FragmentToken& token) = 0;
+  // returned_batch: returned on each token, in order (one virtual call a
+  // batch, not a token, where a stage overrides it with the loop).
+  virtual void returned_batch(const FragmentToken* tokens, std::size_t count);
   virtual void returned(const FragmentToken& token) = 0;
 
   PipeContext& context_;

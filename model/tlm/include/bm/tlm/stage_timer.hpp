@@ -7,9 +7,12 @@
 // arrivals alone (bound_pops_by: A3's pops from the sink's ready pattern,
 // A2's from A3's recurrence), and then it is kept exactly.
 // Items arrive in order; after item k is accepted the caller reports its FIFO
-// arrival and then its pop cycle p[k] (the next stage's accept), which with
-// credits must come before item k+1 is offered. Without credits (loosely
-// timed) a batch may be accepted before any of its pops is reported.
+// arrival and then its pop cycle p[k] (the next stage's accept). With credits
+// the caller names how many items it accepts before it reports their pops,
+// `batch` (at most D, as the credit term of item k needs p[k-D]): then the
+// pops of every item before k-batch+1 must be in before item k is offered
+// (with 1, the previous one's). Without credits (loosely timed) a batch of
+// any size may be accepted before any of its pops is reported.
 #include <algorithm>
 #include <cstdint>
 #include <functional>
@@ -58,14 +61,16 @@ class StageTimer {
  public:
   // latency is the cycles from accept to the output FIFO; credits = false
   // (the loosely-timed mode) drops the FIFO term but for bound_pops_by.
-  StageTimer(model::StageTiming timing, bool credits);
+  // batch: items accepted before their pops come back, with credits
+  // (std::invalid_argument beyond the FIFO depth).
+  StageTimer(model::StageTiming timing, bool credits, std::int64_t batch = 1);
 
   // a[k] for an item available at `in`; the caller then reports when the
   // item reaches the FIFO (arrived) and, later, when it leaves (popped).
   // Inline, as arrived and popped: every stage calls them per fragment.
   Cycle accept(Cycle in) {
     const std::int64_t k = stats_.items;
-    if (credits_ && popped_ != k) throw_unpopped();
+    if (credits_ && popped_ <= k - batch_) throw_unpopped();
     Cycle a = in;
     if (any_) {
       const Cycle by_ii = std::max(last_accept_ + timing_.ii, not_before_);
@@ -102,8 +107,9 @@ class StageTimer {
   void next_not_before(Cycle c) { not_before_ = std::max(not_before_, c); }
   void arrived(Cycle done) {
     if (!credits_ && next_accept_) estimate_pop(done);
-    // In the exact mode every earlier pop is known by now, so the arrival is
-    // counted at once; loosely timed it may wait for its batch to return.
+    // When every earlier pop is known (the exact mode, one item at a time)
+    // the arrival is counted at once; in a batch it waits for the batch to
+    // return.
     if (pending_arrivals_.empty() && popped_ >= counted_) {
       count_arrival(done);
     } else {
@@ -134,8 +140,8 @@ class StageTimer {
   // c <= p[k], so it peaks on a cycle an item arrives: that item and every
   // earlier one not popped before it. An item popped on this very cycle is
   // still in the FIFO; only pops strictly before `done` have left. Item n's
-  // count needs the pops of items 0..n-1: in the exact mode they are known
-  // when it arrives, loosely timed they come back with the batch.
+  // count needs the pops of items 0..n-1: one item at a time they are known
+  // when it arrives, in a batch they come back with it.
   void count_arrival(Cycle done) {
     while (gone_ < counted_ && later_pops_.front() < done) {
       later_pops_.pop_front();
@@ -144,8 +150,14 @@ class StageTimer {
     stats_.peak_occupancy = std::max(stats_.peak_occupancy, static_cast<int>(counted_ - gone_) + 1);
     ++counted_;
   }
-  // Counts the pending arrivals whose earlier items' pops are all known.
-  void count_arrivals();
+  // Counts the pending arrivals whose earlier items' pops are all known
+  // (inline: in a batch, every pop calls it).
+  void count_arrivals() {
+    while (!pending_arrivals_.empty() && popped_ >= counted_) {
+      count_arrival(pending_arrivals_.front());
+      pending_arrivals_.pop_front();
+    }
+  }
   // Loosely timed with bound_pops_by: the pop of the item arriving at `done`.
   void estimate_pop(Cycle done);
   [[noreturn]] static void throw_unpopped();
@@ -157,6 +169,7 @@ class StageTimer {
 
   model::StageTiming timing_;
   bool credits_;
+  std::int64_t batch_;
   Cycle last_accept_ = 0;
   Cycle not_before_ = 0;
   bool any_ = false;

@@ -23,7 +23,9 @@ class TexelFetchModule : public StageModule {
   Cycle memory_stall() const { return memory_stall_; }
 
  private:
+  void process_batch(FragmentToken* tokens, std::size_t count) override;
   void process(FragmentToken& token) override;
+  void returned_batch(const FragmentToken* tokens, std::size_t count) override;
   void returned(const FragmentToken& token) override;
   // One texel read presented on cycle `issue`, no earlier than the cycle
   // after the previous one was accepted (the port takes one request a

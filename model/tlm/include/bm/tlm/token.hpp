@@ -61,9 +61,33 @@ class TokenExtension : public ::tlm::tlm_extension<TokenExtension> {
 
 // Cycles and SystemC time: cycle c is c clock periods after time zero.
 struct Clock {
+  Clock() = default;
+  explicit Clock(sc_core::sc_time clock_period)
+      : period(clock_period), inverse(1.0 / static_cast<double>(clock_period.value())) {}
+
   sc_core::sc_time period;
+  double inverse = 0.0;  // 1 / the period's value, for cycle_of
+
   sc_core::sc_time at(Cycle c) const { return period * static_cast<double>(c); }
-  Cycle cycle_of(const sc_core::sc_time& t) const { return static_cast<Cycle>(t / period + 0.5); }
+  // The cycle nearest t, halves up: floor(t / period + 1/2). A2 and the
+  // memory ask per fragment, so the quotient is guessed by a multiply with
+  // the inverse, not a division, and then corrected in integers (the guess
+  // is off by at most one), which leaves the result exact.
+  Cycle cycle_of(const sc_core::sc_time& t) const {
+    const auto v = static_cast<std::int64_t>(t.value());
+    const auto p = static_cast<std::int64_t>(period.value());
+    auto q = static_cast<std::int64_t>(static_cast<double>(v) * inverse);
+    std::int64_t r = v - q * p;
+    while (r < 0) {
+      --q;
+      r += p;
+    }
+    while (r >= p) {
+      ++q;
+      r -= p;
+    }
+    return q + (2 * r >= p ? 1 : 0);
+  }
 };
 
 // The tokens of a transaction; throws if the payload carries none.
