@@ -87,16 +87,17 @@ bool fits_lanes32(const std::array<std::int64_t, kSimdLanes>& x,
   if (steps.magnitude > kLane32Operand) return false;
   bool fits = true;
   for (std::size_t k = 0; k < kSimdLanes; ++k) {
-    fits &= x[k] >= 0 && x[k] <= kLane32Operand && y[k] >= -kLane32Operand &&
-            y[k] <= kLane32Operand;
+    fits &=
+        x[k] >= 0 && x[k] <= kLane32Operand && y[k] >= -kLane32Operand && y[k] <= kLane32Operand;
   }
   return fits;
 }
 
 // The iterations on the lanes; compiled twice, for the baseline instruction
 // set and for AVX2, and inlined into each.
-[[gnu::always_inline]] inline void cordic_steps32(Lanes32& x_io, Lanes32& y_io, Lanes32& clockwise_io,
-                                                  const std::int64_t* atan, int iterations) {
+[[gnu::always_inline]] inline void cordic_steps32(Lanes32& x_io, Lanes32& y_io,
+                                                  Lanes32& clockwise_io, const std::int64_t* atan,
+                                                  int iterations) {
   Lanes32 x = x_io, y = y_io, clockwise = clockwise_io;
 #pragma GCC unroll 30
   for (int i = 0; i < kMaxIterations; ++i) {
@@ -138,8 +139,8 @@ bool has_avx2() {
 
 void cordic_lanes_simd(std::array<std::int64_t, kSimdLanes>& x_io,
                        std::array<std::int64_t, kSimdLanes>& y_io,
-                       std::array<std::int64_t, kSimdLanes>& angle, const Tables& t,
-                       int iterations, const StepSums& steps) {
+                       std::array<std::int64_t, kSimdLanes>& angle, const Tables& t, int iterations,
+                       const StepSums& steps) {
   if (!fits_lanes32(x_io, y_io, steps)) {
     cordic_lanes(x_io, y_io, angle, t, iterations);
     return;
@@ -226,9 +227,9 @@ void lanes_to_angles(Vector vector, Put put, int in_frac, const Params& p, const
   const std::int64_t half_circle = std::int64_t{1} << (a.angle_bits - 1);
   for (std::size_t k = 0; k < N; ++k) {
     const std::int64_t phi_acc = phi_zero[k] ? 0 : acc[k];
-    std::int64_t theta = theta_zero[k] ? 0
-                                       : shift_right_rounded(theta_acc[k], a.cordic_guard_bits,
-                                                             a.cordic_rounding);
+    std::int64_t theta =
+        theta_zero[k] ? 0
+                      : shift_right_rounded(theta_acc[k], a.cordic_guard_bits, a.cordic_rounding);
     theta = theta < 0 ? 0 : (theta > half_circle ? half_circle : theta);
     const std::int64_t phi = wrap_angle(
         shift_right_rounded(phi_acc, a.cordic_guard_bits, a.cordic_rounding), a.angle_bits);

@@ -26,13 +26,13 @@ TriangleState setup_triangle(const std::array<VertexWord, 3>& v, const Params& p
   return s;
 }
 
-void l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
-                 const Tables& t, DatapathCounters& c, LightVectors& out) {
+void l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p, const Tables& t,
+                 DatapathCounters& c, LightVectors& out) {
   const std::array<std::int64_t, 3> w{first_weight(f.w1, f.w2, p), f.w1, f.w2};
   ++c.fragments;
   if (p.light_unit.domain == Domain::kAngle) {
-    out = {{}, {}, {}, interpolate_angles(tri.l_angles, w, p),
-           interpolate_angles(tri.h_angles, w, p)};
+    out = {
+        {}, {}, {}, interpolate_angles(tri.l_angles, w, p), interpolate_angles(tri.h_angles, w, p)};
     return;
   }
   bool sat = false;

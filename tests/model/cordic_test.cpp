@@ -338,10 +338,10 @@ TEST(VectorsToAngles, EqualsSingleConversions) {
     int iterations, frac_bits, in_frac;
     Rounding rounding;
   };
-  for (const Set& s : {Set{12, 16, 16, Rounding::kRoundHalfUp}, Set{8, 12, 16, Rounding::kTruncate},
-                       Set{16, 20, 14, Rounding::kConvergent},
-                       Set{30, 30, 16, Rounding::kRoundHalfUp},
-                       Set{24, 27, 25, Rounding::kConvergent}}) {
+  for (const Set& s :
+       {Set{12, 16, 16, Rounding::kRoundHalfUp}, Set{8, 12, 16, Rounding::kTruncate},
+        Set{16, 20, 14, Rounding::kConvergent}, Set{30, 30, 16, Rounding::kRoundHalfUp},
+        Set{24, 27, 25, Rounding::kConvergent}}) {
     SCOPED_TRACE(::testing::Message() << "n " << s.iterations << " C " << s.frac_bits);
     Params p;
     p.angular_unit.cordic_iterations = s.iterations;
@@ -356,8 +356,7 @@ TEST(VectorsToAngles, EqualsSingleConversions) {
     std::uniform_int_distribution<std::int64_t> c(-2 * one, 2 * one);
     std::uniform_int_distribution<std::int64_t> small(-2, 2);
     // As large as keeps z times the gain inside 64 bits.
-    const int large_bits =
-        std::min(40, 60 - s.frac_bits - std::max(0, s.frac_bits - s.in_frac));
+    const int large_bits = std::min(40, 60 - s.frac_bits - std::max(0, s.frac_bits - s.in_frac));
     std::uniform_int_distribution<std::int64_t> large(-(std::int64_t{1} << large_bits),
                                                       std::int64_t{1} << large_bits);
     for (int k = 0; k < 3000; ++k) vs.push_back({c(rng), c(rng), c(rng)});

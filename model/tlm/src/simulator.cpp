@@ -117,6 +117,9 @@ SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
       exact ? (options.exact_batch == 0 ? exact_batch_limit(m)
                                         : std::min(options.exact_batch, exact_batch_limit(m)))
             : options.loose_batch;
+  // What L2, A1, A2 and A3 accept before their pops come back (no credits
+  // loosely timed).
+  const std::int64_t timer_batch = exact ? static_cast<std::int64_t>(batch) : 1;
   std::vector<std::int64_t> done(static_cast<std::size_t>(m.pipes), 0);
   // TIMING.md section 11: one memory system for all pipes, whose pipes then
   // run as threads (SharedMemoryModule waits for the others' requests).
@@ -132,8 +135,7 @@ SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
   std::vector<std::unique_ptr<Pipe>> pipes;
   for (int i = 0; i < m.pipes; ++i) {
     auto pipe = std::make_unique<Pipe>();
-    pipe->context = {&p, &host, clock, i, exact, exact ? static_cast<std::int64_t>(batch) : 1, {},
-                     &r.memory_busy};
+    pipe->context = {&p, &host, clock, i, exact, timer_batch, {}, &r.memory_busy};
     PipeContext& c = pipe->context;
     const std::string n = "pipe" + std::to_string(i) + "_";
     auto progress = [&, i](std::int64_t sent) {
@@ -143,10 +145,10 @@ SimulationResult simulate(model::FragmentFeed& feed, const model::Params& p,
       for (std::int64_t d : done) all += d;
       options.progress(all, r.fragments);
     };
-    pipe->source = std::make_unique<SourceModule>(
-        (n + "source").c_str(), c, window, m.pipes, batch, progress, shared, [&shared_memory, i] {
-          if (shared_memory) shared_memory->finished(i);
-        });
+    pipe->source = std::make_unique<SourceModule>((n + "source").c_str(), c, window, m.pipes, batch,
+                                                  progress, shared, [&shared_memory, i] {
+                                                    if (shared_memory) shared_memory->finished(i);
+                                                  });
     pipe->light = std::make_unique<LightUnitModule>((n + "light_unit").c_str(), c);
     pipe->angle = std::make_unique<AngleUnitModule>((n + "angle_unit").c_str(), c);
     pipe->fetch = std::make_unique<TexelFetchModule>((n + "texel_fetch").c_str(), c);

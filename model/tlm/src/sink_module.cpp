@@ -7,6 +7,8 @@
 namespace bm::tlm {
 
 Cycle sink_ready_cycle(const model::MicroArchParams& m, int pipe, Cycle earliest) {
+  // Always ready (the default) needs no hash: pattern_event answers true.
+  if (m.sink_ready_probability >= 1.0) return earliest;
   Cycle c = earliest;
   while (!pattern_event(static_cast<std::uint64_t>(m.seed), sink_stream(pipe),
                         static_cast<std::uint64_t>(c), m.sink_ready_probability)) {

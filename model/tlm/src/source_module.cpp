@@ -10,8 +10,10 @@ namespace bm::tlm {
 namespace {
 
 Cycle next_offer_after(const model::MicroArchParams& m, int pipe, std::size_t k, Cycle previous) {
-  const Cycle bubble = pattern_event(static_cast<std::uint64_t>(m.seed), source_stream(pipe), k,
-                                     m.source_bubble_probability)
+  // No bubbles (the default) need no hash: pattern_event answers false.
+  const Cycle bubble = m.source_bubble_probability > 0.0 &&
+                               pattern_event(static_cast<std::uint64_t>(m.seed),
+                                             source_stream(pipe), k, m.source_bubble_probability)
                            ? 1
                            : 0;
   return k == 0 ? bubble : previous + m.source_interval + bubble;

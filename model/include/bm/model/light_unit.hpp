@@ -28,8 +28,7 @@ namespace detail {
 // (fit() with Overflow::kSaturate on Format{bits, 2, true}, without its
 // format check: the widths are validated with the parameter set, and this is
 // the light unit's hot path.)
-inline std::int64_t narrow(std::int64_t raw, int from_frac, int bits, Rounding r,
-                           bool* saturated) {
+inline std::int64_t narrow(std::int64_t raw, int from_frac, int bits, Rounding r, bool* saturated) {
   const int to_frac = bits - 2;
   const std::int64_t shifted = align_fraction(raw, from_frac, to_frac, r);
   const std::int64_t hi = (std::int64_t{1} << (bits - 1)) - 1;

@@ -52,8 +52,8 @@ LightVectors l2_fragment(const TriangleState& tri, const FragmentWord& f, const 
                          const Tables& t, DatapathCounters& c);
 // The same into `out`: a caller that keeps the vectors in place (the TLM's
 // token) does not copy them out of a temporary just written.
-void l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p,
-                 const Tables& t, DatapathCounters& c, LightVectors& out);
+void l2_fragment(const TriangleState& tri, const FragmentWord& f, const Params& p, const Tables& t,
+                 DatapathCounters& c, LightVectors& out);
 
 // A1 for one fragment: the angles of l' and h' (a pass-through in the angle
 // domain, where A1 ran per vertex).
