@@ -1,7 +1,8 @@
 #pragma once
 // Files for the harnesses whose reader takes a path: each process writes its
 // inputs into a temporary folder of its own (removed at exit), so harnesses
-// and libFuzzer's parallel jobs never share a file.
+// and libFuzzer's parallel jobs never share a file. The folder lies in
+// $TMPDIR, else /dev/shm (memory, no disk write per input), else /tmp.
 #include <cstddef>
 #include <cstdint>
 #include <string>
