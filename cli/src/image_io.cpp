@@ -1,6 +1,7 @@
 #include "bm/cli/image_io.hpp"
 
 #include <png.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -97,9 +98,10 @@ constexpr std::size_t kHeadSize = 24;  // PNG signature + IHDR length, type, wid
 // errors through error() rather than mixing them up with end of file.
 class InputFile {
  public:
-  explicit InputFile(const std::string& path) : buffer_(std::size_t{1} << 16) {
+  explicit InputFile(const std::string& path) {
     file_ = std::fopen(path.c_str(), "rb");
     if (file_ == nullptr) fail_errno(path, "cannot open", errno);
+    buffer_.resize(buffer_size(file_));
     fill();
     head_size_ = end_ < kHeadSize ? end_ : kHeadSize;
     std::memcpy(head_.data(), buffer_.data(), head_size_);
@@ -130,6 +132,21 @@ class InputFile {
   }
 
  private:
+  // A regular file smaller than the usual buffer gets one byte more than its
+  // size, so the first read finds the end, but never less than a page, so that
+  // the head is whole even where the size is wrong (files in /proc say 0);
+  // anything else (a pipe) reads through the usual buffer.
+  static std::size_t buffer_size(std::FILE* file) {
+    constexpr std::size_t kBufferSize = std::size_t{1} << 16;
+    constexpr std::size_t kMinBufferSize = 4096;
+    static_assert(kMinBufferSize >= kHeadSize);
+    struct stat st {};
+    if (::fstat(::fileno(file), &st) != 0 || !S_ISREG(st.st_mode) || st.st_size < 0) {
+      return kBufferSize;
+    }
+    return std::clamp(static_cast<std::size_t>(st.st_size) + 1, kMinBufferSize, kBufferSize);
+  }
+
   bool fill() {
     if (at_end_) return false;
     errno = 0;

@@ -1,8 +1,12 @@
 #include "bm/cli/image_io.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <png.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -13,7 +17,9 @@
 #include <initializer_list>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace bm::cli {
@@ -382,6 +388,52 @@ TEST_F(ImageIoTest, RawPgm8Bit) {
   // Raw bytes that look like whitespace or comments are still samples.
   const double expected[] = {0, 10, '\n', ' ', '#', 255};
   for (int k = 0; k < 6; ++k) EXPECT_EQ(map.at(k % 3, k / 3), expected[k] / 255.0) << k;
+}
+
+// The reader's buffer is sized by the file (one byte over, up to 64 KiB): a
+// file past that is read through several buffer fills, every sample intact.
+TEST_F(ImageIoTest, RawPgmLongerThanTheReadBufferIsReadWhole) {
+  const int width = 300;
+  const int height = 300;
+  std::string bytes = "P5\n300 300\n255\n";
+  const int header = static_cast<int>(bytes.size());
+  for (int k = 0; k < width * height; ++k) bytes += static_cast<char>((k * 7) % 251);
+  ASSERT_GT(bytes.size(), 65536u);
+  const golden::HeightMap map = load_height_map(write_bytes("long.pgm", bytes));
+  ASSERT_EQ(map.width, width);
+  ASSERT_EQ(map.height, height);
+  // The samples on either side of the first fill's end (file byte 65536).
+  const int boundary = 65536 - header;
+  for (const int k : {0, boundary - 1, boundary, boundary + 1, width * height - 1}) {
+    EXPECT_EQ(map.at(k % width, k / width), ((k * 7) % 251) / 255.0) << k;
+  }
+}
+
+// A file whose size fstat cannot give (a pipe, such as a shell's <(...)) is
+// read through the 64 KiB buffer until its end.
+TEST_F(ImageIoTest, PgmFromANamedPipe) {
+  const std::string fifo = path("pipe.pgm");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  std::string bytes = "P5\n2 1\n255\n";
+  bytes += std::string{10, static_cast<char>(200)};
+  std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << bytes; });
+  std::optional<golden::HeightMap> map;
+  std::string error;
+  try {
+    map = load_height_map(fifo);
+  } catch (const FileError& e) {
+    error = e.what();
+  }
+  // Had the reader not opened the pipe, the writer would still wait in open:
+  // a reader that opens without blocking releases it.
+  const int release = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  writer.join();
+  if (release >= 0) ::close(release);
+  ASSERT_TRUE(map.has_value()) << error;
+  ASSERT_EQ(map->width, 2);
+  ASSERT_EQ(map->height, 1);
+  EXPECT_EQ(map->at(0, 0), 10 / 255.0);
+  EXPECT_EQ(map->at(1, 0), 200 / 255.0);
 }
 
 TEST_F(ImageIoTest, RawPgmWithSmallMaxvalUsesOneBytePerSample) {
