@@ -8,7 +8,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "bm/scene/import_error.hpp"
@@ -57,13 +56,9 @@ bool read_whole_file_callback(std::vector<unsigned char>* out, std::string* err,
     if (err != nullptr) *err += "outside the scene's folder";
     return false;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (err != nullptr) *err += "cannot open";
-    return false;
-  }
-  out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return !in.bad();
+  const FileRead read = read_file_bytes(path, *out);
+  if (read == FileRead::kCannotOpen && err != nullptr) *err += "cannot open";
+  return read == FileRead::kOk;
 }
 
 bool write_whole_file_callback(std::string* err, const std::string&,

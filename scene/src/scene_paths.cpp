@@ -1,8 +1,9 @@
 // Resolving and reading the files a scene references, inside its folder.
 #include "scene_paths.hpp"
 
+#include <cstddef>
+#include <cstdint>
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "bm/scene/import_error.hpp"
@@ -103,13 +104,39 @@ fs::path resolve_reference(const fs::path& folder, const std::string& reference,
   return full;
 }
 
+FileRead read_file_bytes(const fs::path& path, std::vector<unsigned char>& bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return FileRead::kCannotOpen;
+  // Not a byte at a time through istreambuf_iterator: a regular file is read
+  // in one block one byte longer than its size, so that one read finds the
+  // end; anything else (or a file that grew) in 64 KiB blocks.
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  std::error_code no_size;
+  const std::uintmax_t size = fs::file_size(path, no_size);
+  std::size_t block = !no_size && size < kBlock ? static_cast<std::size_t>(size) + 1 : kBlock;
+  bytes.clear();
+  for (;;) {
+    const std::size_t old = bytes.size();
+    bytes.resize(old + block);
+    in.read(reinterpret_cast<char*>(bytes.data() + old), static_cast<std::streamsize>(block));
+    bytes.resize(old + static_cast<std::size_t>(in.gcount()));
+    if (!in) break;
+    block = kBlock;
+  }
+  return in.bad() ? FileRead::kCannotRead : FileRead::kOk;
+}
+
 std::vector<unsigned char> read_whole_file(const fs::path& path, const std::string& file,
                                            const std::string& element) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ImportError(file, element, "cannot open " + quoted(path.string()));
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                   std::istreambuf_iterator<char>());
-  if (in.bad()) throw ImportError(file, element, "cannot read " + quoted(path.string()));
+  std::vector<unsigned char> bytes;
+  switch (read_file_bytes(path, bytes)) {
+    case FileRead::kCannotOpen:
+      throw ImportError(file, element, "cannot open " + quoted(path.string()));
+    case FileRead::kCannotRead:
+      throw ImportError(file, element, "cannot read " + quoted(path.string()));
+    case FileRead::kOk:
+      break;
+  }
   return bytes;
 }
 

@@ -26,6 +26,11 @@ std::filesystem::path resolve_reference(const std::filesystem::path& folder,
 // Whether path, symbolic links resolved, lies inside folder (also resolved).
 bool lies_inside(const std::filesystem::path& folder, const std::filesystem::path& path);
 
+// The whole file into bytes (replaced), in blocks: one read for a regular
+// file. kCannotOpen and kCannotRead leave bytes unspecified.
+enum class FileRead { kOk, kCannotOpen, kCannotRead };
+FileRead read_file_bytes(const std::filesystem::path& path, std::vector<unsigned char>& bytes);
+
 // The whole file; ImportError(file, element, ...) when it cannot be read.
 std::vector<unsigned char> read_whole_file(const std::filesystem::path& path,
                                            const std::string& file, const std::string& element);

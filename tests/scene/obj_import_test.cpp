@@ -138,6 +138,28 @@ TEST(ObjImport, ComputedNormalsTwoMaterialsAndSkippedElements) {
   for (const Vertex& v : s.vertices) EXPECT_NEAR(golden::dot(v.t, v.n), 0.0, 1e-15);
 }
 
+// Files are read in 64 KiB blocks: a scene (and its MTL) whose last lines lie
+// past the first block is still read whole.
+TEST(ObjImport, FilesLongerThanOneReadBlockAreReadWhole) {
+  TempDir dir;
+  const std::string padding = "# " + std::string(70000, 'x') + "\n";
+  dir.write("long.mtl", padding + "newmtl late\nNs 64\nKs 0.5 0.5 0.5\n");
+  const std::string obj = "mtllib long.mtl\n" + padding + "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n" +
+                          padding + "usemtl late\nf 1 2 3\nf 2 4 3\n";
+  ASSERT_GT(obj.size(), 2u * 65536u);
+  const ImportedScene s = import_scene(dir.write("long.obj", obj));
+  ASSERT_EQ(s.vertices.size(), 4u);
+  ASSERT_EQ(s.triangles.size(), 2u);
+  EXPECT_EQ(s.triangles[0], (Triangle{0, 1, 2}));
+  EXPECT_EQ(s.triangles[1], (Triangle{1, 3, 2}));
+  expect_vec(s.vertices[3].p, {1, 1, 0});
+  ASSERT_EQ(s.draws.size(), 1u);
+  const SceneMaterial& late = s.materials[static_cast<std::size_t>(s.draws[0].material)];
+  EXPECT_EQ(late.name, "late");
+  EXPECT_EQ(late.shading.shininess, 64.0);
+  EXPECT_EQ(late.shading.specular, 0.5);
+}
+
 TEST(ObjImport, TgaNormalMapIsReadTopRowFirst) {
   TempDir dir;
   // An uncompressed 24-bit TGA, 1x2, stored bottom-up (descriptor bit 5 clear),
