@@ -290,31 +290,46 @@ TEST(VectorToAngles, OtherParameterSetsWithinTheirBounds) {
   }
 }
 
+// A CORDIC configuration of the side-by-side conversion tests.
+struct ConversionSet {
+  int iterations, frac_bits, in_frac;
+  Rounding rounding;
+};
+
+Params conversion_params(const ConversionSet& s) {
+  Params p;
+  p.angular_unit.cordic_iterations = s.iterations;
+  p.angular_unit.cordic_frac_bits = s.frac_bits;
+  p.angular_unit.cordic_rounding = s.rounding;
+  validate(p);
+  return p;
+}
+
+// What those tests convert: zero vectors, poles, negative x or z, `random`
+// vectors of components up to twice unit length (one = 1.0) and 200 of at
+// most 2 LSBs, drawn from rng.
+std::vector<FxVec3> conversion_vectors(std::int64_t one, int random, std::mt19937_64& rng) {
+  std::vector<FxVec3> vs = {{0, 0, 0},    {0, 0, one},  {0, 0, -one}, {one, 0, 0},
+                            {-one, 0, 0}, {0, -one, 0}, {-1, 1, -1},  {1, 0, 0}};
+  std::uniform_int_distribution<std::int64_t> c(-2 * one, 2 * one);
+  std::uniform_int_distribution<std::int64_t> small(-2, 2);
+  for (int k = 0; k < random; ++k) vs.push_back({c(rng), c(rng), c(rng)});
+  for (int k = 0; k < 200; ++k) vs.push_back({small(rng), small(rng), small(rng)});
+  return vs;
+}
+
 TEST(VectorPairToAngles, EqualsTwoSingleConversions) {
   // The pair runs both CORDICs in one loop; every lane must still give what
   // vector_to_angles gives alone, zero vectors, poles and negative x or z
   // included, and whatever the other lane holds.
-  struct Set {
-    int iterations, frac_bits, in_frac;
-    Rounding rounding;
-  };
+  using Set = ConversionSet;
   for (const Set& s : {Set{12, 16, 16, Rounding::kRoundHalfUp}, Set{8, 12, 16, Rounding::kTruncate},
                        Set{16, 20, 14, Rounding::kConvergent}}) {
     SCOPED_TRACE(::testing::Message() << "n " << s.iterations << " C " << s.frac_bits);
-    Params p;
-    p.angular_unit.cordic_iterations = s.iterations;
-    p.angular_unit.cordic_frac_bits = s.frac_bits;
-    p.angular_unit.cordic_rounding = s.rounding;
-    validate(p);
+    const Params p = conversion_params(s);
     const Tables t = make_tables(p, 32.0);
-    const std::int64_t one = std::int64_t{1} << s.in_frac;
-    std::vector<FxVec3> vs = {{0, 0, 0},    {0, 0, one},  {0, 0, -one}, {one, 0, 0},
-                              {-one, 0, 0}, {0, -one, 0}, {-1, 1, -1},  {1, 0, 0}};
     std::mt19937_64 rng(11);
-    std::uniform_int_distribution<std::int64_t> c(-2 * one, 2 * one);
-    std::uniform_int_distribution<std::int64_t> small(-2, 2);
-    for (int k = 0; k < 4000; ++k) vs.push_back({c(rng), c(rng), c(rng)});
-    for (int k = 0; k < 200; ++k) vs.push_back({small(rng), small(rng), small(rng)});
+    const std::vector<FxVec3> vs = conversion_vectors(std::int64_t{1} << s.in_frac, 4000, rng);
     for (std::size_t i = 0; i < vs.size(); ++i) {
       const FxVec3 a = vs[i];
       const FxVec3 b = vs[(i * 7 + 3) % vs.size()];
@@ -334,33 +349,22 @@ TEST(VectorsToAngles, EqualsSingleConversions) {
   // negative x or z, batches that fill no whole group, and operands too
   // large for 32-bit lanes (30 CORDIC fraction bits, or vectors beyond the
   // s2 range) beside ones that fit.
-  struct Set {
-    int iterations, frac_bits, in_frac;
-    Rounding rounding;
-  };
+  using Set = ConversionSet;
   for (const Set& s :
        {Set{12, 16, 16, Rounding::kRoundHalfUp}, Set{8, 12, 16, Rounding::kTruncate},
         Set{16, 20, 14, Rounding::kConvergent}, Set{30, 30, 16, Rounding::kRoundHalfUp},
         Set{24, 27, 25, Rounding::kConvergent}}) {
     SCOPED_TRACE(::testing::Message() << "n " << s.iterations << " C " << s.frac_bits);
-    Params p;
-    p.angular_unit.cordic_iterations = s.iterations;
-    p.angular_unit.cordic_frac_bits = s.frac_bits;
-    p.angular_unit.cordic_rounding = s.rounding;
-    validate(p);
+    const Params p = conversion_params(s);
     const Tables t = make_tables(p, 32.0);
     const std::int64_t one = std::int64_t{1} << s.in_frac;
-    std::vector<FxVec3> vs = {{0, 0, 0},    {0, 0, one},  {0, 0, -one}, {one, 0, 0},
-                              {-one, 0, 0}, {0, -one, 0}, {-1, 1, -1},  {1, 0, 0}};
     std::mt19937_64 rng(23);
+    std::vector<FxVec3> vs = conversion_vectors(one, 3000, rng);
     std::uniform_int_distribution<std::int64_t> c(-2 * one, 2 * one);
-    std::uniform_int_distribution<std::int64_t> small(-2, 2);
     // As large as keeps z times the gain inside 64 bits.
     const int large_bits = std::min(40, 60 - s.frac_bits - std::max(0, s.frac_bits - s.in_frac));
     std::uniform_int_distribution<std::int64_t> large(-(std::int64_t{1} << large_bits),
                                                       std::int64_t{1} << large_bits);
-    for (int k = 0; k < 3000; ++k) vs.push_back({c(rng), c(rng), c(rng)});
-    for (int k = 0; k < 200; ++k) vs.push_back({small(rng), small(rng), small(rng)});
     for (int k = 0; k < 100; ++k) vs.push_back({large(rng), c(rng), large(rng)});
     std::vector<const FxVec3*> in;
     for (const FxVec3& v : vs) in.push_back(&v);
