@@ -15,6 +15,7 @@
 #include "bm/model/host_stream.hpp"
 #include "bm/tlm/simulator.hpp"
 #include "bricks_workload.hpp"
+#include "same_result.hpp"
 
 namespace bm::tlm {
 namespace {
@@ -44,40 +45,13 @@ void expect_batches_agree(const model::HostStream& host, const model::Params& p)
   const SimulationResult one = run(host, p, 1);
   const SimulationResult batched = run(host, p, 0);
   ASSERT_GT(one.fragments, 0);
-  EXPECT_EQ(batched.fragments, one.fragments);
-  EXPECT_EQ(batched.cycles, one.cycles);
   EXPECT_EQ(batched.records.codes, one.records.codes);
   ASSERT_EQ(batched.records.stamps.size(), one.records.stamps.size());
   for (std::size_t k = 0; k < one.records.stamps.size(); ++k) {
     expect_same_stamps(batched.records.stamps[k], one.records.stamps[k], k);
     if (::testing::Test::HasFailure()) return;
   }
-  ASSERT_EQ(batched.stages.size(), one.stages.size());
-  for (std::size_t s = 0; s < one.stages.size(); ++s) {
-    const StageReport& x = batched.stages[s];
-    const StageReport& y = one.stages[s];
-    EXPECT_EQ(x.items, y.items) << y.name;
-    EXPECT_EQ(x.ii_stall, y.ii_stall) << y.name;
-    EXPECT_EQ(x.credit_stall, y.credit_stall) << y.name;
-    EXPECT_EQ(x.setup_stall, y.setup_stall) << y.name;
-    EXPECT_EQ(x.memory_stall, y.memory_stall) << y.name;
-    EXPECT_EQ(x.backpressure_stall, y.backpressure_stall) << y.name;
-    EXPECT_EQ(x.peak_occupancy, y.peak_occupancy) << y.name;
-  }
-  EXPECT_EQ(batched.memory_bytes, one.memory_bytes);
-  EXPECT_EQ(batched.memory_requests, one.memory_requests);
-  EXPECT_EQ(batched.cache_hits, one.cache_hits);
-  EXPECT_EQ(batched.cache_misses, one.cache_misses);
-  EXPECT_EQ(batched.memory_busy.bins(), one.memory_busy.bins());
-  EXPECT_EQ(batched.counters.fragments, one.counters.fragments);
-  EXPECT_EQ(batched.counters.l2_saturated, one.counters.l2_saturated);
-  EXPECT_EQ(batched.counters.a3_saturated, one.counters.a3_saturated);
-  EXPECT_EQ(batched.counters.output_clipped, one.counters.output_clipped);
-  EXPECT_EQ(batched.state_port.changes, one.state_port.changes);
-  EXPECT_EQ(batched.state_port.wait_cycles, one.state_port.wait_cycles);
-  EXPECT_EQ(batched.state_held_cycles, one.state_held_cycles);
-  EXPECT_EQ(batched.codes.data, one.codes.data);
-  EXPECT_EQ(batched.covered.data, one.covered.data);
+  expect_same_result(batched, one);
 }
 
 Cycle credit_stalls(const SimulationResult& r) {
